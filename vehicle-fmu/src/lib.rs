@@ -1,0 +1,21 @@
+#![doc = include_str!("../README.md")]
+#![deny(missing_docs)]
+
+pub mod characteristic;
+pub mod dof;
+pub mod equilibrium;
+pub mod error;
+pub mod fmu;
+pub mod integrator;
+pub mod linearise;
+pub mod modal;
+pub mod params;
+pub mod suspension;
+pub mod vehicle;
+
+pub use dof::{Axis, Body, Dof};
+pub use error::VehicleError;
+pub use params::VehicleParams;
+pub use vehicle::Vehicle;
+
+fmi2_export::export_fmi2!(crate::fmu::VehicleFmu);

@@ -10,7 +10,7 @@
 use crate::dof::{Axis, Body, NUM_BODIES, Pose};
 use crate::error::VehicleError;
 use crate::params::VehicleParams;
-use crate::suspension::{Suspension, nominal_positions};
+use crate::suspension::{CompiledSuspension, Suspension, nominal_positions};
 
 /// Wheel–rail wrench on each wheelset: (Fx, Fy, Fz, Mx, My, Mz) [N, N·m], track frame, about the wheelset centre.
 pub type Wrenches = [[f64; 6]; 4];
@@ -22,6 +22,8 @@ pub struct Vehicle {
     pub params: VehicleParams,
     /// The suspension.
     pub suspension: Suspension,
+    /// Its flattened form used in the force evaluation.
+    compiled: CompiledSuspension,
     /// Mass or inertia of every slot [kg or kg·m²].
     pub mass: Pose,
     /// 1 / mass, 0 for prescribed slots.
@@ -55,6 +57,7 @@ impl Vehicle {
             }
         }
         Ok(Self {
+            compiled: Suspension::new(p).compile(),
             suspension: Suspension::new(p),
             nominal: nominal_positions(p),
             spin_momentum: p.wheelset_iyy * p.nominal_spin_rate(),
@@ -72,7 +75,7 @@ impl Vehicle {
         for b in 0..NUM_BODIES {
             f[b] = [0.0, 0.0, -self.mass[b][0] * g, 0.0, 0.0, 0.0];
         }
-        self.suspension.add_forces(q, v, f);
+        self.compiled.add_forces(q, v, f);
         for (k, w) in Body::WHEELSETS.iter().enumerate() {
             let i = w.index();
             let h = self.spin_momentum;
@@ -100,6 +103,14 @@ impl Vehicle {
     pub fn carbody_point_acceleration(a: &Pose, x: f64) -> (f64, f64) {
         let c = &a[Body::CarBody.index()];
         (c[2] - c[4] * x, c[1] + c[5] * x)
+    }
+
+    /// The same vehicle with a different suspension (e.g. [`Suspension::stiffest`]).
+    pub fn with_suspension(&self, suspension: Suspension) -> Self {
+        let mut v = self.clone();
+        v.compiled = suspension.compile();
+        v.suspension = suspension;
+        v
     }
 
     /// Longitudinal offset of each wheelset behind wheelset 1 [m]: 0, a, l, l + a.

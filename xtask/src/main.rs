@@ -1,1 +1,50 @@
-fn main() {}
+//! `cargo xtask …`: packaging and reports.
+//!
+//! - `dist`: build the FMU libraries in release mode, write each `modelDescription/<id>/modelDescription.xml` and zip
+//!   `dist/<id>.fmu` (modelDescription.xml at the root, `binaries/linux64/<id>.so`).
+//! - `model-descriptions [--check]`: write (or check) the committed modelDescription.xml files.
+//! - `bench-report`: collect criterion's estimates from `target/criterion` into `docs/benchmarks.md`.
+
+mod bench_report;
+mod package;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Project tasks.
+#[derive(Parser)]
+#[command(name = "xtask")]
+struct Cli {
+    #[command(subcommand)]
+    task: Task,
+}
+
+#[derive(Subcommand)]
+enum Task {
+    /// Build and package every FMU into dist/.
+    Dist,
+    /// Write modelDescription/<id>/modelDescription.xml for every FMU.
+    ModelDescriptions {
+        /// Only check that the committed files are current; exit 1 if one is stale.
+        #[arg(long)]
+        check: bool,
+    },
+    /// Write docs/benchmarks.md from the criterion results in target/criterion.
+    BenchReport,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.task {
+        Task::Dist => package::dist(),
+        Task::ModelDescriptions { check } => package::model_descriptions(check),
+        Task::BenchReport => bench_report::write(),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

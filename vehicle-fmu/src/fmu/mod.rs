@@ -73,8 +73,7 @@ impl VehicleFmu {
     fn initialise(&mut self, start_time: f64) -> Result<(), CallError> {
         let vehicle = Vehicle::new(self.params.clone()).map_err(error)?;
         let (equilibrium, _) = static_equilibrium(&vehicle).map_err(error)?;
-        let mut stiffest = vehicle.clone();
-        stiffest.suspension = vehicle.suspension.stiffest();
+        let stiffest = vehicle.with_suspension(vehicle.suspension.stiffest());
         let limit = stable_substep(&linearise(&stiffest, &equilibrium));
         let mut q = equilibrium;
         q.add_scaled(1.0, &self.initial_offset);

@@ -1,0 +1,56 @@
+//! docs/benchmarks.md from criterion's `target/criterion/<group>/<bench>/new/estimates.json`.
+
+use anyhow::{Context, Result};
+use std::fmt::Write;
+use std::path::Path;
+
+/// Benchmarks this report knows: (criterion id, what it measures, simulated seconds per iteration, target).
+const KNOWN: &[(&str, &str, f64, &str)] = &[(
+    "vehicle/fmi2DoStep_1e-4s",
+    "one `fmi2DoStep` of the CRH3 vehicle FMU at a 1e-4 s communication step (in-process C API call)",
+    1e-4,
+    "≥ 1000× faster than real time on one core (≤ 100 ns per step)",
+), (
+    "vehicle/fmi2DoStep_1e-4s_with_outputs",
+    "one step plus `fmi2SetReal` of the 24 wrench inputs and `fmi2GetReal` of all outputs, as a master does",
+    1e-4,
+    "(no target; the realistic per-step cost)",
+)];
+
+fn read_estimate(dir: &Path) -> Result<(f64, f64, f64)> {
+    let path = dir.join("new").join("estimates.json");
+    let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
+    let v: serde_json::Value = serde_json::from_str(&text)?;
+    let get = |k: &str, f: &str| v[k][f].as_f64().unwrap_or(f64::NAN);
+    Ok((get("median", "point_estimate"), get("median", "confidence_interval").max(0.0), {
+        let lo = v["median"]["confidence_interval"]["lower_bound"].as_f64().unwrap_or(f64::NAN);
+        let hi = v["median"]["confidence_interval"]["upper_bound"].as_f64().unwrap_or(f64::NAN);
+        hi - lo
+    }))
+}
+
+/// Write the report.
+pub fn write() -> Result<()> {
+    let root = crate::package::root();
+    let criterion = root.join("target").join("criterion");
+    let mut out = String::from(
+        "# Benchmarks\n\nWritten by `cargo xtask bench-report` from the criterion results of `cargo bench`; \
+machine: 2 cores, as every machine of this project. Figures are medians with the width of criterion's 95% interval.\n\n\
+| benchmark | what | median | 95% CI width | × real time | target |\n|---|---|---|---|---|---|\n",
+    );
+    let mut found = 0;
+    for (id, what, simulated, target) in KNOWN {
+        let Ok((median_ns, _, width)) = read_estimate(&criterion.join(id)) else { continue };
+        found += 1;
+        let speed = simulated / (median_ns * 1e-9);
+        let _ = writeln!(out, "| `{id}` | {what} | {:.3} µs | {:.3} µs | {speed:.0}× | {target} |", median_ns / 1e3, width / 1e3);
+    }
+    if found == 0 {
+        anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());
+    }
+    out.push_str("\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo xtask bench-report`.\n");
+    let path = root.join("docs").join("benchmarks.md");
+    std::fs::write(&path, out)?;
+    println!("wrote {}", path.display());
+    Ok(())
+}

@@ -1,0 +1,130 @@
+//! What the master needs from an FMU's modelDescription.xml — names, value references, causality, variability, unit and
+//! start of every scalar variable — read with quick-xml from the archive. The `fmi` crate's schema parser drops the
+//! `unit` attribute, and units must reach every CSV column header.
+
+use crate::error::MasterError;
+use quick_xml::events::Event;
+use std::io::Read;
+use std::path::Path;
+
+/// One scalar variable.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VariableInfo {
+    /// Name.
+    pub name: String,
+    /// Value reference.
+    pub value_reference: u32,
+    /// Causality attribute (default "local").
+    pub causality: String,
+    /// Variability attribute (default "continuous").
+    pub variability: String,
+    /// Base type: Real, Integer, Boolean, String, Enumeration.
+    pub base_type: String,
+    /// Unit (declared, or of the declared type), "1" when none.
+    pub unit: String,
+    /// Start value, if a number.
+    pub start: Option<f64>,
+}
+
+/// The model description facts the master uses.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Description {
+    /// modelName.
+    pub model_name: String,
+    /// Variables in file order.
+    pub variables: Vec<VariableInfo>,
+}
+
+impl Description {
+    /// Read from an .fmu archive.
+    pub fn from_fmu(path: &Path) -> Result<Self, MasterError> {
+        let fail = |why: String| MasterError::Fmu { path: path.to_path_buf(), why };
+        let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot open: {e}")))?;
+        let mut zip = zip::ZipArchive::new(file).map_err(|e| fail(format!("not a zip archive: {e}")))?;
+        let mut xml = String::new();
+        zip.by_name("modelDescription.xml")
+            .map_err(|e| fail(format!("no modelDescription.xml at the archive root: {e}")))?
+            .read_to_string(&mut xml)
+            .map_err(|e| fail(format!("unreadable modelDescription.xml: {e}")))?;
+        Self::parse(&xml).map_err(fail)
+    }
+
+    /// Parse modelDescription.xml text.
+    pub fn parse(xml: &str) -> Result<Self, String> {
+        let mut reader = quick_xml::Reader::from_str(xml);
+        let mut model_name = String::new();
+        let mut variables = Vec::new();
+        let mut type_units: Vec<(String, String)> = Vec::new();
+        let mut current_type: Option<String> = None;
+        let mut current: Option<VariableInfo> = None;
+        loop {
+            let event = reader.read_event().map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
+            let (start, empty) = match &event {
+                Event::Start(e) => (Some(e.clone()), false),
+                Event::Empty(e) => (Some(e.clone()), true),
+                Event::End(e) => {
+                    match e.name().as_ref() {
+                        b"ScalarVariable" => variables.extend(current.take()),
+                        b"SimpleType" => current_type = None,
+                        _ => {}
+                    }
+                    continue;
+                }
+                Event::Eof => break,
+                _ => continue,
+            };
+            let Some(e) = start else { continue };
+            let attr = |key: &str| -> Option<String> {
+                e.attributes().flatten().find(|a| a.key.as_ref() == key.as_bytes()).and_then(|a| a.unescape_value().ok()).map(|v| v.into_owned())
+            };
+            match e.name().as_ref() {
+                b"fmiModelDescription" => model_name = attr("modelName").unwrap_or_default(),
+                b"SimpleType" => current_type = attr("name"),
+                b"ScalarVariable" => {
+                    let vr = attr("valueReference").and_then(|v| v.parse().ok()).ok_or("ScalarVariable without valueReference")?;
+                    let v = VariableInfo {
+                        name: attr("name").ok_or("ScalarVariable without name")?,
+                        value_reference: vr,
+                        causality: attr("causality").unwrap_or_else(|| "local".into()),
+                        variability: attr("variability").unwrap_or_else(|| "continuous".into()),
+                        base_type: String::new(),
+                        unit: "1".into(),
+                        start: None,
+                    };
+                    if empty {
+                        variables.push(v);
+                    } else {
+                        current = Some(v);
+                    }
+                }
+                tag @ (b"Real" | b"Integer" | b"Boolean" | b"String" | b"Enumeration") => {
+                    if let Some(t) = &current_type {
+                        if let Some(u) = attr("unit") {
+                            type_units.push((t.clone(), u));
+                        }
+                    } else if let Some(v) = current.as_mut() {
+                        v.base_type = String::from_utf8_lossy(tag).into_owned();
+                        let declared = attr("declaredType")
+                            .and_then(|d| type_units.iter().find(|(n, _)| *n == d).map(|(_, u)| u.clone()));
+                        if let Some(u) = attr("unit").or(declared) {
+                            v.unit = u;
+                        }
+                        v.start = attr("start").and_then(|s| s.parse().ok());
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(Self { model_name, variables })
+    }
+
+    /// The variable called `name`.
+    pub fn variable(&self, name: &str) -> Option<&VariableInfo> {
+        self.variables.iter().find(|v| v.name == name)
+    }
+
+    /// All Real outputs.
+    pub fn real_outputs(&self) -> impl Iterator<Item = &VariableInfo> {
+        self.variables.iter().filter(|v| v.causality == "output" && v.base_type == "Real")
+    }
+}

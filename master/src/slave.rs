@@ -1,0 +1,92 @@
+//! An FMU as the master sees it: the [`Slave`] trait, and [`FmiSlave`], its implementation on the `fmi` crate. Every
+//! FMI status becomes a `Result` here and nowhere else; a gap of the importer is handled in this one file.
+
+use crate::description::Description;
+use crate::error::MasterError;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use std::path::Path;
+
+/// What went wrong in one FMI call: the function and the status.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CallFailure {
+    /// The FMI function.
+    pub call: &'static str,
+    /// Status or reason.
+    pub status: String,
+}
+
+/// A co-simulation slave.
+pub trait Slave {
+    /// The model description facts.
+    fn description(&self) -> &Description;
+    /// `fmi2SetupExperiment`, `fmi2EnterInitializationMode`.
+    fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), CallFailure>;
+    /// `fmi2ExitInitializationMode`.
+    fn exit_initialization(&mut self) -> Result<(), CallFailure>;
+    /// `fmi2SetReal`.
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallFailure>;
+    /// `fmi2GetReal`.
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), CallFailure>;
+    /// `fmi2DoStep`.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallFailure>;
+    /// `fmi2Terminate`.
+    fn terminate(&mut self) -> Result<(), CallFailure>;
+}
+
+/// An FMI 2.0 co-simulation FMU loaded through the `fmi` crate.
+pub struct FmiSlave {
+    // Field order matters: the instance must be dropped before the import that owns the unpacked files.
+    instance: InstanceCS,
+    _import: Fmi2Import,
+    description: Description,
+}
+
+fn failure(call: &'static str) -> impl Fn(fmi::fmi2::Fmi2Error) -> CallFailure {
+    move |e| CallFailure { call, status: format!("{e:?}") }
+}
+
+impl FmiSlave {
+    /// Unpack, load and instantiate `path` as `instance_name`.
+    pub fn load(path: &Path, instance_name: &str) -> Result<Self, MasterError> {
+        let fail = |why: String| MasterError::Fmu { path: path.to_path_buf(), why };
+        let description = Description::from_fmu(path)?;
+        let import: Fmi2Import = fmi::import::from_path(path).map_err(|e| fail(format!("cannot import: {e}")))?;
+        let instance = import
+            .instantiate_cs(instance_name, false, true)
+            .map_err(|e| fail(format!("fmi2Instantiate failed: {e} (the FMU's log above says why)")))?;
+        Ok(Self { instance, _import: import, description })
+    }
+}
+
+impl Slave for FmiSlave {
+    fn description(&self) -> &Description {
+        &self.description
+    }
+
+    fn enter_initialization(&mut self, start: f64, stop: Option<f64>) -> Result<(), CallFailure> {
+        Common::setup_experiment(&mut self.instance, None, start, stop).map_err(failure("fmi2SetupExperiment"))?;
+        Common::enter_initialization_mode(&mut self.instance).map_err(failure("fmi2EnterInitializationMode"))?;
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self) -> Result<(), CallFailure> {
+        Common::exit_initialization_mode(&mut self.instance).map_err(failure("fmi2ExitInitializationMode")).map(|_| ())
+    }
+
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallFailure> {
+        Common::set_real(&mut self.instance, vrs, values).map_err(failure("fmi2SetReal")).map(|_| ())
+    }
+
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), CallFailure> {
+        Common::get_real(&mut self.instance, vrs, values).map_err(failure("fmi2GetReal")).map(|_| ())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallFailure> {
+        self.instance.do_step(t, h, true).map_err(failure("fmi2DoStep")).map(|_| ())
+    }
+
+    fn terminate(&mut self) -> Result<(), CallFailure> {
+        Common::terminate(&mut self.instance).map_err(failure("fmi2Terminate")).map(|_| ())
+    }
+}

@@ -1,11 +1,20 @@
-//! Time integration, apart from the physics: the semi-implicit (symplectic) Euler method advances (q, v) with any
-//! acceleration operator a(q, v):
+//! Time integration, apart from the physics.
 //!
-//! v_{n+1} = v_n + Δt·a(q_n, v_n),  q_{n+1} = q_n + Δt·v_{n+1}.
+//! [`advance_verlet`], used by the FMU: velocity Verlet with a predicted velocity for the velocity-dependent forces
+//! (the modified velocity Verlet of Groot & Warren, J. Chem. Phys. 107:4423, 1997, with λ = ½). The acceleration is
+//! split into an internal part a_int(q, v) (suspension, gravity, gyroscopic terms) and an external part a_ext held
+//! constant over the step (the wheel–rail inputs):
 //!
-//! It needs one force evaluation per step and, for an undamped oscillator, is stable for ω·Δt < 2 with no amplitude
-//! drift; the error of frequency and damping ratio is O(ω·Δt) (≤ 0.3% at the FMU's default Δt ≤ 1e-4 s for every mode
-//! of the vehicle). Time inside a step is t + k·Δt, counted in substeps, never accumulated.
+//! v_{n+½} = v_n + ½Δt·a_n,  q_{n+1} = q_n + Δt·v_{n+½},  ṽ = v_{n+½} + ½Δt·a_n,
+//! a_{n+1} = a_int(q_{n+1}, ṽ) + a_ext,  v_{n+1} = v_{n+½} + ½Δt·a_{n+1}.
+//!
+//! One evaluation of a_int per step (it is carried to the next step), second order also for damping: for v̇ = −c·v
+//! the recurrence in (v, Δt·a) has the matrix [[1 − x/2, (1 − x)/2], [−x, −x]], x = cΔt, whose dominant eigenvalue
+//! ((1 − 3x/2) + √((1 − 3x/2)² + 2x))/2 = 1 − x + O(x²) gives the decay; for the most heavily damped vehicle motion
+//! (c ≈ 1.2e3 1/s, bogie pitch on its primary dampers) the decay rate is 0.63% low at Δt = 1e-4 s (the Euler method:
+//! 6%). Undamped it is stable for ωΔt < 2.
+//!
+//! Time inside a step is t + k·Δt, counted in substeps, never accumulated.
 
 /// How many equal substeps a communication step `h` needs so that no substep exceeds `max_substep`.
 pub fn substeps_for(h: f64, max_substep: f64) -> u64 {
@@ -52,15 +61,29 @@ impl<const N: usize, const M: usize> Vector for [[f64; M]; N] {
     }
 }
 
-/// Advance `q`, `v` over `n` substeps of `dt`, calling `accel(k, q, v, a)` for the acceleration at substep `k`
-/// (time t + k·dt).
+/// Advance with the modified velocity Verlet method (see the module documentation). `a_int` holds a_int(q_n, ṽ_n)
+/// on entry and is updated; `a_ext` is constant over the `n` substeps of `dt`.
 #[inline]
-pub fn advance<V: Vector>(q: &mut V, v: &mut V, dt: f64, n: u64, mut accel: impl FnMut(u64, &V, &V, &mut V)) {
-    let mut a = V::zero();
-    for k in 0..n {
-        accel(k, q, v, &mut a);
-        v.add_scaled(dt, &a);
+pub fn advance_verlet<V: Vector>(
+    q: &mut V,
+    v: &mut V,
+    a_int: &mut V,
+    a_ext: &V,
+    dt: f64,
+    n: u64,
+    mut internal: impl FnMut(&V, &V, &mut V),
+) {
+    let half = 0.5 * dt;
+    for _ in 0..n {
+        let mut a = *a_int;
+        a.add_scaled(1.0, a_ext);
+        v.add_scaled(half, &a);
         q.add_scaled(dt, v);
+        let mut predicted = *v;
+        predicted.add_scaled(half, &a);
+        internal(q, &predicted, a_int);
+        v.add_scaled(half, a_int);
+        v.add_scaled(half, a_ext);
     }
 }
 
@@ -68,18 +91,43 @@ pub fn advance<V: Vector>(q: &mut V, v: &mut V, dt: f64, n: u64, mut accel: impl
 mod tests {
     use super::*;
 
-    /// A damped oscillator against its exact solution: the discrete decay rate and frequency differ by O(ωΔt).
+    /// A damped oscillator against its exact solution: second order (halving Δt quarters the error).
     #[test]
-    fn damped_oscillator_matches_the_exact_solution() {
+    fn verlet_is_second_order_for_a_damped_oscillator() {
         let (w, z) = (10.0_f64, 0.1_f64);
         let wd = w * (1.0 - z * z).sqrt();
-        let (mut q, mut v) = ([1.0], [-z * w]);
-        let dt = 1e-4;
-        let n = 20_000;
-        advance(&mut q, &mut v, dt, n, |_, q, v, a| a[0] = -w * w * q[0] - 2.0 * z * w * v[0]);
-        let t = dt * n as f64;
-        let exact = (-z * w * t).exp() * (wd * t).cos();
-        assert!((q[0] - exact).abs() < 2e-3, "{} vs {exact}", q[0]);
+        let exact_at = |t: f64| (-z * w * t).exp() * (wd * t).cos();
+        let err = |dt: f64| {
+            let (mut q, mut v) = ([1.0], [-z * w]);
+            let f = |q: &[f64; 1], v: &[f64; 1], a: &mut [f64; 1]| a[0] = -w * w * q[0] - 2.0 * z * w * v[0];
+            let mut a = [0.0];
+            f(&q, &v, &mut a);
+            let n = (2.0 / dt).round() as u64;
+            advance_verlet(&mut q, &mut v, &mut a, &[0.0], dt, n, f);
+            (q[0] - exact_at(2.0)).abs()
+        };
+        let (e1, e2) = (err(1e-3), err(5e-4));
+        assert!(e1 < 2e-5, "error {e1}");
+        assert!((e1 / e2 - 4.0).abs() < 0.3, "order: ratio {}", e1 / e2);
+    }
+
+    /// Pure damping at the bogie-pitch rate: the decay rate matches the recurrence's dominant eigenvalue (0.63% low at
+    /// Δt = 1e-4 s).
+    #[test]
+    fn verlet_decay_rate_of_heavy_damping() {
+        let c = 1.2e3;
+        let (mut q, mut v, mut a) = ([0.0], [1.0], [-c]);
+        let f = |_: &[f64; 1], v: &[f64; 1], a: &mut [f64; 1]| a[0] = -c * v[0];
+        // After 50 steps the parasitic root (≈ −0.07 per step) has died out; measure one more step.
+        advance_verlet(&mut q, &mut v, &mut a, &[0.0], 1e-4, 50, f);
+        let before = v[0];
+        advance_verlet(&mut q, &mut v, &mut a, &[0.0], 1e-4, 1, f);
+        let rate = -(v[0] / before).ln() / 1e-4;
+        let x = c * 1e-4;
+        let t = 1.0 - 1.5 * x;
+        let predicted = -(0.5 * (t + (t * t + 2.0 * x).sqrt())).ln() / 1e-4;
+        assert!((rate - predicted).abs() / c < 1e-4, "rate {rate} vs {predicted}");
+        assert!((rate - c).abs() / c < 7e-3, "rate {rate}");
     }
 
     #[test]

@@ -91,6 +91,30 @@ impl Vehicle {
     #[inline]
     pub fn accelerations(&self, q: &Pose, v: &Pose, wr: &Wrenches, a: &mut Pose) {
         self.generalized_forces(q, v, wr, a);
+        self.scale_by_inverse_mass(a);
+    }
+
+    /// The internal part of the accelerations (suspension, gravity, gyroscopic moments), without the wheel–rail input.
+    #[inline]
+    pub fn internal_accelerations(&self, q: &Pose, v: &Pose, a: &mut Pose) {
+        self.generalized_forces(q, v, &[[0.0; 6]; 4], a);
+        self.scale_by_inverse_mass(a);
+    }
+
+    /// The accelerations the wheel–rail wrenches alone cause (they enter linearly).
+    pub fn input_accelerations(&self, wr: &Wrenches) -> Pose {
+        let mut a = [[0.0; 6]; NUM_BODIES];
+        for (k, w) in Body::WHEELSETS.iter().enumerate() {
+            let i = w.index();
+            for c in 1..6 {
+                a[i][c] = wr[k][c] * self.inverse_mass[i][c];
+            }
+        }
+        a
+    }
+
+    #[inline]
+    fn scale_by_inverse_mass(&self, a: &mut Pose) {
         for b in 0..NUM_BODIES {
             for k in 0..6 {
                 a[b][k] *= self.inverse_mass[b][k];

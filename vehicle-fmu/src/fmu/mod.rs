@@ -4,22 +4,24 @@
 //! Initialisation (`fmi2ExitInitializationMode`): validate the parameters, build the vehicle, solve the static
 //! equilibrium on the wheels (wheelsets at their nominal position, car body and bogies sagged by Newton's method), add
 //! the `initial.*` offsets and rates, and choose the internal substep: half the stability limit of the stiffest
-//! linearised suspension, capped at 1e-4 s for accuracy. `fmi2DoStep(t, h)` then runs ⌈h / substep⌉ equal substeps with
-//! the wheel–rail wrenches held constant, as set by the master for this step.
+//! linearised suspension, capped at 1e-4 s for accuracy. `fmi2DoStep(t, h)` then runs ⌈h / substep⌉ equal substeps of
+//! the modified velocity Verlet method ([`crate::integrator::advance_verlet`]) with the wheel–rail wrenches held
+//! constant, as set by the master for this step. Output accelerations are evaluated from the state and inputs at the
+//! communication point.
 
 pub mod variables;
 
 use crate::dof::{Axis, Body, Pose};
 use crate::equilibrium::static_equilibrium;
-use crate::integrator::{Vector, advance, substeps_for};
+use crate::integrator::{Vector, advance_verlet, substeps_for};
 use crate::linearise::{linearise, stable_substep};
 use crate::params::{SPECS, VehicleParams};
 use crate::vehicle::{Vehicle, Wrenches};
 use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInfo, Variable};
 use variables::{Output, Role, interface};
 
-/// Accuracy cap on the internal substep [s]: at 1e-4 s the frequency and damping error of every vehicle mode is
-/// below 0.3% (see `docs/modal-check.md`).
+/// Accuracy cap on the internal substep [s]: at 1e-4 s the identified frequency and damping ratio of the car-body and
+/// bogie modes agree with the eigen-analysis well within 1% (`docs/modal-check.md`).
 pub const MAX_SUBSTEP: f64 = 1e-4;
 
 static INFO: ModelInfo = ModelInfo {
@@ -43,6 +45,8 @@ pub struct Running {
     pub q: Pose,
     /// Rates.
     pub v: Pose,
+    /// Internal accelerations carried by the integrator, a_int(q, ṽ).
+    pub a_internal: Pose,
     /// Internal substep limit [s].
     pub max_substep: f64,
     /// Time of the state [s].
@@ -77,10 +81,13 @@ impl VehicleFmu {
         let limit = stable_substep(&linearise(&stiffest, &equilibrium));
         let mut q = equilibrium;
         q.add_scaled(1.0, &self.initial_offset);
+        let mut a_internal = [[0.0; 6]; 7];
+        vehicle.internal_accelerations(&q, &self.initial_rate, &mut a_internal);
         self.running = Some(Running {
             vehicle,
             q,
             v: self.initial_rate,
+            a_internal,
             max_substep: (0.5 * limit).min(MAX_SUBSTEP),
             time: start_time,
             start_time,
@@ -214,7 +221,10 @@ impl CoSimulation for VehicleFmu {
         let n = substeps_for(h, r.max_substep);
         let dt = h / n as f64;
         let vehicle = &r.vehicle;
-        advance(&mut r.q, &mut r.v, dt, n, |_, q, v, a| vehicle.accelerations(q, v, &inputs, a));
+        let external = vehicle.input_accelerations(&inputs);
+        advance_verlet(&mut r.q, &mut r.v, &mut r.a_internal, &external, dt, n, |q, v, a| {
+            vehicle.internal_accelerations(q, v, a)
+        });
         r.time = t + h;
         self.accelerations = None;
         if !(r.q.is_finite() && r.v.is_finite()) {

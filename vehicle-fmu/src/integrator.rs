@@ -29,6 +29,10 @@ pub trait Vector: Copy {
     fn add_scaled(&mut self, s: f64, other: &Self);
     /// Whether every component is finite.
     fn is_finite(&self) -> bool;
+    /// The components as one slice.
+    fn components(&self) -> &[f64];
+    /// The components as one mutable slice.
+    fn components_mut(&mut self) -> &mut [f64];
 }
 
 impl<const N: usize> Vector for [f64; N] {
@@ -43,6 +47,12 @@ impl<const N: usize> Vector for [f64; N] {
     }
     fn is_finite(&self) -> bool {
         self.iter().all(|x| x.is_finite())
+    }
+    fn components(&self) -> &[f64] {
+        self
+    }
+    fn components_mut(&mut self) -> &mut [f64] {
+        self
     }
 }
 
@@ -59,6 +69,12 @@ impl<const N: usize, const M: usize> Vector for [[f64; M]; N] {
     fn is_finite(&self) -> bool {
         self.iter().all(|r| r.is_finite())
     }
+    fn components(&self) -> &[f64] {
+        self.as_flattened()
+    }
+    fn components_mut(&mut self) -> &mut [f64] {
+        self.as_flattened_mut()
+    }
 }
 
 /// Advance with the modified velocity Verlet method (see the module documentation). `a_int` holds a_int(q_n, ṽ_n)
@@ -74,16 +90,26 @@ pub fn advance_verlet<V: Vector>(
     mut internal: impl FnMut(&V, &V, &mut V),
 ) {
     let half = 0.5 * dt;
+    let mut predicted = V::zero();
     for _ in 0..n {
-        let mut a = *a_int;
-        a.add_scaled(1.0, a_ext);
-        v.add_scaled(half, &a);
-        q.add_scaled(dt, v);
-        let mut predicted = *v;
-        predicted.add_scaled(half, &a);
+        // Kick, drift and predict in one pass.
+        for ((((qi, vi), pi), ai), ei) in q
+            .components_mut()
+            .iter_mut()
+            .zip(v.components_mut().iter_mut())
+            .zip(predicted.components_mut().iter_mut())
+            .zip(a_int.components())
+            .zip(a_ext.components())
+        {
+            let a = ai + ei;
+            *vi += half * a;
+            *qi += dt * *vi;
+            *pi = *vi + half * a;
+        }
         internal(q, &predicted, a_int);
-        v.add_scaled(half, a_int);
-        v.add_scaled(half, a_ext);
+        for ((vi, ai), ei) in v.components_mut().iter_mut().zip(a_int.components()).zip(a_ext.components()) {
+            *vi += half * (ai + ei);
+        }
     }
 }
 

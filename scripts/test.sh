@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The project's test command (README): package the FMUs, check the committed model descriptions, run every Rust test,
+# compile the benchmarks, and validate the packaged FMUs with FMPy.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+cargo xtask dist
+cargo xtask model-descriptions --check
+cargo test --workspace
+cargo bench --workspace --no-run
+
+venv="${VENV:-.venv}"
+if [ ! -x "$venv/bin/python" ]; then
+    python3 -m venv "$venv"
+    "$venv/bin/pip" install --quiet "fmpy==0.3.32" "pytest==9.2.0" "numpy<3"
+fi
+"$venv/bin/python" -m pytest -q tests/python

@@ -1,0 +1,1 @@
+"""pytest configuration for the FMPy validation scripts."""

@@ -176,12 +176,37 @@ fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
             failures.push(format!("{}: f {f} vs {}, ζ {z} vs {}", t.label, mode.frequency, mode.damping_ratio));
         }
     }
+    // Table 1 prints the car-body pitch and yaw inertia as 2.70e5 kg·m²; railway-data.md §2 asks what that reading does.
+    let mut printed = VehicleParams::default();
+    printed.carbody_iyy = 2.70e5;
+    printed.carbody_izz = 2.70e5;
+    let printed_vehicle = Vehicle::new(printed).unwrap();
+    let (printed_eq, _) = static_equilibrium(&printed_vehicle).unwrap();
+    let mut printed_lin = linearise(&printed_vehicle, &printed_eq);
+    for w in Body::WHEELSETS {
+        for (d, k, c) in support(w, p.wheelset_mass, p.wheelset_ixx) {
+            add_ground_support(&mut printed_lin, d, k, c);
+        }
+    }
+    let printed_modes = modes(&printed_lin);
+    let mut inertia_table = String::from("| mode | Iyy = Izz = 2.70e6 kg·m² (default) | 2.70e5 kg·m² (as printed) |\n|---|---|---|\n");
+    for axis in [Axis::Pitch, Axis::Yaw] {
+        let find = |m: &[Mode]| {
+            m.iter().find(|m| m.dominant == Dof { body: Body::CarBody, axis }).map(|m| (m.frequency, m.damping_ratio))
+        };
+        if let (Some(a), Some(b)) = (find(&all), find(&printed_modes)) {
+            inertia_table += &format!("| car-body {} | {:.3} Hz, ζ = {:.3} | {:.3} Hz, ζ = {:.3} |\n",
+                axis.name_on(Body::CarBody), a.0, a.1, b.0, b.1);
+        }
+    }
     let report = format!(
         "# Modal check of the CRH3 vehicle FMU\n\nWritten by `UPDATE_DOCS=1 cargo test -p system-tests --test integration modal` \
 (tests/integration/modal.rs), default parameters, vehicle on the stiff linear wheel–rail support described there \
 (2 × 1.52e9 N/m vertical and lateral per wheelset, roll and yaw 2 × 1.52e9 · 0.7465² N·m/rad, 5% damping). Tolerance 1%.\n\n\
 ## Eigen-analysis of the linearised model (faer, first-order form)\n\n{eigen_table}\n\
-## Free decay of the packaged FMU (1e-4 s communication step, support closed through the inputs)\n\n{decay_table}"
+## Free decay of the packaged FMU (1e-4 s communication step, support closed through the inputs)\n\n{decay_table}\n\
+## Car-body inertia as printed in Table 1\n\nEigen-analysis only; the effect on car-body acceleration under track excitation \
+needs the coupled run.\n\n{inertia_table}"
     );
     println!("{report}");
     if std::env::var_os("UPDATE_DOCS").is_some() {

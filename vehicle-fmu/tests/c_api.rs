@@ -34,6 +34,45 @@ fn every_forbidden_call_in_each_state_is_an_error_with_a_logged_reason() {
             let mut x = 0;
             unsafe { fmu::fmi2GetBooleanStatus(i.c, FMI2_TERMINATED, &mut x) }
         }),
+        ("fmi2GetStatus", |i| {
+            let mut x = 0;
+            unsafe { fmu::fmi2GetStatus(i.c, FMI2_DO_STEP_STATUS, &mut x) }
+        }),
+        ("fmi2GetIntegerStatus", |i| {
+            let mut x = 0;
+            unsafe { fmu::fmi2GetIntegerStatus(i.c, FMI2_DO_STEP_STATUS, &mut x) }
+        }),
+        ("fmi2GetStringStatus", |i| {
+            let mut x = std::ptr::null();
+            unsafe { fmu::fmi2GetStringStatus(i.c, FMI2_PENDING_STATUS, &mut x) }
+        }),
+        ("fmi2GetInteger", |i| {
+            let (r, mut x) = (vr("secondary.yaw_damper_curve"), 0);
+            unsafe { fmu::fmi2GetInteger(i.c, &r, 1, &mut x) }
+        }),
+        ("fmi2SetInteger", |i| {
+            let r = vr("secondary.yaw_damper_curve");
+            unsafe { fmu::fmi2SetInteger(i.c, &r, 1, &1) }
+        }),
+        ("fmi2GetBoolean", |i| {
+            let mut x = 0;
+            unsafe { fmu::fmi2GetBoolean(i.c, std::ptr::null(), 0, &mut x) }
+        }),
+        ("fmi2SetBoolean", |i| unsafe { fmu::fmi2SetBoolean(i.c, std::ptr::null(), 0, std::ptr::null()) }),
+        ("fmi2GetString", |i| {
+            let mut x = std::ptr::null();
+            unsafe { fmu::fmi2GetString(i.c, std::ptr::null(), 0, &mut x) }
+        }),
+        ("fmi2SetString", |i| unsafe { fmu::fmi2SetString(i.c, std::ptr::null(), 0, std::ptr::null()) }),
+        ("fmi2GetDirectionalDerivative", |i| unsafe {
+            fmu::fmi2GetDirectionalDerivative(i.c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut())
+        }),
+        ("fmi2SetRealInputDerivatives", |i| unsafe {
+            fmu::fmi2SetRealInputDerivatives(i.c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null())
+        }),
+        ("fmi2GetRealOutputDerivatives", |i| unsafe {
+            fmu::fmi2GetRealOutputDerivatives(i.c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut())
+        }),
     ];
     let _ = r;
     // (state name, how to reach it, calls forbidden there)
@@ -41,7 +80,9 @@ fn every_forbidden_call_in_each_state_is_an_error_with_a_logged_reason() {
     let states: Vec<(&str, Reach, Vec<&str>)> = vec![
         ("Instantiated", || Inst::new("a"), vec![
             "fmi2ExitInitializationMode", "fmi2DoStep", "fmi2Terminate", "fmi2CancelStep", "fmi2GetReal",
-            "fmi2GetRealStatus", "fmi2GetBooleanStatus",
+            "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2GetDirectionalDerivative",
+            "fmi2GetRealOutputDerivatives", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+            "fmi2GetBooleanStatus", "fmi2GetStringStatus",
         ]),
         ("InitializationMode", || {
             let i = Inst::new("b");
@@ -50,7 +91,8 @@ fn every_forbidden_call_in_each_state_is_an_error_with_a_logged_reason() {
             i
         }, vec![
             "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2DoStep", "fmi2Terminate", "fmi2CancelStep",
-            "fmi2GetRealStatus", "fmi2GetBooleanStatus",
+            "fmi2GetRealOutputDerivatives", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+            "fmi2GetBooleanStatus", "fmi2GetStringStatus",
         ]),
         ("StepComplete", || Inst::stepping("c"), vec![
             "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2CancelStep",
@@ -61,9 +103,25 @@ fn every_forbidden_call_in_each_state_is_an_error_with_a_logged_reason() {
             i
         }, vec![
             "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2DoStep",
-            "fmi2Terminate", "fmi2CancelStep", "fmi2SetReal",
+            "fmi2Terminate", "fmi2CancelStep", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
+            "fmi2SetRealInputDerivatives",
+        ]),
+        ("Error", || {
+            // Jointly inconsistent parameters make initialisation fail: the instance is in the error state.
+            let i = Inst::new("e");
+            assert_eq!(i.set("geometry.secondary_top_height", 0.5), FMI2_OK);
+            assert_eq!(i.setup(), FMI2_OK);
+            assert_eq!(unsafe { fmu::fmi2EnterInitializationMode(i.c) }, FMI2_OK);
+            assert_eq!(unsafe { fmu::fmi2ExitInitializationMode(i.c) }, FMI2_ERROR);
+            i
+        }, vec![
+            "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2DoStep",
+            "fmi2Terminate", "fmi2CancelStep", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
+            "fmi2SetRealInputDerivatives", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+            "fmi2GetBooleanStatus", "fmi2GetStringStatus",
         ]),
     ];
+    let mut checked = 0;
     for (state, reach, forbidden) in states {
         for (name, call) in &probes {
             if !forbidden.contains(name) {
@@ -74,8 +132,10 @@ fn every_forbidden_call_in_each_state_is_an_error_with_a_logged_reason() {
             assert_eq!(call(&inst), FMI2_ERROR, "{name} in {state} must be fmi2Error");
             let why = inst.last_error();
             assert!(why.contains(name) && why.contains(state), "{name} in {state}: logged {why:?}");
+            checked += 1;
         }
     }
+    assert_eq!(checked, 15 + 11 + 4 + 11 + 16);
 }
 
 #[test]
@@ -312,4 +372,31 @@ fn the_committed_model_description_is_current() {
     let committed = std::fs::read_to_string(path).expect("modelDescription/CRH3Vehicle/modelDescription.xml exists");
     let rendered = fmi2_export::model_description::render::<crh3_vehicle::fmu::VehicleFmu>();
     assert!(committed == rendered, "{path} is stale: run `cargo xtask model-descriptions`");
+}
+
+#[test]
+fn debug_logging_categories_switch_call_logging_on_and_off() {
+    let i = Inst::stepping("logging");
+    let calls = CString::new("logCalls").unwrap();
+    let unknown = CString::new("logEverything").unwrap();
+    let logged_calls = |i: &Inst| i.book.entries().iter().filter(|e| e.category == "logCalls").count();
+    assert_eq!(i.step(0.0, 1e-3), FMI2_OK);
+    assert_eq!(logged_calls(&i), 0, "instantiated with loggingOn = false");
+    // SAFETY: one valid category string.
+    unsafe {
+        assert_eq!(fmu::fmi2SetDebugLogging(i.c, FMI2_TRUE, 1, &calls.as_ptr()), FMI2_OK);
+        assert_eq!(i.step(1e-3, 1e-3), FMI2_OK);
+        assert!(i.book.entries().iter().any(|e| e.category == "logCalls" && e.message.contains("fmi2DoStep")));
+        let n = logged_calls(&i);
+        assert_eq!(fmu::fmi2SetDebugLogging(i.c, FMI2_FALSE, 1, &calls.as_ptr()), FMI2_OK);
+        assert_eq!(i.step(2e-3, 1e-3), FMI2_OK);
+        assert_eq!(logged_calls(&i), n + 1, "only the switching call itself was logged");
+        assert_eq!(fmu::fmi2SetDebugLogging(i.c, FMI2_TRUE, 1, &unknown.as_ptr()), FMI2_ERROR);
+        assert!(i.last_error().contains("unknown log category \"logEverything\""), "{}", i.last_error());
+        // Errors reach the logger even with every category off.
+        assert_eq!(fmu::fmi2SetDebugLogging(i.c, FMI2_FALSE, 0, std::ptr::null()), FMI2_OK);
+        i.book.clear();
+        assert_eq!(i.step(0.0, 1e-3), FMI2_ERROR);
+        assert_eq!(i.book.errors().len(), 1);
+    }
 }

@@ -17,16 +17,15 @@ const KNOWN: &[(&str, &str, f64, &str)] = &[(
     "(no target; the realistic per-step cost)",
 )];
 
-fn read_estimate(dir: &Path) -> Result<(f64, f64, f64)> {
+/// Median [ns] and the width of its 95% confidence interval [ns] from criterion's estimates.json.
+fn read_estimate(dir: &Path) -> Result<(f64, f64)> {
     let path = dir.join("new").join("estimates.json");
     let text = std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
     let v: serde_json::Value = serde_json::from_str(&text)?;
-    let get = |k: &str, f: &str| v[k][f].as_f64().unwrap_or(f64::NAN);
-    Ok((get("median", "point_estimate"), get("median", "confidence_interval").max(0.0), {
-        let lo = v["median"]["confidence_interval"]["lower_bound"].as_f64().unwrap_or(f64::NAN);
-        let hi = v["median"]["confidence_interval"]["upper_bound"].as_f64().unwrap_or(f64::NAN);
-        hi - lo
-    }))
+    let median = &v["median"];
+    let get = |x: &serde_json::Value| x.as_f64().unwrap_or(f64::NAN);
+    let width = get(&median["confidence_interval"]["upper_bound"]) - get(&median["confidence_interval"]["lower_bound"]);
+    Ok((get(&median["point_estimate"]), width))
 }
 
 /// Write the report.
@@ -40,7 +39,7 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
     );
     let mut found = 0;
     for (id, what, simulated, target) in KNOWN {
-        let Ok((median_ns, _, width)) = read_estimate(&criterion.join(id)) else { continue };
+        let Ok((median_ns, width)) = read_estimate(&criterion.join(id)) else { continue };
         found += 1;
         let speed = simulated / (median_ns * 1e-9);
         let _ = writeln!(out, "| `{id}` | {what} | {:.3} µs | {:.3} µs | {speed:.0}× | {target} |", median_ns / 1e3, width / 1e3);

@@ -42,7 +42,7 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
         let Ok((median_ns, width)) = read_estimate(&criterion.join(id)) else { continue };
         found += 1;
         let speed = simulated / (median_ns * 1e-9);
-        let _ = writeln!(out, "| `{id}` | {what} | {:.3} µs | {:.3} µs | {speed:.0}× | {target} |", median_ns / 1e3, width / 1e3);
+        let _ = writeln!(out, "| `{id}` | {what} | {median_ns:.1} ns | {width:.1} ns | {speed:.0}× | {target} |");
     }
     if found == 0 {
         anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());

@@ -76,6 +76,19 @@ fn bench(c: &mut Criterion) {
         // SAFETY: freed once, after its last use.
         unsafe { crh3_vehicle::fmi2FreeInstance(inst) };
     }
+    {
+        // The physics alone: one evaluation of the internal accelerations (what each substep costs).
+        let vehicle = crh3_vehicle::Vehicle::new(crh3_vehicle::VehicleParams::default()).unwrap();
+        let (q, _) = crh3_vehicle::equilibrium::static_equilibrium(&vehicle).unwrap();
+        let v = [[1e-3; 6]; 7];
+        let mut a = [[0.0; 6]; 7];
+        group.bench_function("internal_accelerations", |b| {
+            b.iter(|| {
+                vehicle.internal_accelerations(black_box(&q), black_box(&v), &mut a);
+                black_box(a[0][2])
+            })
+        });
+    }
     group.finish();
 }
 

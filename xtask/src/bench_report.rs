@@ -15,6 +15,11 @@ const KNOWN: &[(&str, &str, f64, &str)] = &[(
     "one step plus `fmi2SetReal` of the 24 wrench inputs and `fmi2GetReal` of all outputs, as a master does",
     1e-4,
     "(no target; the realistic per-step cost)",
+), (
+    "vehicle/internal_accelerations",
+    "the physics alone: one evaluation of suspension, gravity and gyroscopic accelerations (one per substep)",
+    1e-4,
+    "(no target; the share of the step spent in the model)",
 )];
 
 /// Median [ns] and the width of its 95% confidence interval [ns] from criterion's estimates.json.

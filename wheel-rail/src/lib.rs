@@ -1,0 +1,10 @@
+#![doc = include_str!("../README.md")]
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod heave;
+pub mod hertz;
+pub mod kalker;
+pub mod saturation;
+
+pub use error::WheelRailError;

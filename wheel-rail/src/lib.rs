@@ -4,7 +4,9 @@
 pub mod error;
 pub mod heave;
 pub mod hertz;
+pub mod irregularity;
 pub mod kalker;
 pub mod saturation;
+pub mod spectrum;
 
 pub use error::WheelRailError;

@@ -1,7 +1,10 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
 
+pub mod contact;
+pub mod creepage;
 pub mod error;
+pub mod geometry;
 pub mod heave;
 pub mod hertz;
 pub mod irregularity;

@@ -4,22 +4,28 @@ use anyhow::{Context, Result};
 use std::fmt::Write;
 use std::path::Path;
 
-/// Benchmarks this report knows: (criterion id, what it measures, simulated seconds per iteration, target).
-const KNOWN: &[(&str, &str, f64, &str)] = &[(
+/// Benchmarks this report knows: (criterion id, what it measures, simulated seconds per iteration if it is a time
+/// step, target).
+const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[(
     "vehicle/fmi2DoStep_1e-4s",
     "one `fmi2DoStep` of the CRH3 vehicle FMU at a 1e-4 s communication step (in-process C API call)",
-    1e-4,
+    Some(1e-4),
     "≥ 1000× faster than real time on one core (≤ 100 ns per step)",
 ), (
     "vehicle/fmi2DoStep_1e-4s_with_outputs",
     "one step plus `fmi2SetReal` of the 24 wrench inputs and `fmi2GetReal` of all outputs, as a master does",
-    1e-4,
+    Some(1e-4),
     "(no target; the realistic per-step cost)",
 ), (
     "vehicle/internal_accelerations",
     "the physics alone: one evaluation of suspension, gravity and gyroscopic accelerations (one per substep)",
-    1e-4,
+    None,
     "(no target; the share of the step spent in the model)",
+), (
+    "wheel_rail/one_wheel_contact",
+    "one wheel's full contact evaluation: linearised geometry, Hertz force and ellipse, Kalker coefficients, creep, saturation",
+    None,
+    "≤ 1 µs (issue 3)",
 )];
 
 /// Median [ns] and the width of its 95% confidence interval [ns] from criterion's estimates.json.
@@ -46,13 +52,13 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
     for (id, what, simulated, target) in KNOWN {
         let Ok((median_ns, width)) = read_estimate(&criterion.join(id)) else { continue };
         found += 1;
-        let speed = simulated / (median_ns * 1e-9);
-        let _ = writeln!(out, "| `{id}` | {what} | {median_ns:.1} ns | {width:.1} ns | {speed:.0}× | {target} |");
+        let speed = simulated.map(|s| format!("{:.0}×", s / (median_ns * 1e-9))).unwrap_or_else(|| "–".into());
+        let _ = writeln!(out, "| `{id}` | {what} | {median_ns:.1} ns | {width:.1} ns | {speed} | {target} |");
     }
     if found == 0 {
         anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());
     }
-    out.push_str("\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo xtask bench-report`.\n");
+    out.push_str("\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo bench -p wheel-rail --bench contact && cargo xtask bench-report`.\n");
     let path = root.join("docs").join("benchmarks.md");
     std::fs::write(&path, out)?;
     println!("wrote {}", path.display());

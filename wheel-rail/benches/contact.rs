@@ -1,0 +1,40 @@
+//! Criterion benchmark of one wheel's full contact evaluation (geometry lookup, Hertz normal force and ellipse, Kalker
+//! coefficients and creep forces, saturation) with the linearised geometry; target ≤ 1 µs (issue 3).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::hint::black_box;
+use wheel_rail::contact::ContactModel;
+use wheel_rail::creepage::{Side, WheelsetMotion};
+use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
+use wheel_rail::saturation::Friction;
+
+fn bench(c: &mut Criterion) {
+    let model = ContactModel {
+        geometry: LinearGeometry {
+            rolling_radius: 0.46,
+            half_base: 0.7465,
+            conicity: 0.15,
+            contact_angle: 0.025,
+            flange_clearance: 0.008,
+            flange_stiffness: 1.5e7,
+            wheel_profile_radius: Some(0.5),
+            rail_crown_radius: 0.3,
+        },
+        hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
+        material: Elastic::STEEL,
+        friction: Friction::new(0.3).unwrap(),
+    };
+    let delta = model.hertz.compression_at(78_480.0);
+    let motion = WheelsetMotion { speed: 83.33, spin: 83.33 / 0.46, lateral_rate: 0.01, yaw: 2e-4, yaw_rate: 1e-3, ..Default::default() };
+    c.bench_function("wheel_rail/one_wheel_contact", |b| {
+        b.iter(|| {
+            model
+                .evaluate(Side::Left, black_box(0.002), black_box(delta), black_box(0.0), black_box(&motion), (0.0, 0.0))
+                .map(|r| r.force[2])
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

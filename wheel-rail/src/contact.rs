@@ -1,0 +1,127 @@
+//! One wheel's complete contact evaluation, as the track solver calls it at every fine step: geometry lookup, Hertz
+//! normal force, contact ellipse, Kalker creep forces and their saturation, and the resulting force on the wheel in
+//! the track frame. The pieces and their sources are in [`crate::geometry`], [`crate::hertz`], [`crate::kalker`],
+//! [`crate::creepage`] and [`crate::saturation`].
+//!
+//! Force on the wheel (track frame, x forward, y left, z up): F = N·n + Tx·e_x + Ty·t + flange force·e_y, with
+//! n = (0, −s·sin δ, cos δ) and t = (0, cos δ, s·sin δ) as in [`crate::creepage`]; the spin moment Mz acts about n.
+
+use crate::creepage::{Creepages, Side, WheelsetMotion, creepages};
+use crate::error::WheelRailError;
+use crate::geometry::LinearGeometry;
+use crate::hertz::{Elastic, HertzLaw, NormalContact, Radii, ellipse};
+use crate::kalker::{CreepCoefficients, coefficients, shear_modulus};
+use crate::saturation::Friction;
+
+/// Everything needed to evaluate contacts, fixed for a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactModel {
+    /// Geometry.
+    pub geometry: LinearGeometry,
+    /// Normal law.
+    pub hertz: HertzLaw,
+    /// Wheel and rail steel.
+    pub material: Elastic,
+    /// Friction.
+    pub friction: Friction,
+}
+
+/// The result for one wheel.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WheelForces {
+    /// Normal contact state.
+    pub normal: NormalContact,
+    /// Creepages used.
+    pub creepages: Creepages,
+    /// Saturated creep forces in the contact plane (Tx, Ty [N]) and spin moment Mz [N·m].
+    pub creep: (f64, f64, f64),
+    /// Force on the wheel in the track frame [N].
+    pub force: [f64; 3],
+}
+
+impl ContactModel {
+    /// Evaluate wheel `side` at wheelset lateral displacement `y` [m] relative to the rail, elastic compression
+    /// `compression` [m] and its rate [m/s], with wheelset `motion` and the rail's (lateral, vertical) velocity.
+    #[inline]
+    pub fn evaluate(
+        &self,
+        side: Side,
+        y: f64,
+        compression: f64,
+        compression_rate: f64,
+        motion: &WheelsetMotion,
+        rail_velocity: (f64, f64),
+    ) -> Result<WheelForces, WheelRailError> {
+        let g = self.geometry.wheel(side, y);
+        let s = side.sign();
+        let (sin_d, cos_d) = g.point.contact_angle.sin_cos();
+        let normal = self.hertz.evaluate(compression, compression_rate);
+        let xi = creepages(motion, &g.point, rail_velocity)?;
+        let n = normal.force();
+        let creep = if n > 0.0 {
+            let radii = Radii {
+                wheel_rolling: g.point.rolling_radius,
+                wheel_profile: self.geometry.wheel_profile_radius,
+                rail_profile: self.geometry.rail_crown_radius,
+            };
+            let e = ellipse(n, &radii, &self.material, &self.material)?;
+            let c = coefficients(e.rolling, e.lateral, self.material.poisson)?;
+            let f = CreepCoefficients::new(e.rolling, e.lateral, shear_modulus(self.material.young, self.material.poisson), &c);
+            self.friction.saturate(f.forces(xi.longitudinal, xi.lateral, xi.spin), n)
+        } else {
+            (0.0, 0.0, 0.0)
+        };
+        let (tx, ty, _) = creep;
+        let force = [tx, -s * sin_d * n + cos_d * ty + g.flange_force, cos_d * n + s * sin_d * ty];
+        Ok(WheelForces { normal, creepages: xi, creep, force })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::hertz::Tread;
+
+    pub(crate) fn model() -> ContactModel {
+        ContactModel {
+            geometry: LinearGeometry {
+                rolling_radius: 0.46,
+                half_base: 0.7465,
+                conicity: 0.15,
+                contact_angle: 0.025,
+                flange_clearance: 0.008,
+                flange_stiffness: 1.5e7,
+                wheel_profile_radius: Some(0.5),
+                rail_crown_radius: 0.3,
+            },
+            hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
+            material: Elastic::STEEL,
+            friction: Friction::new(0.3).unwrap(),
+        }
+    }
+
+    #[test]
+    fn static_load_on_a_free_rolling_wheel_is_vertical_with_no_creep_force() {
+        // On a tread with zero contact angle there is no spin either.
+        let mut m = model();
+        m.geometry.contact_angle = 0.0;
+        let delta = m.hertz.compression_at(78_480.0);
+        let motion = WheelsetMotion { speed: 83.33, spin: 83.33 / 0.46, ..Default::default() };
+        let r = m.evaluate(Side::Left, 0.0, delta, 0.0, &motion, (0.0, 0.0)).unwrap();
+        assert!((r.normal.force() - 78_480.0).abs() < 1e-6);
+        assert!((r.force[2] - 78_480.0).abs() < 1e-6 && r.force[1].abs() < 1e-9);
+        assert_eq!(r.creep, (0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn a_yawed_wheelset_feels_a_lateral_creep_force_bounded_by_friction() {
+        let m = model();
+        let delta = m.hertz.compression_at(78_480.0);
+        let motion = WheelsetMotion { speed: 83.33, spin: 83.33 / 0.46, yaw: 0.01, ..Default::default() };
+        let r = m.evaluate(Side::Right, 0.0, delta, 0.0, &motion, (0.0, 0.0)).unwrap();
+        assert!(r.creep.1 > 0.0, "ξy = −ψ < 0 gives Ty > 0");
+        assert!(r.creep.0.hypot(r.creep.1) <= 0.3 * 78_480.0 * (1.0 + 1e-12));
+        let off = m.evaluate(Side::Right, 0.0, -1e-5, 0.0, &motion, (0.0, 0.0)).unwrap();
+        assert_eq!(off.force, [0.0, 0.0, 0.0]);
+    }
+}

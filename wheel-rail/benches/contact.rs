@@ -27,13 +27,15 @@ fn bench(c: &mut Criterion) {
     };
     let delta = model.hertz.compression_at(78_480.0);
     let motion = WheelsetMotion { speed: 83.33, spin: 83.33 / 0.46, lateral_rate: 0.01, yaw: 2e-4, yaw_rate: 1e-3, ..Default::default() };
-    c.bench_function("wheel_rail/one_wheel_contact", |b| {
+    let mut group = c.benchmark_group("wheel_rail");
+    group.bench_function("one_wheel_contact", |b| {
         b.iter(|| {
             model
                 .evaluate(Side::Left, black_box(0.002), black_box(delta), black_box(0.0), black_box(&motion), (0.0, 0.0))
                 .map(|r| r.force[2])
         })
     });
+    group.finish();
 }
 
 criterion_group!(benches, bench);

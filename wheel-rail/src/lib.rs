@@ -2,6 +2,8 @@
 #![deny(missing_docs)]
 
 pub mod contact;
+pub mod conicity;
+pub mod contact_table;
 pub mod creepage;
 pub mod error;
 pub mod geometry;
@@ -9,6 +11,7 @@ pub mod heave;
 pub mod hertz;
 pub mod irregularity;
 pub mod kalker;
+pub mod profile;
 pub mod saturation;
 pub mod spectrum;
 

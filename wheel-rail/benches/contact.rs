@@ -1,11 +1,14 @@
 //! Criterion benchmark of one wheel's full contact evaluation (geometry lookup, Hertz normal force and ellipse, Kalker
-//! coefficients and creep forces, saturation) with the linearised geometry; target ≤ 1 µs (issue 3).
+//! coefficients and creep forces, saturation), with the linearised geometry and with S1002/UIC60 contact tables;
+//! target ≤ 1 µs (issue 3).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use wheel_rail::contact::ContactModel;
 use wheel_rail::creepage::{Side, WheelsetMotion};
-use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::contact_table::{ProfilePair, contact_table};
+use wheel_rail::geometry::{LinearGeometry, TabulatedGeometry};
+use wheel_rail::profile::Profile;
 use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
 use wheel_rail::saturation::Friction;
 
@@ -31,6 +34,28 @@ fn bench(c: &mut Criterion) {
     group.bench_function("one_wheel_contact", |b| {
         b.iter(|| {
             model
+                .evaluate(Side::Left, black_box(0.002), black_box(delta), black_box(0.0), black_box(&motion), (0.0, 0.0))
+                .map(|r| r.force[2])
+        })
+    });
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles");
+    let pair = ProfilePair {
+        wheel: Profile::read(&dir.join("MBench_S1002_v3.prw")).unwrap(),
+        rail: Profile::read(&dir.join("MBench_UIC60_v3.prr")).unwrap(),
+        gauge: 1.435,
+        back_to_back: 1.360,
+        datum_to_flange_back: 0.070,
+        nominal_radius: 0.46,
+    };
+    let tabulated = ContactModel {
+        geometry: TabulatedGeometry::new(contact_table(&pair, 0.010, 0.0001).unwrap()).unwrap(),
+        hertz: model.hertz,
+        material: model.material,
+        friction: model.friction,
+    };
+    group.bench_function("one_wheel_contact_s1002_uic60", |b| {
+        b.iter(|| {
+            tabulated
                 .evaluate(Side::Left, black_box(0.002), black_box(delta), black_box(0.0), black_box(&motion), (0.0, 0.0))
                 .map(|r| r.force[2])
         })

@@ -8,16 +8,16 @@
 
 use crate::creepage::{Creepages, Side, WheelsetMotion, creepages};
 use crate::error::WheelRailError;
-use crate::geometry::LinearGeometry;
+use crate::geometry::ContactGeometry;
 use crate::hertz::{Elastic, HertzLaw, NormalContact, Radii, ellipse};
 use crate::kalker::{CreepCoefficients, coefficients, shear_modulus};
 use crate::saturation::Friction;
 
-/// Everything needed to evaluate contacts, fixed for a run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ContactModel {
+/// Everything needed to evaluate contacts, fixed for a run; `G` is the linearised geometry or real-profile tables.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ContactModel<G: ContactGeometry> {
     /// Geometry.
-    pub geometry: LinearGeometry,
+    pub geometry: G,
     /// Normal law.
     pub hertz: HertzLaw,
     /// Wheel and rail steel.
@@ -39,7 +39,7 @@ pub struct WheelForces {
     pub force: [f64; 3],
 }
 
-impl ContactModel {
+impl<G: ContactGeometry> ContactModel<G> {
     /// Evaluate wheel `side` at wheelset lateral displacement `y` [m] relative to the rail, elastic compression
     /// `compression` [m] and its rate [m/s], with wheelset `motion` and the rail's (lateral, vertical) velocity.
     #[inline]
@@ -61,8 +61,8 @@ impl ContactModel {
         let creep = if n > 0.0 {
             let radii = Radii {
                 wheel_rolling: g.point.rolling_radius,
-                wheel_profile: self.geometry.wheel_profile_radius,
-                rail_profile: self.geometry.rail_crown_radius,
+                wheel_profile: g.wheel_profile_radius,
+                rail_profile: g.rail_profile_radius,
             };
             let e = ellipse(n, &radii, &self.material, &self.material)?;
             let c = coefficients(e.rolling, e.lateral, self.material.poisson)?;
@@ -80,9 +80,10 @@ impl ContactModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::LinearGeometry;
     use crate::hertz::Tread;
 
-    pub(crate) fn model() -> ContactModel {
+    pub(crate) fn model() -> ContactModel<LinearGeometry> {
         ContactModel {
             geometry: LinearGeometry {
                 rolling_radius: 0.46,
@@ -123,5 +124,25 @@ mod tests {
         assert!(r.creep.0.hypot(r.creep.1) <= 0.3 * 78_480.0 * (1.0 + 1e-12));
         let off = m.evaluate(Side::Right, 0.0, -1e-5, 0.0, &motion, (0.0, 0.0)).unwrap();
         assert_eq!(off.force, [0.0, 0.0, 0.0]);
+    }
+
+    /// With S1002/UIC60 tables: the centred wheelset under its static load is pushed inwards on each wheel by the
+    /// 1:40 contact angle, and the two lateral components cancel.
+    #[test]
+    fn real_profile_contacts_balance_for_the_centred_wheelset() {
+        let rows = crate::contact_table::contact_table(&crate::contact_table::tests::benchmark_pair(), 0.005, 0.0005).unwrap();
+        let m = ContactModel {
+            geometry: crate::geometry::TabulatedGeometry::new(rows).unwrap(),
+            hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
+            material: Elastic::STEEL,
+            friction: Friction::new(0.3).unwrap(),
+        };
+        let delta = m.hertz.compression_at(78_480.0);
+        let motion = WheelsetMotion { speed: 83.33, spin: 83.33 / 0.4599, ..Default::default() };
+        let l = m.evaluate(Side::Left, 0.0, delta, 0.0, &motion, (0.0, 0.0)).unwrap();
+        let r = m.evaluate(Side::Right, 0.0, delta, 0.0, &motion, (0.0, 0.0)).unwrap();
+        assert!(l.force[1] < 0.0 && r.force[1] > 0.0, "inwards: {} {}", l.force[1], r.force[1]);
+        assert!((l.force[1] + r.force[1]).abs() < 1e-6 * l.force[2]);
+        assert!((l.force[2] - r.force[2]).abs() < 1e-6 * l.force[2]);
     }
 }

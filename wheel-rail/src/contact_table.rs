@@ -25,7 +25,8 @@ use crate::profile::{Profile, ProfileKind};
 pub struct ProfilePair {
     /// Wheel profile.
     pub wheel: Profile,
-    /// Rail profile (canted).
+    /// Rail profile, canted: the benchmark UIC60 file already is; for an upright profile use
+    /// [`Profile::rotated`] with atan(1/40).
     pub rail: Profile,
     /// Track gauge [m] (1.435).
     pub gauge: f64,

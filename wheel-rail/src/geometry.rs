@@ -39,10 +39,21 @@ pub struct LinearGeometry {
 /// What the geometry says about one wheel at a lateral displacement.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelGeometry {
-    /// The tread contact point.
+    /// The contact point.
     pub point: ContactPoint,
-    /// Lateral flange force on the wheelset [N] (+y), zero before the clearance closes.
+    /// Lateral flange force on the wheelset [N] (+y), zero before the clearance closes (linearised geometry only; real
+    /// profiles put the flange force into the normal force at the flange's contact angle).
     pub flange_force: f64,
+    /// Wheel transverse profile radius at the contact [m] (None: straight), negative when concave.
+    pub wheel_profile_radius: Option<f64>,
+    /// Rail transverse profile radius at the contact [m].
+    pub rail_profile_radius: f64,
+}
+
+/// A source of contact geometry: the linearised model or tables from real profiles.
+pub trait ContactGeometry {
+    /// The geometry of wheel `side` at wheelset lateral displacement `y` [m] relative to the track.
+    fn wheel(&self, side: Side, y: f64) -> WheelGeometry;
 }
 
 impl LinearGeometry {
@@ -63,9 +74,11 @@ impl LinearGeometry {
         Ok(self)
     }
 
-    /// The geometry of wheel `side` at wheelset lateral displacement `y` [m].
+}
+
+impl ContactGeometry for LinearGeometry {
     #[inline]
-    pub fn wheel(&self, side: Side, y: f64) -> WheelGeometry {
+    fn wheel(&self, side: Side, y: f64) -> WheelGeometry {
         let s = side.sign();
         let excess = s * y - self.flange_clearance;
         WheelGeometry {
@@ -76,6 +89,71 @@ impl LinearGeometry {
                 contact_angle: self.contact_angle,
             },
             flange_force: if excess > 0.0 { -s * self.flange_stiffness * excess } else { 0.0 },
+            wheel_profile_radius: self.wheel_profile_radius,
+            rail_profile_radius: self.rail_crown_radius,
+        }
+    }
+}
+
+/// Contact geometry from real profiles: a [`crate::contact_table`] interpolated linearly in the lateral displacement.
+/// Curvatures are bounded for the Hertz ellipse: the wheel's concave curvature is limited to 90% of the rail's convex
+/// one (a conformal contact beyond that is outside Hertz theory), and radii above 1 km count as straight.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TabulatedGeometry {
+    rows: Vec<crate::contact_table::ContactRow>,
+    step: f64,
+}
+
+impl TabulatedGeometry {
+    /// From a contact table with uniform steps (as [`crate::contact_table::contact_table`] makes).
+    pub fn new(rows: Vec<crate::contact_table::ContactRow>) -> Result<Self, WheelRailError> {
+        if rows.len() < 2 {
+            return Err(WheelRailError::InvalidParameter { name: "contact table rows", value: rows.len() as f64, range: "≥ 2" });
+        }
+        let step = rows[1].lateral - rows[0].lateral;
+        positive("contact table step [m]", step)?;
+        Ok(Self { rows, step })
+    }
+
+    /// The row pair around `y` and the weight of the upper one (clamped to the table).
+    #[inline]
+    fn locate(&self, y: f64) -> (usize, f64) {
+        let t = ((y - self.rows[0].lateral) / self.step).clamp(0.0, (self.rows.len() - 1) as f64);
+        let i = (t.floor() as usize).min(self.rows.len() - 2);
+        (i, t - i as f64)
+    }
+
+    /// Wheelset roll angle [rad] and centre height [m] with both wheels on rigid rails, at `y` [m].
+    pub fn rest(&self, y: f64) -> (f64, f64) {
+        let (i, w) = self.locate(y);
+        let (a, b) = (&self.rows[i], &self.rows[i + 1]);
+        (a.roll + w * (b.roll - a.roll), a.centre_height + w * (b.centre_height - a.centre_height))
+    }
+}
+
+impl ContactGeometry for TabulatedGeometry {
+    #[inline]
+    fn wheel(&self, side: Side, y: f64) -> WheelGeometry {
+        let (i, w) = self.locate(y);
+        let pick = |r: &crate::contact_table::ContactRow| match side {
+            Side::Left => r.left,
+            Side::Right => r.right,
+        };
+        let (a, b) = (pick(&self.rows[i]), pick(&self.rows[i + 1]));
+        let lerp = |x: f64, z: f64| x + w * (z - x);
+        let (ya, yb) = (self.rows[i].lateral, self.rows[i + 1].lateral);
+        let rail_k = lerp(a.rail_curvature, b.rail_curvature).max(1e-3);
+        let wheel_k = lerp(a.wheel_curvature, b.wheel_curvature).max(-0.9 * rail_k);
+        WheelGeometry {
+            point: ContactPoint {
+                side,
+                lateral_offset: lerp(a.track_position - ya, b.track_position - yb),
+                rolling_radius: lerp(a.rolling_radius, b.rolling_radius),
+                contact_angle: lerp(a.contact_angle, b.contact_angle),
+            },
+            flange_force: 0.0,
+            wheel_profile_radius: if wheel_k.abs() < 1e-3 { None } else { Some(1.0 / wheel_k) },
+            rail_profile_radius: 1.0 / rail_k,
         }
     }
 }
@@ -105,6 +183,19 @@ mod tests {
         let y = 0.004;
         let dr = g.wheel(Side::Left, y).point.rolling_radius - g.wheel(Side::Right, y).point.rolling_radius;
         assert!((dr - 2.0 * 0.15 * y).abs() < 1e-15);
+    }
+
+    #[test]
+    fn tabulated_geometry_reproduces_its_rows_and_interpolates() {
+        let rows = crate::contact_table::contact_table(&crate::contact_table::tests::benchmark_pair(), 0.004, 0.001).unwrap();
+        let t = TabulatedGeometry::new(rows.clone()).unwrap();
+        let at = t.wheel(Side::Left, 0.002);
+        assert!((at.point.rolling_radius - rows[6].left.rolling_radius).abs() < 1e-15);
+        let mid = t.wheel(Side::Right, 0.0025).point.rolling_radius;
+        let expected = 0.5 * (rows[6].right.rolling_radius + rows[7].right.rolling_radius);
+        assert!((mid - expected).abs() < 1e-12);
+        assert!(t.wheel(Side::Left, 0.0).point.lateral_offset > 0.7 && t.wheel(Side::Right, 0.0).point.lateral_offset < -0.7);
+        assert!(TabulatedGeometry::new(rows[..1].to_vec()).is_err());
     }
 
     #[test]

@@ -124,6 +124,14 @@ impl Profile {
         Self::from_points(kind, points, origin)
     }
 
+    /// The profile rotated by `angle` [rad] about its origin so that every slope dz/dy grows by tan(angle): a rail
+    /// inclined towards the track centre by 1:40 is `rotated((1.0f64 / 40.0).atan())`.
+    pub fn rotated(&self, angle: f64) -> Result<Self, WheelRailError> {
+        let (sin, cos) = angle.sin_cos();
+        let points = self.points().map(|(y, z)| (y * cos - z * sin, z * cos + y * sin)).collect();
+        Self::from_points(self.kind, points, "rotated profile")
+    }
+
     /// Range of y [m].
     pub fn range(&self) -> (f64, f64) {
         (self.y[0], self.y[self.y.len() - 1])
@@ -213,6 +221,22 @@ mod tests {
         // UIC60 rail head: 72 mm wide.
         let (rl, rh) = r.range();
         assert!((rh - rl - 0.072).abs() < 3e-3, "head width {}", rh - rl);
+    }
+
+    #[test]
+    fn an_unreadable_profile_names_the_file() {
+        let e = Profile::read(std::path::Path::new("/nonexistent/wheel.prw")).unwrap_err().to_string();
+        assert!(e.contains("/nonexistent/wheel.prw"), "{e}");
+        let e = Profile::parse_simpack("header.begin\n type = 1\n header.end\n", "nopoints.prw").unwrap_err().to_string();
+        assert!(e.contains("nopoints.prw") && e.contains("point.begin"), "{e}");
+    }
+
+    #[test]
+    fn rotation_adds_the_cant_to_every_slope() {
+        let flat: Vec<(f64, f64)> = (-10..=10).map(|i| (i as f64 * 1e-3, 0.0)).collect();
+        let p = Profile::from_points(ProfileKind::Rail, flat, "flat").unwrap().rotated((1.0f64 / 40.0).atan()).unwrap();
+        let (slope, _) = p.local_shape(0.0, 0.004);
+        assert!((slope - 1.0 / 40.0).abs() < 1e-12, "{slope}");
     }
 
     #[test]

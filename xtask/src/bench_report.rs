@@ -26,6 +26,11 @@ const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[(
     "one wheel's full contact evaluation: linearised geometry, Hertz force and ellipse, Kalker coefficients, creep, saturation",
     None,
     "≤ 1 µs (issue 3)",
+), (
+    "wheel_rail/one_wheel_contact_s1002_uic60",
+    "the same with the geometry looked up in the S1002/UIC60 contact table (0.1 mm rows)",
+    None,
+    "≤ 1 µs (issue 3)",
 )];
 
 /// Median [ns] and the width of its 95% confidence interval [ns] from criterion's estimates.json.

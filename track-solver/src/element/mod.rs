@@ -1,0 +1,3 @@
+//! Finite elements of the track model.
+
+pub mod hex8;

@@ -1,0 +1,24 @@
+//! The error type of the track solver.
+
+/// What can go wrong in building or running the track model.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum TrackError {
+    /// A parameter outside its accepted range.
+    #[error("{name} = {value} is invalid: it must be {range}")]
+    InvalidParameter {
+        /// What the value is.
+        name: &'static str,
+        /// The value.
+        value: f64,
+        /// Accepted range.
+        range: &'static str,
+    },
+    /// An element whose geometry is unusable.
+    #[error("element {element}: {why}")]
+    BadElement {
+        /// Element index.
+        element: usize,
+        /// Why.
+        why: String,
+    },
+}

@@ -13,6 +13,18 @@ pub enum TrackError {
         /// Accepted range.
         range: &'static str,
     },
+    /// The explicit run diverged.
+    #[error("diverged at t = {time} s (step {step}) at node {node}: {why}")]
+    Diverged {
+        /// Time [s].
+        time: f64,
+        /// Step.
+        step: u64,
+        /// Worst node.
+        node: usize,
+        /// Cause.
+        why: String,
+    },
     /// An element whose geometry is unusable.
     #[error("element {element}: {why}")]
     BadElement {

@@ -3,6 +3,9 @@
 
 pub mod element;
 pub mod error;
+pub mod integrator;
 pub mod material;
+pub mod mesh;
+pub mod solid;
 
 pub use error::TrackError;

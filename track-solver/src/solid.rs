@@ -1,0 +1,148 @@
+//! A solid of hex8 elements with lumped mass: the operator the explicit integrator advances.
+//!
+//! Lumped mass ρV/8 per element node (fem-verification-and-performance.md §1). Internal forces are assembled element
+//! by element; prescribed (fixed) degrees of freedom carry no acceleration. The element-by-element stable step is
+//! L_e/c_d with L_e = V/A_max (the element volume over its largest face area, LS-DYNA's choice) and c_d the
+//! dilatational speed; the exact limit of the assembled model, 2/ω_max, comes from power iteration on M⁻¹K.
+
+use crate::element::hex8::Hex8;
+use crate::error::TrackError;
+use crate::material::Elastic;
+use crate::mesh::Mesh;
+
+/// Energies of the current state [J].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct InternalEnergy {
+    /// Strain energy of the physical stresses.
+    pub strain: f64,
+    /// Energy stored in the hourglass springs.
+    pub hourglass: f64,
+}
+
+/// A hex8 solid.
+#[derive(Debug, Clone)]
+pub struct Solid {
+    /// Node coordinates [m].
+    pub coordinates: Vec<[f64; 3]>,
+    /// Precomputed elements.
+    pub elements: Vec<Hex8>,
+    /// Lumped nodal mass [kg].
+    pub mass: Vec<f64>,
+    /// Fixed degrees of freedom (node, direction).
+    pub fixed: Vec<(usize, usize)>,
+    element_step: f64,
+}
+
+impl Solid {
+    /// One material for the whole mesh.
+    pub fn new(mesh: &Mesh, material: &Elastic, hourglass_coefficient: f64) -> Result<Self, TrackError> {
+        if !(0.0..=0.5).contains(&hourglass_coefficient) {
+            return Err(TrackError::InvalidParameter { name: "hourglass coefficient", value: hourglass_coefficient, range: "in [0, 0.5]" });
+        }
+        let mut mass = vec![0.0; mesh.nodes.len()];
+        let mut elements = Vec::with_capacity(mesh.elements.len());
+        let mut element_step = f64::INFINITY;
+        for (e, nodes) in mesh.elements.iter().enumerate() {
+            if let Some(bad) = nodes.iter().find(|&&n| n >= mesh.nodes.len()) {
+                return Err(TrackError::BadElement { element: e, why: format!("node {bad} does not exist") });
+            }
+            let x = nodes.map(|n| mesh.nodes[n]);
+            let h = Hex8::new(e, *nodes, &x, material, hourglass_coefficient)?;
+            for &n in nodes {
+                mass[n] += material.density * h.volume / 8.0;
+            }
+            element_step = element_step.min(h.volume / max_face_area(&x) / material.dilatational_speed());
+            elements.push(h);
+        }
+        Ok(Self { coordinates: mesh.nodes.clone(), elements, mass, fixed: Vec::new(), element_step })
+    }
+
+    /// Number of nodes.
+    pub fn nodes(&self) -> usize {
+        self.coordinates.len()
+    }
+
+    /// The conservative element estimate of the stable step, min L_e/c_d [s].
+    pub fn element_stable_step(&self) -> f64 {
+        self.element_step
+    }
+
+    /// Internal forces of displacements `u` into `f` (overwritten), and the stored energies.
+    pub fn internal_forces(&self, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
+        f.iter_mut().for_each(|x| *x = [0.0; 3]);
+        let mut energy = InternalEnergy::default();
+        for e in &self.elements {
+            let ue = e.nodes.map(|n| u[n]);
+            let r = e.internal_forces(&ue);
+            for (i, &n) in e.nodes.iter().enumerate() {
+                for c in 0..3 {
+                    f[n][c] += r.force[i][c];
+                    let hg = r.hourglass_force[i][c];
+                    energy.hourglass += 0.5 * hg * ue[i][c];
+                    energy.strain += 0.5 * (r.force[i][c] - hg) * ue[i][c];
+                }
+            }
+        }
+        energy
+    }
+
+    /// The exact stable step of the assembled, undamped model, 2/ω_max [s], ω_max by power iteration on M⁻¹K
+    /// (200 iterations from a fixed pseudo-random start; the estimate approaches ω_max from below, so the step is
+    /// scaled by `1 − 1e-3` to stay on the safe side).
+    pub fn stable_step(&self) -> f64 {
+        let n = self.nodes();
+        let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut x: Vec<[f64; 3]> = (0..n)
+            .map(|_| {
+                std::array::from_fn(|_| {
+                    seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                    (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+                })
+            })
+            .collect();
+        let mut f = vec![[0.0; 3]; n];
+        let mut lambda = 0.0;
+        for _ in 0..200 {
+            for &(node, c) in &self.fixed {
+                x[node][c] = 0.0;
+            }
+            self.internal_forces(&x, &mut f);
+            // y = M^{-1} K x; Rayleigh quotient in the M-inner product.
+            let (mut num, mut den, mut norm) = (0.0, 0.0, 0.0);
+            for i in 0..n {
+                for c in 0..3 {
+                    num += x[i][c] * f[i][c];
+                    den += self.mass[i] * x[i][c] * x[i][c];
+                    let y = f[i][c] / self.mass[i];
+                    f[i][c] = y;
+                    norm += self.mass[i] * y * y;
+                }
+            }
+            lambda = num / den;
+            let scale = 1.0 / norm.sqrt();
+            for i in 0..n {
+                for c in 0..3 {
+                    x[i][c] = f[i][c] * scale;
+                }
+            }
+        }
+        2.0 / lambda.sqrt() * (1.0 - 1e-3)
+    }
+}
+
+fn max_face_area(x: &[[f64; 3]; 8]) -> f64 {
+    const FACES: [[usize; 4]; 6] = [[0, 1, 2, 3], [4, 5, 6, 7], [0, 1, 5, 4], [1, 2, 6, 5], [2, 3, 7, 6], [3, 0, 4, 7]];
+    FACES
+        .iter()
+        .map(|f| {
+            let d1 = sub(x[f[2]], x[f[0]]);
+            let d2 = sub(x[f[3]], x[f[1]]);
+            let c = [d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2], d1[0] * d2[1] - d1[1] * d2[0]];
+            0.5 * (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt()
+        })
+        .fold(0.0, f64::max)
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}

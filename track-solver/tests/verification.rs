@@ -1,0 +1,131 @@
+//! Explicit-solver verification against closed forms (fem-verification-and-performance.md §2): bar wave speed,
+//! the stable-step limit, energy conservation.
+
+use track_solver::integrator::{Checks, ExplicitState};
+use track_solver::material::Elastic;
+use track_solver::mesh::Mesh;
+use track_solver::solid::Solid;
+
+/// A steel bar along x, ν = 0 so that the bar and dilatational speeds coincide: c = √(E/ρ).
+fn bar(elements: usize, length: f64) -> (Solid, Elastic) {
+    let steel = Elastic::new(2.0e11, 0.0, 7800.0).unwrap();
+    let h = length / elements as f64;
+    let mesh = Mesh::block([0.0; 3], [length, h, h], [elements, 1, 1]).unwrap();
+    (Solid::new(&mesh, &steel, 0.05).unwrap(), steel)
+}
+
+/// A step force on the x = 0 end sends a stress wave σ = F/A down the bar at c; at x = 8 m the particle velocity
+/// reaches half of σ/(ρc) within one element transit (Δx/c) of 8 m / c.
+#[test]
+fn bar_wave_front_arrives_within_one_element_of_l_over_c() {
+    let (solid, steel) = bar(100, 10.0);
+    let c = (steel.young / steel.density).sqrt();
+    let dx = 0.1;
+    let dt = 0.9 * solid.stable_step();
+    let n = solid.nodes();
+    let end: Vec<usize> = (0..n).filter(|&i| solid.coordinates[i][0] == 0.0).collect();
+    let station: Vec<usize> = (0..n).filter(|&i| (solid.coordinates[i][0] - 8.0).abs() < 1e-9).collect();
+    let force = 1.0e5;
+    let area = dx * dx;
+    let expected_velocity = force / area / (steel.density * c);
+    let mut state = ExplicitState::new(vec![[0.0; 3]; n], vec![[0.0; 3]; n], 0.0, dt).unwrap();
+    let mut arrival = None;
+    while state.time() < 2.0 * 8.0 / c && arrival.is_none() {
+        state
+            .advance(&solid, 1, Checks::default(), |_, f| {
+                for &i in &end {
+                    f[i][0] = force / end.len() as f64;
+                }
+            })
+            .unwrap();
+        let v: f64 = station.iter().map(|&i| state.velocity[i][0]).sum::<f64>() / station.len() as f64;
+        if v > 0.5 * expected_velocity {
+            arrival = Some(state.time());
+        }
+    }
+    let arrival = arrival.expect("the front reached the station");
+    assert!((arrival - 8.0 / c).abs() <= dx / c, "arrival {arrival} s vs L/c = {} s (±{} s)", 8.0 / c, dx / c);
+}
+
+/// Stable-step check: 0.99× the computed limit 2/ω_max runs, 1.01× is reported as a divergence with time and node.
+#[test]
+fn a_step_above_the_stable_limit_is_reported_as_unstable() {
+    let (solid, _) = bar(20, 2.0);
+    let limit = solid.stable_step();
+    assert!(limit <= solid.element_stable_step() * 1.05, "the exact limit {limit} is near the element estimate");
+    let n = solid.nodes();
+    let mut seed = 7u64;
+    let noise: Vec<[f64; 3]> = (0..n)
+        .map(|_| {
+            std::array::from_fn(|_| {
+                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                1e-9 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+            })
+        })
+        .collect();
+    let run = |factor: f64| {
+        let mut s = ExplicitState::new(noise.clone(), vec![[0.0; 3]; n], 0.0, factor * limit).unwrap();
+        s.advance(&solid, 3000, Checks::default(), |_, _| {})
+    };
+    run(0.99).expect("stable just below the limit");
+    let e = run(1.01).expect_err("unstable just above the limit").to_string();
+    assert!(e.contains("diverged at t =") && e.contains("node"), "{e}");
+}
+
+/// Undamped free vibration of a block held at one end: the energy balance drifts by at most 1% of the internal energy
+/// in an axial and in a bending vibration, and in the axial one (ν = 0: no lateral, hence no bilinear field) the
+/// hourglass energy stays below 2% of the internal energy. In bending, one-point hexes with stiffness hourglass
+/// control store a larger share (printed; the assumed-strain stabilisation for thin layers is still to come).
+#[test]
+fn undamped_energy_is_conserved_and_hourglass_energy_is_small() {
+    let concrete = Elastic::new(3.65e10, 0.0, 2500.0).unwrap();
+    let mesh = Mesh::block([0.0; 3], [2.0, 0.5, 0.2], [20, 4, 4]).unwrap();
+    let mut solid = Solid::new(&mesh, &concrete, 0.05).unwrap();
+    let n = solid.nodes();
+    // The x = 0 face is held in x and z (a clamped section that may still contract laterally); one node in y.
+    for i in 0..n {
+        if solid.coordinates[i][0] == 0.0 {
+            solid.fixed.push((i, 0));
+            solid.fixed.push((i, 2));
+            if solid.coordinates[i][1] == 0.0 && solid.coordinates[i][2] == 0.0 {
+                solid.fixed.push((i, 1));
+            }
+        }
+    }
+    let dt = 0.9 * solid.stable_step();
+    for (name, shape) in [("axial", 0usize), ("bending", 2usize)] {
+        let u0: Vec<[f64; 3]> = solid
+            .coordinates
+            .iter()
+            .map(|p| {
+                let s = p[0] / 2.0;
+                let mut u = [0.0; 3];
+                u[shape] = if shape == 0 { 1e-4 * s } else { 1e-3 * s * s };
+                if shape == 2 {
+                    u[0] = -1e-3 * 2.0 * s / 2.0 * (p[2] - 0.1); // plane sections: rotation of the section
+                }
+                u
+            })
+            .collect();
+        let mut state = ExplicitState::new(u0, vec![[0.0; 3]; n], 0.0, dt).unwrap();
+        // The first step starts the scheme with a half step; the conserved energy is defined from the second on.
+        state.advance(&solid, 2, Checks::default(), |_, _| {}).unwrap();
+        let start = state.energy;
+        let reference = start.strain + start.hourglass;
+        let mut worst_drift: f64 = 0.0;
+        let mut worst_hourglass: f64 = 0.0;
+        for _ in 0..40 {
+            state.advance(&solid, 50, Checks::default(), |_, _| {}).unwrap();
+            let e = state.energy;
+            worst_drift = worst_drift.max((e.balance() - start.balance()).abs() / reference);
+            if e.strain + e.hourglass > 0.2 * reference {
+                worst_hourglass = worst_hourglass.max(e.hourglass / (e.strain + e.hourglass));
+            }
+        }
+        println!("{name}: energy drift {worst_drift:.2e}, hourglass share {worst_hourglass:.3}");
+        assert!(worst_drift <= 0.01, "{name}: energy drift {worst_drift}");
+        if shape == 0 {
+            assert!(worst_hourglass <= 0.02, "{name}: hourglass share {worst_hourglass}");
+        }
+    }
+}

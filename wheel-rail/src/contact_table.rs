@@ -1,5 +1,6 @@
 //! Contact geometry from real profiles: a rigid wheelset with both wheels on their rails, tabulated against its
-//! lateral displacement y (track frame, +y left).
+//! lateral displacement y (track frame, +y left), and each wheel's contact over lateral displacement and roll
+//! ([`contact_grid`]) for rails that move on their own.
 //!
 //! Placement (railway-data.md §2, §4): the profiles are given for one side with their lateral coordinate towards the
 //! track centre and z down ([`crate::profile`]); the rail must already carry its cant (the benchmark UIC60 does, 1:40).
@@ -166,6 +167,39 @@ impl<'a> Placed<'a> {
     }
 }
 
+/// One wheel's contact at a given lateral displacement `y` [m] and roll `roll` [rad] of the wheelset relative to its
+/// rails, and the vertical clearance [m] left at that pose with the wheelset centre at the z = 0 level of the rail
+/// profiles (negative: the wheel would sink into the rail by that much) — the entry of a table over (y, φ) for a track
+/// whose rails move and roll on their own.
+pub fn wheel_contact(pair: &ProfilePair, side: crate::creepage::Side, y: f64, roll: f64) -> Result<(WheelContact, f64), WheelRailError> {
+    let placed = Placed::new(pair)?;
+    let s = side.sign();
+    let (gap, u) = placed.gap(s, y, roll).ok_or(WheelRailError::InvalidParameter {
+        name: "wheelset lateral displacement [m]",
+        value: y,
+        range: "where the wheel lies over its rail",
+    })?;
+    Ok((placed.contact(s, y, roll, u), gap))
+}
+
+/// A table over lateral displacement and roll: `grid[i][j]` is the (left, right) contact and clearance at
+/// `lateral[i]`, `roll[j]` ([`wheel_contact`]).
+pub fn contact_grid(
+    pair: &ProfilePair,
+    lateral: &[f64],
+    roll: &[f64],
+) -> Result<Vec<Vec<[(WheelContact, f64); 2]>>, WheelRailError> {
+    use crate::creepage::Side;
+    lateral
+        .iter()
+        .map(|&y| {
+            roll.iter()
+                .map(|&phi| Ok([wheel_contact(pair, Side::Left, y, phi)?, wheel_contact(pair, Side::Right, y, phi)?]))
+                .collect()
+        })
+        .collect()
+}
+
 /// The contact table for lateral displacements from −`y_max` to `y_max` [m] in steps of `step` [m].
 pub fn contact_table(pair: &ProfilePair, y_max: f64, step: f64) -> Result<Vec<ContactRow>, WheelRailError> {
     positive("table half range [m]", y_max)?;
@@ -240,5 +274,30 @@ pub(crate) mod tests {
             previous = r.radius_difference();
         }
         assert!(previous > 0.0);
+    }
+
+    /// Over (y, φ): the right wheel at (−y, −φ) mirrors the left at (y, φ), and at the rigid-wheelset roll of the
+    /// one-dimensional table both clearances agree with its centre height.
+    #[test]
+    fn the_lateral_and_roll_grid_is_mirror_symmetric_and_matches_the_table() {
+        let pair = benchmark_pair();
+        let ys = [-0.004, 0.0, 0.004];
+        let rolls = [-0.002, 0.0, 0.002];
+        let grid = contact_grid(&pair, &ys, &rolls).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                let (left, gl) = grid[i][j][0];
+                let (right, gr) = grid[2 - i][2 - j][1];
+                assert!((left.rolling_radius - right.rolling_radius).abs() < 1e-12);
+                assert!((left.track_position + right.track_position).abs() < 1e-12);
+                assert!((gl - gr).abs() < 1e-12);
+            }
+        }
+        let rows = contact_table(&pair, 0.004, 0.004).unwrap();
+        let row = rows.last().unwrap();
+        let (l, gl) = wheel_contact(&pair, crate::creepage::Side::Left, row.lateral, row.roll).unwrap();
+        let (_, gr) = wheel_contact(&pair, crate::creepage::Side::Right, row.lateral, row.roll).unwrap();
+        assert!((gl + row.centre_height).abs() < 1e-12 && (gr + row.centre_height).abs() < 1e-9);
+        assert!((l.rolling_radius - row.left.rolling_radius).abs() < 1e-12);
     }
 }

@@ -14,14 +14,14 @@ pub enum TrackError {
         range: &'static str,
     },
     /// The explicit run diverged.
-    #[error("diverged at t = {time} s (step {step}) at node {node}: {why}")]
+    #[error("diverged at t = {time} s (step {step}) at degree of freedom {dof} (node {}): {why}", dof / 3)]
     Diverged {
         /// Time [s].
         time: f64,
         /// Step.
         step: u64,
-        /// Worst node.
-        node: usize,
+        /// Worst degree of freedom (node × 3 + direction for solids).
+        dof: usize,
         /// Cause.
         why: String,
     },

@@ -8,18 +8,79 @@
 //! scheme; the square of the averaged velocity would oscillate by O((ωΔt)²)), internal (strain and hourglass) from the element forces, external work by the trapezoid
 //! rule W += ½(F_{n−1} + F_n)·(u_n − u_{n−1}). Checked every `check_interval` steps: non-finite displacements, and an
 //! energy blow-up (kinetic + internal larger than `blow_up_factor` × (external work + initial energy)), each reported
-//! with the time, the step and the node where it is worst.
+//! with the time, the step and the degree of freedom where it is worst. Damping forces act with the velocity of the
+//! half step before (u̇_{n−½}), as usual in explicit codes; their work is booked as dissipation.
 
 use crate::error::TrackError;
-use crate::solid::Solid;
+
+/// What the integrator advances: degrees of freedom with lumped masses, elastic internal forces and (optionally)
+/// damping forces. The physics lives in the implementors (hex8 solids, beams on foundations, …).
+pub trait Structure {
+    /// Number of degrees of freedom.
+    fn dofs(&self) -> usize;
+    /// Lumped mass or rotational inertia of each degree of freedom [kg or kg·m²].
+    fn masses(&self) -> Vec<f64>;
+    /// Degrees of freedom held at zero.
+    fn fixed_dofs(&self) -> Vec<usize>;
+    /// Elastic internal forces of displacements `u` into `f` (overwritten), and the stored energies.
+    fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy;
+    /// Add damping forces of velocities `v` to `f` (default: none).
+    fn add_damping_forces(&self, _v: &[f64], _f: &mut [f64]) {}
+}
+
+/// Energy stored in the structure [J].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StoredEnergy {
+    /// Strain energy of the physical stresses (and of springs).
+    pub strain: f64,
+    /// Energy stored in hourglass control.
+    pub hourglass: f64,
+}
+
+/// The exact stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (200 iterations
+/// from a fixed pseudo-random start; the Rayleigh quotient approaches ω_max² from below, so the step is scaled by
+/// 1 − 1e-3 to stay on the safe side).
+pub fn stable_step<S: Structure>(structure: &S) -> f64 {
+    let n = structure.dofs();
+    let mass = structure.masses();
+    let fixed = structure.fixed_dofs();
+    let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+    let mut x: Vec<f64> = (0..n)
+        .map(|_| {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect();
+    let mut f = vec![0.0; n];
+    let mut lambda = 0.0;
+    for _ in 0..200 {
+        for &d in &fixed {
+            x[d] = 0.0;
+        }
+        structure.internal_forces(&x, &mut f);
+        let (mut num, mut den, mut norm) = (0.0, 0.0, 0.0);
+        for i in 0..n {
+            num += x[i] * f[i];
+            den += mass[i] * x[i] * x[i];
+            f[i] /= mass[i];
+            norm += mass[i] * f[i] * f[i];
+        }
+        lambda = num / den;
+        let scale = 1.0 / norm.sqrt();
+        for i in 0..n {
+            x[i] = f[i] * scale;
+        }
+    }
+    2.0 / lambda.sqrt() * (1.0 - 1e-3)
+}
 
 /// The state of an explicit run.
 #[derive(Debug, Clone)]
 pub struct ExplicitState {
-    /// Displacements u_n [m].
-    pub displacement: Vec<[f64; 3]>,
-    /// Velocities u̇_{n−½} [m/s] (u̇_0 before the first step).
-    pub velocity: Vec<[f64; 3]>,
+    /// Displacements u_n [m or rad].
+    pub displacement: Vec<f64>,
+    /// Velocities u̇_{n−½} [m/s or rad/s] (u̇_0 before the first step).
+    pub velocity: Vec<f64>,
     /// Steps taken.
     pub step: u64,
     /// Start time t0 [s].
@@ -28,8 +89,8 @@ pub struct ExplicitState {
     pub dt: f64,
     /// Energies after the last step [J].
     pub energy: Energies,
-    previous_external: Vec<[f64; 3]>,
-    previous_displacement: Vec<[f64; 3]>,
+    previous_external: Vec<f64>,
+    previous_displacement: Vec<f64>,
     initial_energy: Option<f64>,
 }
 
@@ -44,12 +105,14 @@ pub struct Energies {
     pub hourglass: f64,
     /// Work done by the external forces.
     pub external_work: f64,
+    /// Energy dissipated by damping.
+    pub dissipated: f64,
 }
 
 impl Energies {
-    /// Kinetic + strain + hourglass − external work: constant for an undamped model.
+    /// Kinetic + strain + hourglass + dissipated − external work: constant.
     pub fn balance(&self) -> f64 {
-        self.kinetic + self.strain + self.hourglass - self.external_work
+        self.kinetic + self.strain + self.hourglass + self.dissipated - self.external_work
     }
 }
 
@@ -70,13 +133,13 @@ impl Default for Checks {
 
 impl ExplicitState {
     /// At rest with initial displacements `u0` and velocities `v0`, time step `dt` [s].
-    pub fn new(u0: Vec<[f64; 3]>, v0: Vec<[f64; 3]>, start_time: f64, dt: f64) -> Result<Self, TrackError> {
+    pub fn new(u0: Vec<f64>, v0: Vec<f64>, start_time: f64, dt: f64) -> Result<Self, TrackError> {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(TrackError::InvalidParameter { name: "time step [s]", value: dt, range: "finite and > 0" });
         }
         let n = u0.len();
         Ok(Self {
-            previous_external: vec![[0.0; 3]; n],
+            previous_external: vec![0.0; n],
             previous_displacement: u0.clone(),
             displacement: u0,
             velocity: v0,
@@ -94,48 +157,59 @@ impl ExplicitState {
     }
 
     /// Take `steps` steps; `external(t, f)` adds the external forces at time t into f (zeroed before).
-    pub fn advance(
+    pub fn advance<S: Structure>(
         &mut self,
-        solid: &Solid,
+        structure: &S,
         steps: u64,
         checks: Checks,
-        mut external: impl FnMut(f64, &mut [[f64; 3]]),
+        mut external: impl FnMut(f64, &mut [f64]),
     ) -> Result<(), TrackError> {
-        let n = solid.nodes();
-        let mut f_int = vec![[0.0; 3]; n];
-        let mut f_ext = vec![[0.0; 3]; n];
-        let mut fixed = vec![[false; 3]; n];
-        for &(node, c) in &solid.fixed {
-            fixed[node][c] = true;
+        let n = structure.dofs();
+        if self.displacement.len() != n || self.velocity.len() != n {
+            return Err(TrackError::InvalidParameter {
+                name: "state length",
+                value: self.displacement.len() as f64,
+                range: "the structure's number of degrees of freedom",
+            });
         }
+        let mass = structure.masses();
+        let mut fixed = vec![false; n];
+        for d in structure.fixed_dofs() {
+            fixed[d] = true;
+        }
+        let mut f_int = vec![0.0; n];
+        let mut f_damp = vec![0.0; n];
+        let mut f_ext = vec![0.0; n];
         for _ in 0..steps {
             let t = self.time();
-            let internal = solid.internal_forces(&self.displacement, &mut f_int);
-            f_ext.iter_mut().for_each(|x| *x = [0.0; 3]);
+            let stored = structure.internal_forces(&self.displacement, &mut f_int);
+            f_damp.iter_mut().for_each(|x| *x = 0.0);
+            structure.add_damping_forces(&self.velocity, &mut f_damp);
+            f_ext.iter_mut().for_each(|x| *x = 0.0);
             external(t, &mut f_ext);
-            let mut work = 0.0;
-            let mut kinetic = 0.0;
+            let (mut work, mut dissipated, mut kinetic) = (0.0, 0.0, 0.0);
             let first = self.step == 0;
             for i in 0..n {
-                for c in 0..3 {
-                    work += 0.5 * (self.previous_external[i][c] + f_ext[i][c]) * (self.displacement[i][c] - self.previous_displacement[i][c]);
-                    let a = if fixed[i][c] { 0.0 } else { (f_ext[i][c] - f_int[i][c]) / solid.mass[i] };
-                    let old = self.velocity[i][c];
-                    let new = if fixed[i][c] { 0.0 } else if first { old + 0.5 * self.dt * a } else { old + self.dt * a };
-                    kinetic += 0.5 * solid.mass[i] * if first { old * old } else { old * new };
-                    self.velocity[i][c] = new;
-                    self.previous_displacement[i][c] = self.displacement[i][c];
-                    self.displacement[i][c] += self.dt * new;
-                    self.previous_external[i][c] = f_ext[i][c];
-                }
+                let du = self.displacement[i] - self.previous_displacement[i];
+                work += 0.5 * (self.previous_external[i] + f_ext[i]) * du;
+                dissipated += f_damp[i] * du;
+                let a = if fixed[i] { 0.0 } else { (f_ext[i] - f_int[i] - f_damp[i]) / mass[i] };
+                let old = self.velocity[i];
+                let new = if fixed[i] { 0.0 } else if first { old + 0.5 * self.dt * a } else { old + self.dt * a };
+                kinetic += 0.5 * mass[i] * if first { old * old } else { old * new };
+                self.velocity[i] = new;
+                self.previous_displacement[i] = self.displacement[i];
+                self.displacement[i] += self.dt * new;
+                self.previous_external[i] = f_ext[i];
             }
             self.energy = Energies {
                 kinetic,
-                strain: internal.strain,
-                hourglass: internal.hourglass,
+                strain: stored.strain,
+                hourglass: stored.hourglass,
                 external_work: self.energy.external_work + work,
+                dissipated: self.energy.dissipated + dissipated,
             };
-            let initial = *self.initial_energy.get_or_insert(kinetic + internal.strain + internal.hourglass);
+            let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass);
             self.step += 1;
             if self.step % checks.check_interval.max(1) == 0 {
                 self.check(initial, checks)?;
@@ -145,26 +219,26 @@ impl ExplicitState {
     }
 
     fn check(&self, initial: f64, checks: Checks) -> Result<(), TrackError> {
-        let worst = |values: &[[f64; 3]]| {
+        let worst = |values: &[f64]| {
             values
                 .iter()
                 .enumerate()
-                .map(|(i, v)| (i, v.iter().map(|x| if x.is_finite() { x.abs() } else { f64::INFINITY }).fold(0.0, f64::max)))
+                .map(|(i, x)| (i, if x.is_finite() { x.abs() } else { f64::INFINITY }))
                 .fold((0, 0.0), |b, c| if c.1 > b.1 { c } else { b })
         };
-        let (node, size) = worst(&self.displacement);
+        let (dof, size) = worst(&self.displacement);
         if !size.is_finite() {
-            return Err(TrackError::Diverged { time: self.time(), step: self.step, node, why: "non-finite displacement".into() });
+            return Err(TrackError::Diverged { time: self.time(), step: self.step, dof, why: "non-finite displacement".into() });
         }
         let e = &self.energy;
         let stored = e.kinetic + e.strain + e.hourglass;
         let scale = e.external_work.abs() + initial.abs();
         if stored > checks.blow_up_factor * scale.max(f64::MIN_POSITIVE) {
-            let (node, _) = worst(&self.velocity);
+            let (dof, _) = worst(&self.velocity);
             return Err(TrackError::Diverged {
                 time: self.time(),
                 step: self.step,
-                node,
+                dof,
                 why: format!(
                     "energy blow-up: kinetic + internal = {stored:e} J, {:.0}× the external work plus initial energy {scale:e} J \
 (time step {:e} s too large for the stable limit?)",

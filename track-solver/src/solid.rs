@@ -7,6 +7,7 @@
 
 use crate::element::hex8::Hex8;
 use crate::error::TrackError;
+use crate::integrator::{StoredEnergy, Structure};
 use crate::material::Elastic;
 use crate::mesh::Mesh;
 
@@ -86,47 +87,30 @@ impl Solid {
         energy
     }
 
-    /// The exact stable step of the assembled, undamped model, 2/ω_max [s], ω_max by power iteration on M⁻¹K
-    /// (200 iterations from a fixed pseudo-random start; the estimate approaches ω_max from below, so the step is
-    /// scaled by `1 − 1e-3` to stay on the safe side).
+    /// The exact stable step of the assembled, undamped model, 2/ω_max [s] ([`crate::integrator::stable_step`]).
     pub fn stable_step(&self) -> f64 {
-        let n = self.nodes();
-        let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
-        let mut x: Vec<[f64; 3]> = (0..n)
-            .map(|_| {
-                std::array::from_fn(|_| {
-                    seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                    (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-                })
-            })
-            .collect();
-        let mut f = vec![[0.0; 3]; n];
-        let mut lambda = 0.0;
-        for _ in 0..200 {
-            for &(node, c) in &self.fixed {
-                x[node][c] = 0.0;
-            }
-            self.internal_forces(&x, &mut f);
-            // y = M^{-1} K x; Rayleigh quotient in the M-inner product.
-            let (mut num, mut den, mut norm) = (0.0, 0.0, 0.0);
-            for i in 0..n {
-                for c in 0..3 {
-                    num += x[i][c] * f[i][c];
-                    den += self.mass[i] * x[i][c] * x[i][c];
-                    let y = f[i][c] / self.mass[i];
-                    f[i][c] = y;
-                    norm += self.mass[i] * y * y;
-                }
-            }
-            lambda = num / den;
-            let scale = 1.0 / norm.sqrt();
-            for i in 0..n {
-                for c in 0..3 {
-                    x[i][c] = f[i][c] * scale;
-                }
-            }
-        }
-        2.0 / lambda.sqrt() * (1.0 - 1e-3)
+        crate::integrator::stable_step(self)
+    }
+}
+
+impl Structure for Solid {
+    fn dofs(&self) -> usize {
+        3 * self.nodes()
+    }
+
+    fn masses(&self) -> Vec<f64> {
+        self.mass.iter().flat_map(|m| [*m; 3]).collect()
+    }
+
+    fn fixed_dofs(&self) -> Vec<usize> {
+        self.fixed.iter().map(|(n, c)| 3 * n + c).collect()
+    }
+
+    fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy {
+        let (u3, _) = u.as_chunks::<3>();
+        let (f3, _) = f.as_chunks_mut::<3>();
+        let e = Solid::internal_forces(self, u3, f3);
+        StoredEnergy { strain: e.strain, hourglass: e.hourglass }
     }
 }
 

@@ -28,17 +28,17 @@ fn bar_wave_front_arrives_within_one_element_of_l_over_c() {
     let force = 1.0e5;
     let area = dx * dx;
     let expected_velocity = force / area / (steel.density * c);
-    let mut state = ExplicitState::new(vec![[0.0; 3]; n], vec![[0.0; 3]; n], 0.0, dt).unwrap();
+    let mut state = ExplicitState::new(vec![0.0; 3 * n], vec![0.0; 3 * n], 0.0, dt).unwrap();
     let mut arrival = None;
     while state.time() < 2.0 * 8.0 / c && arrival.is_none() {
         state
             .advance(&solid, 1, Checks::default(), |_, f| {
                 for &i in &end {
-                    f[i][0] = force / end.len() as f64;
+                    f[3 * i] = force / end.len() as f64;
                 }
             })
             .unwrap();
-        let v: f64 = station.iter().map(|&i| state.velocity[i][0]).sum::<f64>() / station.len() as f64;
+        let v: f64 = station.iter().map(|&i| state.velocity[3 * i]).sum::<f64>() / station.len() as f64;
         if v > 0.5 * expected_velocity {
             arrival = Some(state.time());
         }
@@ -55,21 +55,19 @@ fn a_step_above_the_stable_limit_is_reported_as_unstable() {
     assert!(limit <= solid.element_stable_step() * 1.05, "the exact limit {limit} is near the element estimate");
     let n = solid.nodes();
     let mut seed = 7u64;
-    let noise: Vec<[f64; 3]> = (0..n)
+    let noise: Vec<f64> = (0..3 * n)
         .map(|_| {
-            std::array::from_fn(|_| {
-                seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
-                1e-9 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
-            })
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            1e-9 * ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
         })
         .collect();
     let run = |factor: f64| {
-        let mut s = ExplicitState::new(noise.clone(), vec![[0.0; 3]; n], 0.0, factor * limit).unwrap();
+        let mut s = ExplicitState::new(noise.clone(), vec![0.0; 3 * n], 0.0, factor * limit).unwrap();
         s.advance(&solid, 3000, Checks::default(), |_, _| {})
     };
     run(0.99).expect("stable just below the limit");
     let e = run(1.01).expect_err("unstable just above the limit").to_string();
-    assert!(e.contains("diverged at t =") && e.contains("node"), "{e}");
+    assert!(e.contains("diverged at t =") && e.contains("degree of freedom"), "{e}");
 }
 
 /// Undamped free vibration of a block held at one end: the energy balance drifts by at most 1% of the internal energy
@@ -94,10 +92,10 @@ fn undamped_energy_is_conserved_and_hourglass_energy_is_small() {
     }
     let dt = 0.9 * solid.stable_step();
     for (name, shape) in [("axial", 0usize), ("bending", 2usize)] {
-        let u0: Vec<[f64; 3]> = solid
+        let u0: Vec<f64> = solid
             .coordinates
             .iter()
-            .map(|p| {
+            .flat_map(|p| {
                 let s = p[0] / 2.0;
                 let mut u = [0.0; 3];
                 u[shape] = if shape == 0 { 1e-4 * s } else { 1e-3 * s * s };
@@ -107,7 +105,7 @@ fn undamped_energy_is_conserved_and_hourglass_energy_is_small() {
                 u
             })
             .collect();
-        let mut state = ExplicitState::new(u0, vec![[0.0; 3]; n], 0.0, dt).unwrap();
+        let mut state = ExplicitState::new(u0, vec![0.0; 3 * n], 0.0, dt).unwrap();
         // The first step starts the scheme with a half step; the conserved energy is defined from the second on.
         state.advance(&solid, 2, Checks::default(), |_, _| {}).unwrap();
         let start = state.energy;

@@ -1,6 +1,7 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
 
+pub mod beam;
 pub mod element;
 pub mod error;
 pub mod integrator;

@@ -5,7 +5,8 @@
 //! [6L, 4L², −6L, 2L²], [−12, −6L, 12, −6L], [6L, 2L², −6L, 4L²]]. Lumped mass m·L per node (half at the ends) and
 //! rotary inertia m·L³/12 (m·L³/24 at the ends: the second moment of the node's share of the beam). The foundation is
 //! lumped to the nodes: stiffness k·L and damping c·L per node (half at the ends), pushing the beam towards the
-//! foundation surface z_s(x); a tensionless foundation only pushes (when w < z_s). Loads between nodes are distributed
+//! foundation surface z_s(x); a tensionless foundation only pushes (when w < z_s). Foundation damping acts at every
+//! node, also where a tensionless foundation has lifted off. Loads between nodes are distributed
 //! by the cubic Hermite shape functions (consistent nodal forces and moments).
 
 use crate::error::TrackError;
@@ -112,7 +113,7 @@ impl Structure for BeamOnFoundation {
         (0..self.nodes)
             .flat_map(|i| {
                 let share = self.share(i);
-                [m * l * share, m * l * l * l / 12.0 * share]
+                [m * l * share, m * l * l * l / 12.0]
             })
             .collect()
     }
@@ -153,5 +154,43 @@ impl Structure for BeamOnFoundation {
         for i in 0..self.nodes {
             f[2 * i] += cl * self.share(i) * v[2 * i];
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Statics of the element and the foundation: a rigid lift of the whole beam stores only foundation energy, and a
+    /// tensionless foundation pushes where the beam is below its surface only.
+    #[test]
+    fn foundation_springs_push_only_in_compression_when_tensionless() {
+        let mut beam = BeamOnFoundation::new(10, 0.5, 1e6, 60.0, 1e7, 0.0, true).unwrap();
+        beam.foundation.surface[3] = 1e-3;
+        let mut u = vec![0.0; beam.dofs()];
+        for i in 0..beam.nodes {
+            u[2 * i] = 2e-4; // lifted everywhere: only node 3 (surface 1 mm) is pressed
+        }
+        let mut f = vec![0.0; beam.dofs()];
+        let e = beam.internal_forces(&u, &mut f);
+        for i in 0..beam.nodes {
+            let expected = if i == 3 { 1e7 * 0.5 * (2e-4 - 1e-3) } else { 0.0 };
+            assert!((f[2 * i] - expected).abs() < 1e-6, "node {i}: {} vs {expected}", f[2 * i]);
+        }
+        assert!((e.strain - 0.5 * 1e7 * 0.5 * 8e-4 * 8e-4).abs() < 1e-9);
+        beam.foundation.tensionless = false;
+        beam.internal_forces(&u, &mut f);
+        assert!((f[0] - 1e7 * 0.25 * 2e-4).abs() < 1e-6, "bonded: the end node's half spring pulls down");
+    }
+
+    #[test]
+    fn point_loads_are_statically_equivalent() {
+        let beam = BeamOnFoundation::new(4, 1.0, 1e6, 60.0, 1e7, 0.0, false).unwrap();
+        let mut f = vec![0.0; beam.dofs()];
+        beam.add_point_load(1.3, -1000.0, &mut f);
+        let force: f64 = (0..beam.nodes).map(|i| f[2 * i]).sum();
+        let moment: f64 = (0..beam.nodes).map(|i| f[2 * i] * i as f64 + f[2 * i + 1]).sum();
+        assert!((force + 1000.0).abs() < 1e-9 && (moment + 1300.0).abs() < 1e-9, "{force} {moment}");
+        assert!(BeamOnFoundation::new(4, -1.0, 1e6, 60.0, 1e7, 0.0, false).unwrap_err().to_string().contains("length"));
     }
 }

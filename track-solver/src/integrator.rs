@@ -37,9 +37,10 @@ pub struct StoredEnergy {
     pub hourglass: f64,
 }
 
-/// The exact stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (200 iterations
-/// from a fixed pseudo-random start; the Rayleigh quotient approaches ω_max² from below, so the step is scaled by
-/// 1 − 1e-3 to stay on the safe side).
+/// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
+/// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
+/// from above: it is scaled by 1 − 1e-3, and callers apply their own safety factor (0.9 in practice); the tests check
+/// that 1.01× the result diverges and 0.99× does not.
 pub fn stable_step<S: Structure>(structure: &S) -> f64 {
     let n = structure.dofs();
     let mass = structure.masses();
@@ -53,7 +54,7 @@ pub fn stable_step<S: Structure>(structure: &S) -> f64 {
         .collect();
     let mut f = vec![0.0; n];
     let mut lambda = 0.0;
-    for _ in 0..200 {
+    for _ in 0..500 {
         for &d in &fixed {
             x[d] = 0.0;
         }

@@ -14,8 +14,9 @@ fn bar(elements: usize, length: f64) -> (Solid, Elastic) {
     (Solid::new(&mesh, &steel, 0.05).unwrap(), steel)
 }
 
-/// A step force on the x = 0 end sends a stress wave σ = F/A down the bar at c; at x = 8 m the particle velocity
-/// reaches half of σ/(ρc) within one element transit (Δx/c) of 8 m / c.
+/// A step force on the x = 0 end sends a stress wave σ = F/A down the bar at c. The front — where the particle
+/// velocity reaches half of σ/(ρc) — passes x = 2.5 m and x = 7.5 m; the time between the two passages is 5 m / c
+/// within one element transit Δx/c. (Timing between two stations removes the start-up offset of the loaded end.)
 #[test]
 fn bar_wave_front_arrives_within_one_element_of_l_over_c() {
     let (solid, steel) = bar(100, 10.0);
@@ -24,13 +25,14 @@ fn bar_wave_front_arrives_within_one_element_of_l_over_c() {
     let dt = 0.9 * solid.stable_step();
     let n = solid.nodes();
     let end: Vec<usize> = (0..n).filter(|&i| solid.coordinates[i][0] == 0.0).collect();
-    let station: Vec<usize> = (0..n).filter(|&i| (solid.coordinates[i][0] - 8.0).abs() < 1e-9).collect();
+    let station = |x: f64| -> Vec<usize> { (0..n).filter(|&i| (solid.coordinates[i][0] - x).abs() < 1e-9).collect() };
+    let (near, far) = (station(2.5), station(7.5));
     let force = 1.0e5;
-    let area = dx * dx;
-    let expected_velocity = force / area / (steel.density * c);
+    let expected_velocity = force / (dx * dx) / (steel.density * c);
     let mut state = ExplicitState::new(vec![0.0; 3 * n], vec![0.0; 3 * n], 0.0, dt).unwrap();
-    let mut arrival = None;
-    while state.time() < 2.0 * 8.0 / c && arrival.is_none() {
+    let (mut t_near, mut t_far) = (None, None);
+    let mean = |s: &ExplicitState, nodes: &[usize]| nodes.iter().map(|&i| s.velocity[3 * i]).sum::<f64>() / nodes.len() as f64;
+    while state.time() < 2.0 * 7.5 / c && t_far.is_none() {
         state
             .advance(&solid, 1, Checks::default(), |_, f| {
                 for &i in &end {
@@ -38,13 +40,15 @@ fn bar_wave_front_arrives_within_one_element_of_l_over_c() {
                 }
             })
             .unwrap();
-        let v: f64 = station.iter().map(|&i| state.velocity[3 * i]).sum::<f64>() / station.len() as f64;
-        if v > 0.5 * expected_velocity {
-            arrival = Some(state.time());
+        if t_near.is_none() && mean(&state, &near) > 0.5 * expected_velocity {
+            t_near = Some(state.time());
+        }
+        if mean(&state, &far) > 0.5 * expected_velocity {
+            t_far = Some(state.time());
         }
     }
-    let arrival = arrival.expect("the front reached the station");
-    assert!((arrival - 8.0 / c).abs() <= dx / c, "arrival {arrival} s vs L/c = {} s (±{} s)", 8.0 / c, dx / c);
+    let travel = t_far.expect("front reached 7.5 m") - t_near.expect("front reached 2.5 m");
+    assert!((travel - 5.0 / c).abs() <= dx / c, "travel time {travel} s vs 5 m / c = {} s (±{} s)", 5.0 / c, dx / c);
 }
 
 /// Stable-step check: 0.99× the computed limit 2/ω_max runs, 1.01× is reported as a divergence with time and node.

@@ -8,22 +8,12 @@ use wheel_rail::contact::ContactModel;
 use wheel_rail::creepage::{Side, WheelsetMotion};
 use wheel_rail::contact_table::{ProfilePair, contact_table};
 use wheel_rail::geometry::{LinearGeometry, TabulatedGeometry};
-use wheel_rail::profile::Profile;
 use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
 use wheel_rail::saturation::Friction;
 
 fn bench(c: &mut Criterion) {
     let model = ContactModel {
-        geometry: LinearGeometry {
-            rolling_radius: 0.46,
-            half_base: 0.7465,
-            conicity: 0.15,
-            contact_angle: 0.025,
-            flange_clearance: 0.008,
-            flange_stiffness: 1.5e7,
-            wheel_profile_radius: Some(0.5),
-            rail_crown_radius: 0.3,
-        },
+        geometry: LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
         hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
         material: Elastic::STEEL,
         friction: Friction::new(0.3).unwrap(),
@@ -38,15 +28,7 @@ fn bench(c: &mut Criterion) {
                 .map(|r| r.force[2])
         })
     });
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles");
-    let pair = ProfilePair {
-        wheel: Profile::read(&dir.join("MBench_S1002_v3.prw")).unwrap(),
-        rail: Profile::read(&dir.join("MBench_UIC60_v3.prr")).unwrap(),
-        gauge: 1.435,
-        back_to_back: 1.360,
-        datum_to_flange_back: 0.070,
-        nominal_radius: 0.46,
-    };
+    let pair = ProfilePair::manchester_benchmark(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles")).unwrap();
     let tabulated = ContactModel {
         geometry: TabulatedGeometry::new(contact_table(&pair, 0.010, 0.0001).unwrap()).unwrap(),
         hertz: model.hertz,

@@ -85,16 +85,7 @@ mod tests {
 
     pub(crate) fn model() -> ContactModel<LinearGeometry> {
         ContactModel {
-            geometry: LinearGeometry {
-                rolling_radius: 0.46,
-                half_base: 0.7465,
-                conicity: 0.15,
-                contact_angle: 0.025,
-                flange_clearance: 0.008,
-                flange_stiffness: 1.5e7,
-                wheel_profile_radius: Some(0.5),
-                rail_crown_radius: 0.3,
-            },
+            geometry: LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
             hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
             material: Elastic::STEEL,
             friction: Friction::new(0.3).unwrap(),

@@ -39,6 +39,23 @@ pub struct ProfilePair {
     pub nominal_radius: f64,
 }
 
+impl ProfilePair {
+    /// The Manchester-benchmark S1002 wheel and UIC60 rail (already canted 1:40) read from `dir`
+    /// (`MBench_S1002_v3.prw`, `MBench_UIC60_v3.prr`), on 1435 mm gauge with 1360 mm back-to-back, the S1002 tread datum
+    /// 70 mm from the flange back, wheel radius 0.46 m (Table 1) — railway-data.md §2's documented stand-in for LMA on
+    /// CHN60.
+    pub fn manchester_benchmark(dir: &std::path::Path) -> Result<Self, WheelRailError> {
+        Ok(Self {
+            wheel: Profile::read(&dir.join("MBench_S1002_v3.prw"))?,
+            rail: Profile::read(&dir.join("MBench_UIC60_v3.prr"))?,
+            gauge: 1.435,
+            back_to_back: 1.360,
+            datum_to_flange_back: 0.070,
+            nominal_radius: 0.46,
+        })
+    }
+}
+
 /// One wheel's contact in a table row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelContact {
@@ -241,15 +258,7 @@ pub(crate) mod tests {
     use super::*;
 
     pub(crate) fn benchmark_pair() -> ProfilePair {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles");
-        ProfilePair {
-            wheel: Profile::read(&dir.join("MBench_S1002_v3.prw")).unwrap(),
-            rail: Profile::read(&dir.join("MBench_UIC60_v3.prr")).unwrap(),
-            gauge: 1.435,
-            back_to_back: 1.360,
-            datum_to_flange_back: 0.070,
-            nominal_radius: 0.46,
-        }
+        ProfilePair::manchester_benchmark(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles")).unwrap()
     }
 
     /// S1002 on UIC60 1:40, 1435 mm gauge, 1360 mm back-to-back: symmetric for the centred wheelset, rolling-radius

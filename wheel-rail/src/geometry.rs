@@ -57,6 +57,23 @@ pub trait ContactGeometry {
 }
 
 impl LinearGeometry {
+    /// The CRH3 wheelset's geometry (r0 = 0.46 m, b0 = 0.7465 m, wheel-profile radius 0.50 m, rail crown 0.30 m; see
+    /// the module documentation) with the given conicity [1], tread contact angle [rad], flange clearance [m] and
+    /// flange stiffness [N/m], validated.
+    pub fn crh3(conicity: f64, contact_angle: f64, flange_clearance: f64, flange_stiffness: f64) -> Result<Self, WheelRailError> {
+        LinearGeometry {
+            rolling_radius: 0.46,
+            half_base: 0.7465,
+            conicity,
+            contact_angle,
+            flange_clearance,
+            flange_stiffness,
+            wheel_profile_radius: Some(0.5),
+            rail_crown_radius: 0.3,
+        }
+        .validated()
+    }
+
     /// Check every field.
     pub fn validated(self) -> Result<Self, WheelRailError> {
         positive("rolling radius r0 [m]", self.rolling_radius)?;
@@ -163,18 +180,7 @@ mod tests {
     use super::*;
 
     fn geometry() -> LinearGeometry {
-        LinearGeometry {
-            rolling_radius: 0.46,
-            half_base: 0.7465,
-            conicity: 0.15,
-            contact_angle: 0.025,
-            flange_clearance: 0.008,
-            flange_stiffness: 1.5e7,
-            wheel_profile_radius: Some(0.5),
-            rail_crown_radius: 0.3,
-        }
-        .validated()
-        .unwrap()
+        LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap()
     }
 
     #[test]

@@ -25,6 +25,14 @@ pub enum TrackError {
         /// Cause.
         why: String,
     },
+    /// A linear-algebra step failed.
+    #[error("{what}: {why}")]
+    Solver {
+        /// Which step.
+        what: &'static str,
+        /// Why.
+        why: String,
+    },
     /// An element whose geometry is unusable.
     #[error("element {element}: {why}")]
     BadElement {

@@ -8,5 +8,6 @@ pub mod integrator;
 pub mod material;
 pub mod mesh;
 pub mod solid;
+pub mod statics;
 
 pub use error::TrackError;

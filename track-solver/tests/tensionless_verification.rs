@@ -1,0 +1,69 @@
+//! A heavy beam on a tensionless (compression-only) foundation by the implicit active-set solver
+//! (fem-verification-and-performance.md §2.3; closed forms checked there against a 6000-element model):
+//! EI = 1.5e8 N·m², k = 1e8 N/m², q = 3e4 N/m.
+//! (a) A point uplift force F: lift-off half-length L and uplift at the load — F = 1e5 N: 0.474 m, 0.0241 mm;
+//!     3e5 N: 5.901 m, 8.7999 mm; 1e6 N: 23.43 m, 1085.45 mm. Tolerance: one element on L, 1% on the uplift.
+//! (b) A cosine heave d(x) = (A/2)(1 + cos 2πx/λ), |x| < λ/2, λ = 10 m: full contact while A < A* = 3.434 mm (2%);
+//!     at A = 10 mm gaps over 2.0–6.1 m from the crest (one element plus the 0.1 m the closed form is rounded to).
+
+use track_solver::beam::BeamOnFoundation;
+use track_solver::integrator::Structure;
+use track_solver::statics::{StaticSolution, solve};
+
+const EI: f64 = 1.5e8;
+const K: f64 = 1e8;
+const Q: f64 = 3e4;
+const DX: f64 = 0.05;
+
+/// A beam of half-length `half` centred at x = half with the surface `surface(ξ)` (ξ from the centre), its weight
+/// and an uplift force `force` at the centre.
+fn static_state(half: f64, force: f64, surface: impl Fn(f64) -> f64) -> (BeamOnFoundation, StaticSolution) {
+    let elements = (2.0 * half / DX).round() as usize;
+    let mut beam = BeamOnFoundation::new(elements, DX, EI, Q / 9.81, K, 0.0, true).unwrap();
+    for i in 0..beam.nodes {
+        beam.foundation.surface[i] = surface(i as f64 * DX - half);
+    }
+    let mut loads = vec![0.0; beam.dofs()];
+    for i in 0..beam.nodes {
+        let share = if i == 0 || i + 1 == beam.nodes { 0.5 } else { 1.0 };
+        loads[2 * i] -= Q * DX * share;
+    }
+    beam.add_point_load(half, force, &mut loads);
+    let solution = solve(&beam, &loads).unwrap();
+    (beam, solution)
+}
+
+#[test]
+fn point_uplift_force_lift_off_length_and_uplift() {
+    for (force, length, uplift) in [(1e5, 0.474, 0.0241e-3), (3e5, 5.901, 8.7999e-3), (1e6, 23.43, 1085.45e-3)] {
+        let half = length + 20.0;
+        let (beam, s) = static_state(half, force, |_| 0.0);
+        let centre = (half / DX).round() as usize;
+        let mut last = centre;
+        while last + 1 < beam.nodes && !s.in_contact[last + 1] {
+            last += 1;
+        }
+        let measured = (last - centre) as f64 * DX;
+        let w = s.displacement[2 * centre];
+        println!("F = {force:e}: lift-off {measured:.3} m vs {length}; uplift {w:e} vs {uplift:e} ({} iterations)", s.iterations);
+        assert!(!s.in_contact[centre], "F = {force}: the beam lifts at the load");
+        assert!((measured - length).abs() <= DX, "F = {force}: lift-off half-length {measured} m vs {length} m");
+        assert!((w / uplift - 1.0).abs() < 0.01, "F = {force}: uplift {w} vs {uplift}");
+    }
+}
+
+#[test]
+fn cosine_heave_opens_gaps_above_the_onset_amplitude() {
+    let lambda = 10.0;
+    let a_star = 3.434e-3;
+    let heave = |a: f64| move |x: f64| if x.abs() < lambda / 2.0 { 0.5 * a * (1.0 + (2.0 * std::f64::consts::PI * x / lambda).cos()) } else { 0.0 };
+    let gap_nodes = |a: f64| static_state(25.0, 0.0, heave(a)).1.in_contact.iter().filter(|c| !**c).count();
+    assert_eq!(gap_nodes(0.98 * a_star), 0, "full contact just below A*");
+    assert!(gap_nodes(1.02 * a_star) > 0, "a gap just above A*");
+    let (beam, s) = static_state(25.0, 0.0, heave(10e-3));
+    let centre = (25.0 / DX).round() as usize;
+    let open: Vec<f64> = (centre..beam.nodes).filter(|&i| !s.in_contact[i]).map(|i| (i - centre) as f64 * DX).collect();
+    let (first, last) = (open[0], open[open.len() - 1]);
+    println!("A = 10 mm: gap from {first} m to {last} m");
+    assert!((first - 2.0).abs() <= 0.05 + DX && (last - 6.1).abs() <= 0.05 + DX, "gap {first}–{last} m vs 2.0–6.1 m");
+}

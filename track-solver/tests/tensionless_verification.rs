@@ -67,3 +67,24 @@ fn cosine_heave_opens_gaps_above_the_onset_amplitude() {
     println!("A = 10 mm: gap from {first} m to {last} m");
     assert!((first - 2.0).abs() <= 0.05 + DX && (last - 6.1).abs() <= 0.05 + DX, "gap {first}–{last} m vs 2.0–6.1 m");
 }
+
+/// Bonded foundation (fem-verification-and-performance.md §2.2, Hetényi): a periodic cosine uplift A·cos κx of the
+/// foundation surface lifts the weightless beam by A·cos κx / (1 + EI·κ⁴/k). Tolerance 0.5%.
+#[test]
+fn bonded_beam_follows_a_cosine_uplift_with_the_hetenyi_ratio() {
+    let (a, wavelength) = (5e-3, 8.0);
+    let kappa = 2.0 * std::f64::consts::PI / wavelength;
+    let length = 10.0 * wavelength;
+    let elements = (length / DX).round() as usize;
+    let mut beam = BeamOnFoundation::new(elements, DX, EI, Q / 9.81, K, 0.0, false).unwrap();
+    for i in 0..beam.nodes {
+        beam.foundation.surface[i] = a * (kappa * i as f64 * DX).cos();
+    }
+    let s = solve(&beam, &vec![0.0; beam.dofs()]).unwrap();
+    let expected = a / (1.0 + EI * kappa.powi(4) / K);
+    // Away from the free ends (five wavelengths in), at a crest.
+    let crest = (5.0 * wavelength / DX).round() as usize;
+    let w = s.displacement[2 * crest];
+    assert!((w / expected - 1.0).abs() < 0.005, "crest {w} vs {expected}");
+    assert!(s.in_contact.iter().all(|c| *c));
+}

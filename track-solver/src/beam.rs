@@ -5,8 +5,8 @@
 //! [6L, 4L², −6L, 2L²], [−12, −6L, 12, −6L], [6L, 2L², −6L, 4L²]]. Lumped mass m·L per node (half at the ends) and
 //! rotary inertia m·L³/12 (m·L³/24 at the ends: the second moment of the node's share of the beam). The foundation is
 //! lumped to the nodes: stiffness k·L and damping c·L per node (half at the ends), pushing the beam towards the
-//! foundation surface z_s(x); a tensionless foundation only pushes (when w < z_s). Foundation damping acts at every
-//! node, also where a tensionless foundation has lifted off. Loads between nodes are distributed
+//! foundation surface z_s(x); a tensionless foundation only pushes (when w < z_s), and its damping acts only where it is
+//! in contact. An optional mass-proportional damping serves relaxation to a static state. Loads between nodes are distributed
 //! by the cubic Hermite shape functions (consistent nodal forces and moments).
 
 use crate::error::TrackError;
@@ -40,6 +40,9 @@ pub struct BeamOnFoundation {
     pub foundation: Foundation,
     /// Fixed degrees of freedom (2·node + 0 for w, + 1 for θ).
     pub fixed: Vec<usize>,
+    /// Mass-proportional damping rate α [1/s] (force α·m·u̇ on every degree of freedom; 0 by default), for relaxation
+    /// to a static state.
+    pub mass_damping: f64,
     element: [[f64; 4]; 4],
 }
 
@@ -74,6 +77,7 @@ impl BeamOnFoundation {
             mass_per_length,
             foundation: Foundation { stiffness, damping, tensionless, surface: vec![0.0; elements + 1] },
             fixed: Vec::new(),
+            mass_damping: 0.0,
             element,
         })
     }
@@ -146,13 +150,19 @@ impl Structure for BeamOnFoundation {
         StoredEnergy { strain, hourglass: 0.0 }
     }
 
-    fn add_damping_forces(&self, v: &[f64], f: &mut [f64]) {
+    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
         let cl = self.foundation.damping * self.spacing;
-        if cl == 0.0 {
-            return;
-        }
         for i in 0..self.nodes {
-            f[2 * i] += cl * self.share(i) * v[2 * i];
+            let open = self.foundation.tensionless && u[2 * i] - self.foundation.surface[i] >= 0.0;
+            if cl != 0.0 && !open {
+                f[2 * i] += cl * self.share(i) * v[2 * i];
+            }
+        }
+        if self.mass_damping != 0.0 {
+            let m = self.masses();
+            for (k, fk) in f.iter_mut().enumerate() {
+                *fk += self.mass_damping * m[k] * v[k];
+            }
         }
     }
 }

@@ -24,8 +24,9 @@ pub trait Structure {
     fn fixed_dofs(&self) -> Vec<usize>;
     /// Elastic internal forces of displacements `u` into `f` (overwritten), and the stored energies.
     fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy;
-    /// Add damping forces of velocities `v` to `f` (default: none).
-    fn add_damping_forces(&self, _v: &[f64], _f: &mut [f64]) {}
+    /// Add damping forces of velocities `v` at displacements `u` to `f` (default: none); `u` lets contact damping act
+    /// only where a contact is closed.
+    fn add_damping_forces(&self, _u: &[f64], _v: &[f64], _f: &mut [f64]) {}
 }
 
 /// Energy stored in the structure [J].
@@ -132,6 +133,40 @@ impl Default for Checks {
     }
 }
 
+/// Dynamic relaxation with viscous damping (Underwood 1983): run the structure's damped explicit scheme under
+/// constant loads until the kinetic energy ½Σm·u̇² is at most `tolerance` × the stored energy, sampled every `window`
+/// steps. (Kinetic damping — zeroing the velocities at kinetic-energy peaks — pumps energy into modes near the stable
+/// limit, whose central-difference "kinetic" term u̇_{n−½}·u̇_{n+½} is negative, and is not used.) Returns the steps
+/// taken; fails after `max_steps` with the ratio reached.
+pub fn relax<S: Structure>(
+    structure: &S,
+    state: &mut ExplicitState,
+    tolerance: f64,
+    window: u64,
+    max_steps: u64,
+    mut external: impl FnMut(f64, &mut [f64]),
+) -> Result<u64, TrackError> {
+    let mass = structure.masses();
+    let checks = Checks { check_interval: window.max(1), blow_up_factor: 1e9 };
+    let kinetic = |v: &[f64]| 0.5 * v.iter().zip(&mass).map(|(v, m)| m * v * v).sum::<f64>();
+    let mut ratio = f64::INFINITY;
+    let window = window.max(1);
+    for taken in (window..=max_steps).step_by(window as usize) {
+        state.advance(structure, window, checks, &mut external)?;
+        let stored = (state.energy.strain + state.energy.hourglass).abs().max(f64::MIN_POSITIVE);
+        ratio = kinetic(&state.velocity) / stored;
+        if ratio <= tolerance {
+            return Ok(taken);
+        }
+    }
+    Err(TrackError::Diverged {
+        time: state.time(),
+        step: state.step,
+        dof: 0,
+        why: format!("dynamic relaxation did not settle in {max_steps} steps: kinetic/stored energy {ratio:e} > {tolerance:e}"),
+    })
+}
+
 impl ExplicitState {
     /// At rest with initial displacements `u0` and velocities `v0`, time step `dt` [s].
     pub fn new(u0: Vec<f64>, v0: Vec<f64>, start_time: f64, dt: f64) -> Result<Self, TrackError> {
@@ -185,7 +220,7 @@ impl ExplicitState {
             let t = self.time();
             let stored = structure.internal_forces(&self.displacement, &mut f_int);
             f_damp.iter_mut().for_each(|x| *x = 0.0);
-            structure.add_damping_forces(&self.velocity, &mut f_damp);
+            structure.add_damping_forces(&self.displacement, &self.velocity, &mut f_damp);
             f_ext.iter_mut().for_each(|x| *x = 0.0);
             external(t, &mut f_ext);
             let (mut work, mut dissipated, mut kinetic) = (0.0, 0.0, 0.0);

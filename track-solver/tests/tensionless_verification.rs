@@ -18,15 +18,19 @@ const DX: f64 = 0.05;
 /// A beam of half-length `half` centred at x = half with the surface `surface(ξ)` (ξ from the centre), its weight
 /// and an uplift force `force` at the centre.
 fn static_state(half: f64, force: f64, surface: impl Fn(f64) -> f64) -> (BeamOnFoundation, StaticSolution) {
-    let elements = (2.0 * half / DX).round() as usize;
-    let mut beam = BeamOnFoundation::new(elements, DX, EI, Q / 9.81, K, 0.0, true).unwrap();
+    static_state_with(half, force, surface, DX)
+}
+
+fn static_state_with(half: f64, force: f64, surface: impl Fn(f64) -> f64, dx: f64) -> (BeamOnFoundation, StaticSolution) {
+    let elements = (2.0 * half / dx).round() as usize;
+    let mut beam = BeamOnFoundation::new(elements, dx, EI, Q / 9.81, K, 0.0, true).unwrap();
     for i in 0..beam.nodes {
-        beam.foundation.surface[i] = surface(i as f64 * DX - half);
+        beam.foundation.surface[i] = surface(i as f64 * dx - half);
     }
     let mut loads = vec![0.0; beam.dofs()];
     for i in 0..beam.nodes {
         let share = if i == 0 || i + 1 == beam.nodes { 0.5 } else { 1.0 };
-        loads[2 * i] -= Q * DX * share;
+        loads[2 * i] -= Q * dx * share;
     }
     beam.add_point_load(half, force, &mut loads);
     let solution = solve(&beam, &loads).unwrap();
@@ -87,4 +91,43 @@ fn bonded_beam_follows_a_cosine_uplift_with_the_hetenyi_ratio() {
     let w = s.displacement[2 * crest];
     assert!((w / expected - 1.0).abs() < 0.005, "crest {w} vs {expected}");
     assert!(s.in_contact.iter().all(|c| *c));
+}
+
+/// The two preload methods agree (the paper's Figure 8 check, on the beam limit): the explicit scheme, relaxed from
+/// rest with mass-proportional and contact damping until kinetic/stored energy ≤ 1e-8, and the implicit
+/// active-set solve give the same deflection within 2% of its largest value, for the point uplift and the 10 mm
+/// cosine heave.
+#[test]
+fn explicit_relaxation_and_implicit_statics_agree() {
+    use track_solver::integrator::{ExplicitState, relax, stable_step};
+    let lambda = 10.0;
+    let heave = move |x: f64| if x.abs() < lambda / 2.0 { 0.5 * 10e-3 * (1.0 + (2.0 * std::f64::consts::PI * x / lambda).cos()) } else { 0.0 };
+    let flat = |_: f64| 0.0;
+    let cases: [(&str, f64, &dyn Fn(f64) -> f64); 2] = [("uplift 3e5 N", 3e5, &flat), ("heave 10 mm", 0.0, &heave)];
+    for (name, force, surface) in cases {
+        // A coarser mesh (0.1 m) keeps the explicit run short: the stable step grows with the square of the spacing.
+        let dx = 0.1;
+        let (implicit_beam, implicit) = static_state_with(11.0, force, surface, dx);
+        let mut beam = implicit_beam.clone();
+        // Contact damping near critical for a node on its spring; mass damping for the slow lifted spans.
+        beam.foundation.damping = 2.0 * (K * Q / 9.81).sqrt();
+        beam.mass_damping = 8.0;
+        let mut loads = vec![0.0; beam.dofs()];
+        for i in 0..beam.nodes {
+            let share = if i == 0 || i + 1 == beam.nodes { 0.5 } else { 1.0 };
+            loads[2 * i] -= Q * dx * share;
+        }
+        beam.add_point_load(11.0, force, &mut loads);
+        let n = beam.dofs();
+        let mut u0 = vec![0.0; n];
+        for i in 0..beam.nodes {
+            u0[2 * i] = beam.foundation.surface[i] - Q / K;
+        }
+        let mut state = ExplicitState::new(u0, vec![0.0; n], 0.0, 0.9 * stable_step(&beam)).unwrap();
+        let steps = relax(&beam, &mut state, 1e-8, 500, 3_000_000, |_, f| f.copy_from_slice(&loads)).unwrap();
+        let scale = (0..beam.nodes).map(|i| implicit.displacement[2 * i].abs()).fold(0.0, f64::max);
+        let worst = (0..beam.nodes).map(|i| (state.displacement[2 * i] - implicit.displacement[2 * i]).abs()).fold(0.0, f64::max);
+        println!("{name}: {steps} steps, largest difference {worst:e} m of {scale:e} m");
+        assert!(worst <= 0.02 * scale, "{name}: explicit and implicit differ by {worst} m (2% of {scale} m allowed)");
+    }
 }

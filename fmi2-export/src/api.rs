@@ -50,9 +50,24 @@ pub fn resource_dir_from_uri(uri: &str) -> Result<std::path::PathBuf, String> {
 
 /// The GUID of model `M`: a name-based UUID of its rendered model description, so any change of the interface
 /// changes the GUID.
+///
+/// Computed once per model type and process (rendering the description and hashing it is the bulk of
+/// `fmi2Instantiate`'s cost otherwise).
 pub fn guid<M: CoSimulation>() -> String {
+    use std::collections::HashMap;
+    use std::sync::{Mutex, OnceLock};
+    static CACHE: OnceLock<Mutex<HashMap<std::any::TypeId, String>>> = OnceLock::new();
+    let cache = CACHE.get_or_init(|| Mutex::new(HashMap::new()));
+    let key = std::any::TypeId::of::<M>();
+    if let Some(g) = cache.lock().ok().and_then(|c| c.get(&key).cloned()) {
+        return g;
+    }
     let body = crate::model_description::render_body::<M>();
-    format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body.as_bytes()))
+    let g = format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, body.as_bytes()));
+    if let Ok(mut c) = cache.lock() {
+        c.insert(key, g.clone());
+    }
+    g
 }
 
 /// `fmi2Instantiate`.

@@ -247,7 +247,7 @@ impl ExplicitState {
             };
             let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass);
             self.step += 1;
-            if self.step % checks.check_interval.max(1) == 0 {
+            if self.step.is_multiple_of(checks.check_interval.max(1)) {
                 self.check(initial, checks)?;
             }
         }

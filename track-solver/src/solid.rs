@@ -1,11 +1,15 @@
 //! A solid of hex8 elements with lumped mass: the operator the explicit integrator advances.
 //!
+//! Elements of the same shape (node coordinates relative to the first node equal to within 1 nm) and material share
+//! one precomputed [`Hex8`] record, so a structured layer mesh stores only its connectivity and a shape index per
+//! element (36 B) — the precomputed data (about 1.5 kB per shape) stays in cache.
+//!
 //! Lumped mass ρV/8 per element node (fem-verification-and-performance.md §1). Internal forces are assembled element
 //! by element; prescribed (fixed) degrees of freedom carry no acceleration. The element-by-element stable step is
 //! L_e/c_d with L_e = V/A_max (the element volume over its largest face area, LS-DYNA's choice) and c_d the
 //! dilatational speed; the exact limit of the assembled model, 2/ω_max, comes from power iteration on M⁻¹K.
 
-use crate::element::hex8::Hex8;
+use crate::element::hex8::{Hex8, Stabilisation};
 use crate::error::TrackError;
 use crate::integrator::{StoredEnergy, Structure};
 use crate::material::Elastic;
@@ -25,8 +29,12 @@ pub struct InternalEnergy {
 pub struct Solid {
     /// Node coordinates [m].
     pub coordinates: Vec<[f64; 3]>,
-    /// Precomputed elements.
-    pub elements: Vec<Hex8>,
+    /// Precomputed element shapes.
+    pub shapes: Vec<Hex8>,
+    /// Element connectivity.
+    pub connectivity: Vec<[u32; 8]>,
+    /// Shape of each element (index into `shapes`).
+    pub shape_of: Vec<u32>,
     /// Lumped nodal mass [kg].
     pub mass: Vec<f64>,
     /// Fixed degrees of freedom (node, direction).
@@ -36,26 +44,54 @@ pub struct Solid {
 
 impl Solid {
     /// One material for the whole mesh.
-    pub fn new(mesh: &Mesh, material: &Elastic, hourglass_coefficient: f64) -> Result<Self, TrackError> {
-        if !(0.0..=0.5).contains(&hourglass_coefficient) {
-            return Err(TrackError::InvalidParameter { name: "hourglass coefficient", value: hourglass_coefficient, range: "in [0, 0.5]" });
+    pub fn new(mesh: &Mesh, material: &Elastic, stabilisation: Stabilisation) -> Result<Self, TrackError> {
+        Self::with_materials(mesh, std::slice::from_ref(material), &vec![0; mesh.elements.len()], stabilisation)
+    }
+
+    /// Element `e` of `mesh` made of `materials[material_of[e]]`.
+    pub fn with_materials(mesh: &Mesh, materials: &[Elastic], material_of: &[usize], stabilisation: Stabilisation) -> Result<Self, TrackError> {
+        if material_of.len() != mesh.elements.len() {
+            return Err(TrackError::InvalidParameter {
+                name: "number of element materials",
+                value: material_of.len() as f64,
+                range: "equal to the number of elements",
+            });
+        }
+        if mesh.nodes.len() > u32::MAX as usize {
+            return Err(TrackError::InvalidParameter { name: "number of nodes", value: mesh.nodes.len() as f64, range: "≤ 2³² − 1" });
         }
         let mut mass = vec![0.0; mesh.nodes.len()];
-        let mut elements = Vec::with_capacity(mesh.elements.len());
+        let mut shapes = Vec::new();
+        let mut index = std::collections::HashMap::<(usize, [i64; 21]), u32>::new();
+        let mut connectivity = Vec::with_capacity(mesh.elements.len());
+        let mut shape_of = Vec::with_capacity(mesh.elements.len());
         let mut element_step = f64::INFINITY;
         for (e, nodes) in mesh.elements.iter().enumerate() {
             if let Some(bad) = nodes.iter().find(|&&n| n >= mesh.nodes.len()) {
                 return Err(TrackError::BadElement { element: e, why: format!("node {bad} does not exist") });
             }
+            let m = material_of[e];
+            let material = materials.get(m).ok_or(TrackError::BadElement { element: e, why: format!("material {m} does not exist") })?;
             let x = nodes.map(|n| mesh.nodes[n]);
-            let h = Hex8::new(e, *nodes, &x, material, hourglass_coefficient)?;
+            let key: [i64; 21] = std::array::from_fn(|k| ((x[1 + k / 3][k % 3] - x[0][k % 3]) * 1e9).round() as i64);
+            let shape = match index.get(&(m, key)) {
+                Some(&s) => s,
+                None => {
+                    let h = Hex8::new(e, &x, material, stabilisation)?;
+                    element_step = element_step.min(h.volume / max_face_area(&x) / material.dilatational_speed());
+                    shapes.push(h);
+                    let s = (shapes.len() - 1) as u32;
+                    index.insert((m, key), s);
+                    s
+                }
+            };
             for &n in nodes {
-                mass[n] += material.density * h.volume / 8.0;
+                mass[n] += material.density * shapes[shape as usize].volume / 8.0;
             }
-            element_step = element_step.min(h.volume / max_face_area(&x) / material.dilatational_speed());
-            elements.push(h);
+            connectivity.push(nodes.map(|n| n as u32));
+            shape_of.push(shape);
         }
-        Ok(Self { coordinates: mesh.nodes.clone(), elements, mass, fixed: Vec::new(), element_step })
+        Ok(Self { coordinates: mesh.nodes.clone(), shapes, connectivity, shape_of, mass, fixed: Vec::new(), element_step })
     }
 
     /// Number of nodes.
@@ -72,10 +108,11 @@ impl Solid {
     pub fn internal_forces(&self, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
         f.iter_mut().for_each(|x| *x = [0.0; 3]);
         let mut energy = InternalEnergy::default();
-        for e in &self.elements {
-            let ue = e.nodes.map(|n| u[n]);
-            let r = e.internal_forces(&ue);
-            for (i, &n) in e.nodes.iter().enumerate() {
+        for (nodes, &shape) in self.connectivity.iter().zip(&self.shape_of) {
+            let ue = nodes.map(|n| u[n as usize]);
+            let r = self.shapes[shape as usize].internal_forces(&ue);
+            for (i, &n) in nodes.iter().enumerate() {
+                let n = n as usize;
                 for c in 0..3 {
                     f[n][c] += r.force[i][c];
                     let hg = r.hourglass_force[i][c];

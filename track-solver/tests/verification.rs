@@ -1,6 +1,7 @@
 //! Explicit-solver verification against closed forms (fem-verification-and-performance.md §2): bar wave speed,
 //! the stable-step limit, energy conservation.
 
+use track_solver::element::hex8::Stabilisation;
 use track_solver::integrator::{Checks, ExplicitState};
 use track_solver::material::Elastic;
 use track_solver::mesh::Mesh;
@@ -11,7 +12,7 @@ fn bar(elements: usize, length: f64) -> (Solid, Elastic) {
     let steel = Elastic::new(2.0e11, 0.0, 7800.0).unwrap();
     let h = length / elements as f64;
     let mesh = Mesh::block([0.0; 3], [length, h, h], [elements, 1, 1]).unwrap();
-    (Solid::new(&mesh, &steel, 0.05).unwrap(), steel)
+    (Solid::new(&mesh, &steel, Stabilisation::Stiffness { coefficient: 0.05 }).unwrap(), steel)
 }
 
 /// A step force on the x = 0 end sends a stress wave σ = F/A down the bar at c. The front — where the particle
@@ -76,13 +77,21 @@ fn a_step_above_the_stable_limit_is_reported_as_unstable() {
 
 /// Undamped free vibration of a block held at one end: the energy balance drifts by at most 1% of the internal energy
 /// in an axial and in a bending vibration, and in the axial one (ν = 0: no lateral, hence no bilinear field) the
-/// hourglass energy stays below 2% of the internal energy. In bending, one-point hexes with stiffness hourglass
-/// control store a larger share (printed; the assumed-strain stabilisation for thin layers is still to come).
+/// hourglass energy stays below 2% of the internal energy — with both stabilisations. In bending the energy in the
+/// hourglass modes is the linear strain variation within each element (≈ 1/n² of the total with n elements through
+/// the depth): spurious with stiffness control, physical with the assumed-strain stabilisation (which bends exactly,
+/// see the element's unit test); the shares are printed.
 #[test]
 fn undamped_energy_is_conserved_and_hourglass_energy_is_small() {
+    for stabilisation in [Stabilisation::Stiffness { coefficient: 0.05 }, Stabilisation::AssumedStrain] {
+        energy_case(stabilisation);
+    }
+}
+
+fn energy_case(stabilisation: Stabilisation) {
     let concrete = Elastic::new(3.65e10, 0.0, 2500.0).unwrap();
     let mesh = Mesh::block([0.0; 3], [2.0, 0.5, 0.2], [20, 4, 4]).unwrap();
-    let mut solid = Solid::new(&mesh, &concrete, 0.05).unwrap();
+    let mut solid = Solid::new(&mesh, &concrete, stabilisation).unwrap();
     let n = solid.nodes();
     // The x = 0 face is held in x and z (a clamped section that may still contract laterally); one node in y.
     for i in 0..n {
@@ -124,7 +133,7 @@ fn undamped_energy_is_conserved_and_hourglass_energy_is_small() {
                 worst_hourglass = worst_hourglass.max(e.hourglass / (e.strain + e.hourglass));
             }
         }
-        println!("{name}: energy drift {worst_drift:.2e}, hourglass share {worst_hourglass:.3}");
+        println!("{stabilisation:?} {name}: energy drift {worst_drift:.2e}, hourglass share {worst_hourglass:.3}");
         assert!(worst_drift <= 0.01, "{name}: energy drift {worst_drift}");
         if shape == 0 {
             assert!(worst_hourglass <= 0.02, "{name}: hourglass share {worst_hourglass}");

@@ -1,23 +1,34 @@
-//! The 8-node hexahedron, linear small strain, one-point (uniform-strain) integration with Flanagan–Belytschko
-//! hourglass control (Flanagan & Belytschko, IJNME 17:679, 1981; fem-verification-and-performance.md §1).
+//! The 8-node hexahedron, linear small strain, one-point (uniform-strain) integration with hourglass stabilisation
+//! (Flanagan & Belytschko, IJNME 17:679, 1981; Belytschko & Bindeman, CMAME 105:225, 1993;
+//! fem-verification-and-performance.md §1).
 //!
-//! Geometry never changes (small strain), so everything is computed once per element:
+//! Geometry never changes (small strain), so everything is computed once per element shape:
 //! - the uniform-strain gradient b̄_iI = (1/V)·∫ ∂N_I/∂x_i dV and the volume V, both exact by 2×2×2 Gauss quadrature
 //!   (the integrand adj(J)ᵀ·∂N/∂ξ is at most cubic in each natural coordinate); with b̄, a linear displacement field
 //!   gives its exact strain and an interior node of a patch is in equilibrium under constant stress;
-//! - the projected hourglass vectors γ_αI = Γ_αI − (Σ_J Γ_αJ·x_jJ)·b̄_jI for the four hourglass base vectors Γ_α
-//!   (ηζ, ζξ, ξη, ξηζ at the nodes), orthogonal to every linear field, so the patch test sees no hourglass force.
+//! - hourglass vectors γ_α orthogonal to every linear field (Σ_I γ_αI = 0, Σ_I γ_αI·x_jI = 0), so the patch test sees
+//!   no hourglass force, and a 12×12 hourglass stiffness K_q acting on the hourglass coordinates q_iα = Σ_I γ_αI·u_iI.
 //!
-//! Internal force of displacements u: ε = sym(Σ_I u_I ⊗ b̄_I), σ = D·ε, f_iI = V·σ_ij·b̄_jI, plus the stiffness-type
-//! hourglass force f_iI = −Q·Σ_α γ_αI·(Σ_J γ_αJ·u_iJ) with Q = κ·(λ + 2μ)·V·(Σ b̄·b̄)/8 (κ the hourglass coefficient,
-//! default 0.05 — between the LS-DYNA type-4 default 0.1 and the 0.03 often used for bending of thin layers; [M]).
+//! Internal force of displacements u: ε = sym(Σ_I u_I ⊗ b̄_I), σ = D·ε, f_iI = V·σ_ij·b̄_jI, plus the hourglass force
+//! f_iI = Σ_α γ_αI·(K_q·q)_iα with energy ½·qᵀK_q q. Two stabilisations ([`Stabilisation`]):
+//! - `Stiffness { coefficient: κ }` — Flanagan–Belytschko: γ_α = Γ_α − (Γ_α·x_j)·b̄_j for the four base vectors Γ_α
+//!   (ηζ, ζξ, ξη, ξηζ at the nodes) and K_q = Q·I, Q = κ·(λ + 2μ)·V·(Σ b̄·b̄)/8 (κ = 0.05 is between the LS-DYNA type-4
+//!   default 0.1 and the 0.03 often used for thin layers; [M]). Too soft in bending with few elements per layer.
+//! - `AssumedStrain` — the physical stabilisation: γ_α the exact dual of Γ_α in the basis {1, x, y, z, Γ_1..Γ_4}
+//!   (γ_α·Γ_β = δ_αβ), and K_q[(i,α),(j,β)] = (Γ_α e_i)ᵀ·K_ref·(Γ_β e_j) with K_ref the incompatible-mode element
+//!   ([`super::reference`]), whose strain field in the hourglass modes is the linear strain of bending. A box then
+//!   bends exactly (ν = 0) with one element through the thickness, as Belytschko–Bindeman's stabilisation does. The
+//!   energy it stores is physical bending energy; the energy account still reports it as "hourglass", as LS-DYNA does.
+//!
 //! Node order: bottom face (ζ = −1) counter-clockwise seen from above, then the top face likewise.
 
 use crate::error::TrackError;
 use crate::material::Elastic;
 
+use super::reference::{adjugate, determinant, incompatible_mode_stiffness, jacobian, shape_derivatives};
+
 /// Natural coordinates of the nodes.
-const XI: [[f64; 3]; 8] = [
+pub(crate) const XI: [[f64; 3]; 8] = [
     [-1.0, -1.0, -1.0],
     [1.0, -1.0, -1.0],
     [1.0, 1.0, -1.0],
@@ -40,19 +51,29 @@ fn base_vectors() -> [[f64; 8]; 4] {
     g
 }
 
-/// A precomputed element.
+/// How the hourglass modes are stabilised.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Stabilisation {
+    /// Flanagan–Belytschko stiffness control with coefficient κ in [0, 0.5].
+    Stiffness {
+        /// Hourglass coefficient κ [1].
+        coefficient: f64,
+    },
+    /// Assumed-strain (incompatible-mode) stabilisation: physical bending stiffness, no coefficient.
+    AssumedStrain,
+}
+
+/// A precomputed element shape and material (shared by all elements of the same shape).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Hex8 {
-    /// Node indices.
-    pub nodes: [usize; 8],
     /// Volume [m³].
     pub volume: f64,
     /// Uniform-strain gradients b̄_I [1/m].
     pub gradient: [[f64; 3]; 8],
-    /// Projected hourglass vectors γ_α [1].
+    /// Hourglass vectors γ_α [1].
     pub hourglass: [[f64; 8]; 4],
-    /// Hourglass stiffness Q [N/m].
-    pub hourglass_stiffness: f64,
+    /// Hourglass stiffness K_q [N/m], index 4·direction + mode.
+    pub hourglass_stiffness: [[f64; 12]; 12],
     lambda: f64,
     mu: f64,
 }
@@ -69,42 +90,24 @@ pub struct ElementForces {
 }
 
 impl Hex8 {
-    /// Precompute element `index` with nodes `nodes` at coordinates `x`.
-    pub fn new(index: usize, nodes: [usize; 8], x: &[[f64; 3]; 8], material: &Elastic, hourglass_coefficient: f64) -> Result<Self, TrackError> {
+    /// Precompute element `index` (for messages) with nodes at coordinates `x`.
+    pub fn new(index: usize, x: &[[f64; 3]; 8], material: &Elastic, stabilisation: Stabilisation) -> Result<Self, TrackError> {
         let gauss = 1.0 / 3f64.sqrt();
         let mut volume = 0.0;
         let mut integral = [[0.0; 3]; 8];
         for gp in XI.iter() {
             let p = [gp[0] * gauss, gp[1] * gauss, gp[2] * gauss];
-            // dN_I/dξ_k at p
-            let mut dn = [[0.0; 3]; 8];
-            for (i, n) in XI.iter().enumerate() {
-                let f = |k: usize| 1.0 + n[k] * p[k];
-                dn[i] = [n[0] * f(1) * f(2) / 8.0, n[1] * f(0) * f(2) / 8.0, n[2] * f(0) * f(1) / 8.0];
-            }
-            // J_kj = Σ_I dN_I/dξ_k · x_jI
-            let mut j = [[0.0; 3]; 3];
-            for i in 0..8 {
-                for k in 0..3 {
-                    for m in 0..3 {
-                        j[k][m] += dn[i][k] * x[i][m];
-                    }
-                }
-            }
-            let det = j[0][0] * (j[1][1] * j[2][2] - j[1][2] * j[2][1]) - j[0][1] * (j[1][0] * j[2][2] - j[1][2] * j[2][0])
-                + j[0][2] * (j[1][0] * j[2][1] - j[1][1] * j[2][0]);
-            if !(det > 0.0) {
+            let dn = shape_derivatives(&p);
+            let j = jacobian(x, &p);
+            let det = determinant(&j);
+            if det.is_nan() || det <= 0.0 {
                 return Err(TrackError::BadElement {
                     element: index,
                     why: format!("Jacobian determinant {det:e} ≤ 0 at a Gauss point (inverted or degenerate; check the node order)"),
                 });
             }
-            // adj(J) = det·J⁻¹; ∂N/∂x·det = adj(J)·∂N/∂ξ (weights 1)
-            let adj = [
-                [j[1][1] * j[2][2] - j[1][2] * j[2][1], j[0][2] * j[2][1] - j[0][1] * j[2][2], j[0][1] * j[1][2] - j[0][2] * j[1][1]],
-                [j[1][2] * j[2][0] - j[1][0] * j[2][2], j[0][0] * j[2][2] - j[0][2] * j[2][0], j[0][2] * j[1][0] - j[0][0] * j[1][2]],
-                [j[1][0] * j[2][1] - j[1][1] * j[2][0], j[0][1] * j[2][0] - j[0][0] * j[2][1], j[0][0] * j[1][1] - j[0][1] * j[1][0]],
-            ];
+            // ∂N/∂x·det = adj(J)·∂N/∂ξ (weights 1)
+            let adj = adjugate(&j);
             volume += det;
             for i in 0..8 {
                 for m in 0..3 {
@@ -113,29 +116,61 @@ impl Hex8 {
             }
         }
         let gradient = integral.map(|g| g.map(|v| v / volume));
-        let mut hourglass = base_vectors();
-        for h in hourglass.iter_mut() {
-            let mut hx = [0.0; 3];
-            for i in 0..8 {
-                for m in 0..3 {
-                    hx[m] += h[i] * x[i][m];
-                }
-            }
-            for i in 0..8 {
-                h[i] -= hx[0] * gradient[i][0] + hx[1] * gradient[i][1] + hx[2] * gradient[i][2];
-            }
-        }
-        let bb: f64 = gradient.iter().flatten().map(|v| v * v).sum();
         let (lambda, mu) = (material.lambda(), material.mu());
-        Ok(Self {
-            nodes,
-            volume,
-            gradient,
-            hourglass,
-            hourglass_stiffness: hourglass_coefficient * (lambda + 2.0 * mu) * volume * bb / 8.0,
-            lambda,
-            mu,
-        })
+        let base = base_vectors();
+        let (hourglass, hourglass_stiffness) = match stabilisation {
+            Stabilisation::Stiffness { coefficient } => {
+                if !(0.0..=0.5).contains(&coefficient) {
+                    return Err(TrackError::InvalidParameter { name: "hourglass coefficient", value: coefficient, range: "in [0, 0.5]" });
+                }
+                let mut gamma = base;
+                for h in gamma.iter_mut() {
+                    let mut hx = [0.0; 3];
+                    for i in 0..8 {
+                        for m in 0..3 {
+                            hx[m] += h[i] * x[i][m];
+                        }
+                    }
+                    for i in 0..8 {
+                        h[i] -= hx[0] * gradient[i][0] + hx[1] * gradient[i][1] + hx[2] * gradient[i][2];
+                    }
+                }
+                let bb: f64 = gradient.iter().flatten().map(|v| v * v).sum();
+                let q = coefficient * (lambda + 2.0 * mu) * volume * bb / 8.0;
+                let mut k = [[0.0; 12]; 12];
+                for (r, row) in k.iter_mut().enumerate() {
+                    row[r] = q;
+                }
+                (gamma, k)
+            }
+            Stabilisation::AssumedStrain => {
+                let gamma = dual_hourglass_vectors(x, &base).ok_or_else(|| TrackError::BadElement {
+                    element: index,
+                    why: "the hourglass base is degenerate for this geometry".into(),
+                })?;
+                let reference = incompatible_mode_stiffness(x, material).ok_or_else(|| TrackError::BadElement {
+                    element: index,
+                    why: "the incompatible-mode reference stiffness is singular".into(),
+                })?;
+                let mut k = [[0.0; 12]; 12];
+                for i in 0..3 {
+                    for a in 0..4 {
+                        let mut mode = [[0.0; 3]; 8];
+                        for n in 0..8 {
+                            mode[n][i] = base[a][n];
+                        }
+                        let f = super::reference::apply(&reference, &mode);
+                        for j in 0..3 {
+                            for b in 0..4 {
+                                k[4 * j + b][4 * i + a] = (0..8).map(|n| base[b][n] * f[n][j]).sum();
+                            }
+                        }
+                    }
+                }
+                (gamma, k)
+            }
+        };
+        Ok(Self { volume, gradient, hourglass, hourglass_stiffness, lambda, mu })
     }
 
     /// Internal forces for nodal displacements `u`.
@@ -162,12 +197,19 @@ impl Hex8 {
                 force[n][i] = self.volume * (s[i][0] * self.gradient[n][0] + s[i][1] * self.gradient[n][1] + s[i][2] * self.gradient[n][2]);
             }
         }
+        let mut q = [0.0; 12];
+        for i in 0..3 {
+            for (a, g) in self.hourglass.iter().enumerate() {
+                q[4 * i + a] = (0..8).map(|n| g[n] * u[n][i]).sum();
+            }
+        }
         let mut hourglass_force = [[0.0; 3]; 8];
-        for g in &self.hourglass {
-            for i in 0..3 {
-                let q: f64 = (0..8).map(|n| g[n] * u[n][i]).sum();
+        for i in 0..3 {
+            for (a, g) in self.hourglass.iter().enumerate() {
+                let row = &self.hourglass_stiffness[4 * i + a];
+                let s: f64 = row.iter().zip(&q).map(|(k, q)| k * q).sum();
                 for n in 0..8 {
-                    hourglass_force[n][i] += self.hourglass_stiffness * g[n] * q;
+                    hourglass_force[n][i] += g[n] * s;
                 }
             }
         }
@@ -178,6 +220,18 @@ impl Hex8 {
         }
         ElementForces { force, stress: [s[0][0], s[1][1], s[2][2], s[0][1], s[1][2], s[2][0]], hourglass_force }
     }
+}
+
+/// The dual of the hourglass base in the nodal basis {1, x, y, z, Γ_1..Γ_4}: the rows of its inverse that belong to
+/// the Γ_α, so γ_α·Γ_β = δ_αβ and γ_α is orthogonal to every linear field.
+fn dual_hourglass_vectors(x: &[[f64; 3]; 8], base: &[[f64; 8]; 4]) -> Option<[[f64; 8]; 4]> {
+    let a = nalgebra::SMatrix::<f64, 8, 8>::from_fn(|n, c| match c {
+        0 => 1.0,
+        1..=3 => x[n][c - 1] - x[0][c - 1],
+        _ => base[c - 4][n],
+    });
+    let inverse = a.try_inverse()?;
+    Some(std::array::from_fn(|alpha| std::array::from_fn(|n| inverse[(4 + alpha, n)])))
 }
 
 #[cfg(test)]
@@ -212,6 +266,12 @@ mod tests {
     /// (tolerance 1e-10 relative).
     #[test]
     fn macneal_harder_patch_test_is_exact() {
+        for stabilisation in [Stabilisation::Stiffness { coefficient: 0.05 }, Stabilisation::AssumedStrain] {
+            patch_test(stabilisation);
+        }
+    }
+
+    fn patch_test(stabilisation: Stabilisation) {
         let (x, elements) = patch();
         let material = Elastic::new(1e6, 0.25, 1.0).unwrap();
         let exact = |p: &[f64; 3]| {
@@ -225,7 +285,7 @@ mod tests {
         let mut volume = 0.0;
         for (e, nodes) in elements.iter().enumerate() {
             let xe = nodes.map(|n| x[n]);
-            let h = Hex8::new(e, *nodes, &xe, &material, 0.05).unwrap();
+            let h = Hex8::new(e, &xe, &material, stabilisation).unwrap();
             volume += h.volume;
             let r = h.internal_forces(&xe.map(|p| exact(&p)));
             for (k, want) in [2000.0, 2000.0, 2000.0, 400.0, 400.0, 400.0].iter().enumerate() {
@@ -248,19 +308,80 @@ mod tests {
         }
     }
 
-    /// A single cube in an hourglass mode: no strain, hence no stress, but a restoring hourglass force.
+    /// A single cube in each hourglass mode and direction: no strain, hence no stress, but a restoring hourglass
+    /// force with both stabilisations (the assumed-strain one included: its reference element has no zero-energy mode).
     #[test]
-    fn an_hourglass_mode_is_resisted_without_stress() {
+    fn every_hourglass_mode_is_resisted_without_stress() {
         let x = XI.map(|n| [0.5 * (n[0] + 1.0), 0.5 * (n[1] + 1.0), 0.5 * (n[2] + 1.0)]);
         let material = Elastic::new(1e6, 0.25, 1.0).unwrap();
-        let h = Hex8::new(0, [0, 1, 2, 3, 4, 5, 6, 7], &x, &material, 0.05).unwrap();
-        let g = base_vectors();
-        let u: [[f64; 3]; 8] = std::array::from_fn(|i| [1e-3 * g[2][i], 0.0, 0.0]);
-        let r = h.internal_forces(&u);
-        assert!(r.stress.iter().all(|s| s.abs() < 1e-9), "{:?}", r.stress);
-        let work: f64 = (0..8).map(|i| r.force[i][0] * u[i][0]).sum();
-        assert!(work > 0.0, "the hourglass force resists: work {work}");
+        for stabilisation in [Stabilisation::Stiffness { coefficient: 0.05 }, Stabilisation::AssumedStrain] {
+            let h = Hex8::new(0, &x, &material, stabilisation).unwrap();
+            let g = base_vectors();
+            for mode in 0..4 {
+                for direction in 0..3 {
+                    let u: [[f64; 3]; 8] = std::array::from_fn(|i| {
+                        let mut v = [0.0; 3];
+                        v[direction] = 1e-3 * g[mode][i];
+                        v
+                    });
+                    let r = h.internal_forces(&u);
+                    assert!(r.stress.iter().all(|s| s.abs() < 1e-9), "{:?}", r.stress);
+                    let work: f64 = (0..8).map(|i| (0..3).map(|c| r.force[i][c] * u[i][c]).sum::<f64>()).sum();
+                    assert!(work > 1e-9, "{stabilisation:?} mode {mode} direction {direction}: work {work}");
+                }
+            }
+        }
         let inverted = [x[4], x[5], x[6], x[7], x[0], x[1], x[2], x[3]];
-        assert!(Hex8::new(3, [0; 8], &inverted, &material, 0.05).unwrap_err().to_string().contains("element 3"));
+        let e = Hex8::new(3, &inverted, &material, Stabilisation::AssumedStrain).unwrap_err().to_string();
+        assert!(e.contains("element 3"), "{e}");
+        let e = Hex8::new(0, &x, &material, Stabilisation::Stiffness { coefficient: 0.7 }).unwrap_err().to_string();
+        assert!(e.contains("hourglass coefficient") && e.contains("0.7"), "{e}");
+    }
+
+    /// Pure bending of a box beam with one element through its depth (ν = 0, so the exact field is u_x = −κ·x·z,
+    /// u_z = κx²/2 with z from the mid-plane): with the assumed-strain stabilisation the interior nodes are in
+    /// equilibrium and the energy is ½EIκ²L to 1e-10; Flanagan–Belytschko control with κ = 0.05 stores far less (the
+    /// element is too soft in bending), which is why the slab and plate use the former.
+    #[test]
+    fn assumed_strain_bends_exactly_with_one_element_through_the_depth() {
+        let (length, depth, width, elements) = (2.0_f64, 0.2_f64, 0.3_f64, 10);
+        let material = Elastic::new(3e10, 0.0, 2500.0).unwrap();
+        let curvature = 1e-3;
+        let field = |p: [f64; 3]| [-curvature * p[0] * p[2], 0.0, 0.5 * curvature * p[0] * p[0]];
+        let exact = 0.5 * material.young * width * depth.powi(3) / 12.0 * curvature * curvature * length;
+        let mut energies = Vec::new();
+        for stabilisation in [Stabilisation::AssumedStrain, Stabilisation::Stiffness { coefficient: 0.05 }] {
+            let dx = length / elements as f64;
+            let mut energy = 0.0;
+            let mut nodal = std::collections::HashMap::<(i64, i64), [f64; 3]>::new();
+            for e in 0..elements {
+                let x: [[f64; 3]; 8] = std::array::from_fn(|i| {
+                    let n = XI[i];
+                    [dx * (e as f64 + 0.5 * (n[0] + 1.0)), 0.5 * width * n[1], 0.5 * depth * n[2]]
+                });
+                let h = Hex8::new(e, &x, &material, stabilisation).unwrap();
+                let u = x.map(field);
+                let r = h.internal_forces(&u);
+                for i in 0..8 {
+                    energy += 0.5 * (0..3).map(|c| r.force[i][c] * u[i][c]).sum::<f64>();
+                    let key = ((x[i][0] / dx).round() as i64, (x[i][2] * 1e3).round() as i64 * 10 + (x[i][1] > 0.0) as i64);
+                    let f = nodal.entry(key).or_insert([0.0; 3]);
+                    for c in 0..3 {
+                        f[c] += r.force[i][c];
+                    }
+                }
+            }
+            energies.push(energy);
+            if stabilisation == Stabilisation::AssumedStrain {
+                assert!((energy / exact - 1.0).abs() < 1e-10, "bending energy {energy} vs {exact}");
+                for ((ix, _), f) in &nodal {
+                    if *ix > 0 && *ix < elements as i64 {
+                        assert!(f.iter().all(|v| v.abs() < 1e-10 * material.young * depth * curvature * depth), "interior node force {f:?}");
+                    }
+                }
+            }
+        }
+        println!("pure bending energy / exact: assumed strain {:.6}, FB κ = 0.05 {:.4}", energies[0] / exact, energies[1] / exact);
+        assert!(energies[1] / exact < 0.5, "FB control is soft in bending: {}", energies[1] / exact);
     }
 }

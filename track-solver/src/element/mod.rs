@@ -1,3 +1,4 @@
 //! Finite elements of the track model.
 
 pub mod hex8;
+pub mod reference;

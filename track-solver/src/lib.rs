@@ -8,6 +8,7 @@ pub mod error;
 pub mod integrator;
 pub mod material;
 pub mod mesh;
+pub mod rail;
 pub mod solid;
 pub mod statics;
 

@@ -99,3 +99,62 @@ pub fn solve(beam: &BeamOnFoundation, loads: &[f64]) -> Result<StaticSolution, T
     }
     Err(TrackError::Solver { what: "active set", why: "no convergence in 200 iterations: the contact set keeps changing".into() })
 }
+
+/// A sparse symmetric positive definite system K·u = f assembled from triplets, with prescribed-zero degrees of
+/// freedom removed; factorised once by faer's sparse Cholesky and solvable for any number of right-hand sides.
+pub struct LinearSystem {
+    dofs: usize,
+    free: Vec<Option<usize>>,
+    llt: Llt<usize, f64>,
+}
+
+impl LinearSystem {
+    /// Assemble `triplets` (row, column, value; duplicates add up) of an n × n stiffness, holding `fixed` at zero.
+    pub fn new(dofs: usize, triplets: &[(usize, usize, f64)], fixed: &[usize]) -> Result<Self, TrackError> {
+        let mut free = vec![Some(0); dofs];
+        for &d in fixed {
+            if d < dofs {
+                free[d] = None;
+            }
+        }
+        let mut count = 0;
+        for slot in free.iter_mut() {
+            if slot.is_some() {
+                *slot = Some(count);
+                count += 1;
+            }
+        }
+        let entries: Vec<Triplet<usize, usize, f64>> = triplets
+            .iter()
+            .filter_map(|&(r, c, v)| match (free.get(r).copied().flatten(), free.get(c).copied().flatten()) {
+                (Some(r), Some(c)) => Some(Triplet::new(r, c, v)),
+                _ => None,
+            })
+            .collect();
+        let k = SparseColMat::try_new_from_triplets(count, count, &entries)
+            .map_err(|e| TrackError::Solver { what: "assembling the stiffness matrix", why: format!("{e:?}") })?;
+        let llt = Llt::try_new_with_symbolic(
+            SymbolicLlt::try_new(k.symbolic(), Side::Lower)
+                .map_err(|e| TrackError::Solver { what: "symbolic Cholesky factorisation", why: format!("{e:?}") })?,
+            k.as_ref(),
+            Side::Lower,
+        )
+        .map_err(|e| TrackError::Solver {
+            what: "numeric Cholesky factorisation",
+            why: format!("{e:?}: the stiffness is not positive definite (is the structure held against every rigid motion?)"),
+        })?;
+        Ok(Self { dofs, free, llt })
+    }
+
+    /// Solve for the loads `f` (length n); fixed degrees of freedom come back as zero.
+    pub fn solve(&self, f: &[f64]) -> Vec<f64> {
+        let map: Vec<(usize, usize)> = self.free.iter().enumerate().filter_map(|(i, s)| s.map(|s| (i, s))).collect();
+        let rhs = faer::Mat::<f64>::from_fn(map.len(), 1, |r, _| f[map[r].0]);
+        let x = self.llt.solve(&rhs);
+        let mut u = vec![0.0; self.dofs];
+        for &(i, s) in &map {
+            u[i] = x[(s, 0)];
+        }
+        u
+    }
+}

@@ -147,7 +147,7 @@ impl Structure for BeamOnFoundation {
             f[2 * i] += k * gap;
             strain += 0.5 * k * gap * gap;
         }
-        StoredEnergy { strain, hourglass: 0.0 }
+        StoredEnergy { strain, hourglass: 0.0, contact: 0.0 }
     }
 
     fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {

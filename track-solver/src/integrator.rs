@@ -27,6 +27,30 @@ pub trait Structure {
     /// Add damping forces of velocities `v` at displacements `u` to `f` (default: none); `u` lets contact damping act
     /// only where a contact is closed.
     fn add_damping_forces(&self, _u: &[f64], _v: &[f64], _f: &mut [f64]) {}
+    /// Number of history variables (friction states) the structure keeps in an [`ExplicitState`] (default 0).
+    fn history_len(&self) -> usize {
+        0
+    }
+    /// Add the history-dependent forces (Coulomb friction by return mapping) of displacements `u` to `f`, updating
+    /// `history`; called once per step. Returns the energy stored in the history springs and the energy dissipated
+    /// by slip in this step.
+    fn add_history_forces(&self, _u: &[f64], _history: &mut [f64], _f: &mut [f64]) -> HistoryEnergy {
+        HistoryEnergy::default()
+    }
+    /// The linear(ised) force operator that bounds the stable step: every contact closed, every friction spring
+    /// sticking. Default: the internal forces.
+    fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
+        self.internal_forces(u, f);
+    }
+}
+
+/// Energy of history-dependent forces [J].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HistoryEnergy {
+    /// Stored in the (sticking) friction springs.
+    pub stored: f64,
+    /// Dissipated by slip in the step.
+    pub dissipated: f64,
 }
 
 /// Energy stored in the structure [J].
@@ -36,6 +60,8 @@ pub struct StoredEnergy {
     pub strain: f64,
     /// Energy stored in hourglass control.
     pub hourglass: f64,
+    /// Energy stored in penalty contacts (and, in an explicit state, in sticking friction springs).
+    pub contact: f64,
 }
 
 /// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
@@ -59,7 +85,7 @@ pub fn stable_step<S: Structure>(structure: &S) -> f64 {
         for &d in &fixed {
             x[d] = 0.0;
         }
-        structure.internal_forces(&x, &mut f);
+        structure.linearised_forces(&x, &mut f);
         let (mut num, mut den, mut norm) = (0.0, 0.0, 0.0);
         for i in 0..n {
             num += x[i] * f[i];
@@ -91,6 +117,10 @@ pub struct ExplicitState {
     pub dt: f64,
     /// Energies after the last step [J].
     pub energy: Energies,
+    /// History variables of the structure (friction states; allocated on the first step).
+    pub history: Vec<f64>,
+    /// Accelerations ü_{n−1} of the last step taken [m/s² or rad/s²] (allocated on the first step), for probes.
+    pub acceleration: Vec<f64>,
     previous_external: Vec<f64>,
     previous_displacement: Vec<f64>,
     initial_energy: Option<f64>,
@@ -105,6 +135,8 @@ pub struct Energies {
     pub strain: f64,
     /// Hourglass energy.
     pub hourglass: f64,
+    /// Energy stored in penalty contacts and sticking friction springs.
+    pub contact: f64,
     /// Work done by the external forces.
     pub external_work: f64,
     /// Energy dissipated by damping.
@@ -112,9 +144,14 @@ pub struct Energies {
 }
 
 impl Energies {
-    /// Kinetic + strain + hourglass + dissipated − external work: constant.
+    /// Kinetic + strain + hourglass + contact + dissipated − external work: constant.
     pub fn balance(&self) -> f64 {
-        self.kinetic + self.strain + self.hourglass + self.dissipated - self.external_work
+        self.kinetic + self.stored() + self.dissipated - self.external_work
+    }
+
+    /// Strain + hourglass + contact energy.
+    pub fn stored(&self) -> f64 {
+        self.strain + self.hourglass + self.contact
     }
 }
 
@@ -153,7 +190,7 @@ pub fn relax<S: Structure>(
     let window = window.max(1);
     for taken in (window..=max_steps).step_by(window as usize) {
         state.advance(structure, window, checks, &mut external)?;
-        let stored = (state.energy.strain + state.energy.hourglass).abs().max(f64::MIN_POSITIVE);
+        let stored = state.energy.stored().abs().max(f64::MIN_POSITIVE);
         ratio = kinetic(&state.velocity) / stored;
         if ratio <= tolerance {
             return Ok(taken);
@@ -183,6 +220,8 @@ impl ExplicitState {
             start_time,
             dt,
             energy: Energies::default(),
+            history: Vec::new(),
+            acceleration: Vec::new(),
             initial_energy: None,
         })
     }
@@ -216,9 +255,17 @@ impl ExplicitState {
         let mut f_int = vec![0.0; n];
         let mut f_damp = vec![0.0; n];
         let mut f_ext = vec![0.0; n];
+        if self.history.len() != structure.history_len() {
+            self.history = vec![0.0; structure.history_len()];
+        }
+        if self.acceleration.len() != n {
+            self.acceleration = vec![0.0; n];
+        }
         for _ in 0..steps {
             let t = self.time();
-            let stored = structure.internal_forces(&self.displacement, &mut f_int);
+            let mut stored = structure.internal_forces(&self.displacement, &mut f_int);
+            let friction = structure.add_history_forces(&self.displacement, &mut self.history, &mut f_int);
+            stored.contact += friction.stored;
             f_damp.iter_mut().for_each(|x| *x = 0.0);
             structure.add_damping_forces(&self.displacement, &self.velocity, &mut f_damp);
             f_ext.iter_mut().for_each(|x| *x = 0.0);
@@ -230,6 +277,7 @@ impl ExplicitState {
                 work += 0.5 * (self.previous_external[i] + f_ext[i]) * du;
                 dissipated += f_damp[i] * du;
                 let a = if fixed[i] { 0.0 } else { (f_ext[i] - f_int[i] - f_damp[i]) / mass[i] };
+                self.acceleration[i] = a;
                 let old = self.velocity[i];
                 let new = if fixed[i] { 0.0 } else if first { old + 0.5 * self.dt * a } else { old + self.dt * a };
                 kinetic += 0.5 * mass[i] * if first { old * old } else { old * new };
@@ -242,10 +290,11 @@ impl ExplicitState {
                 kinetic,
                 strain: stored.strain,
                 hourglass: stored.hourglass,
+                contact: stored.contact,
                 external_work: self.energy.external_work + work,
-                dissipated: self.energy.dissipated + dissipated,
+                dissipated: self.energy.dissipated + dissipated + friction.dissipated,
             };
-            let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass);
+            let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
             self.step += 1;
             if self.step.is_multiple_of(checks.check_interval.max(1)) {
                 self.check(initial, checks)?;
@@ -267,7 +316,7 @@ impl ExplicitState {
             return Err(TrackError::Diverged { time: self.time(), step: self.step, dof, why: "non-finite displacement".into() });
         }
         let e = &self.energy;
-        let stored = e.kinetic + e.strain + e.hourglass;
+        let stored = e.kinetic + e.stored();
         let scale = e.external_work.abs() + initial.abs();
         if stored > checks.blow_up_factor * scale.max(f64::MIN_POSITIVE) {
             let (dof, _) = worst(&self.velocity);

@@ -11,5 +11,6 @@ pub mod mesh;
 pub mod rail;
 pub mod solid;
 pub mod statics;
+pub mod track;
 
 pub use error::TrackError;

@@ -147,7 +147,7 @@ impl Structure for Solid {
         let (u3, _) = u.as_chunks::<3>();
         let (f3, _) = f.as_chunks_mut::<3>();
         let e = Solid::internal_forces(self, u3, f3);
-        StoredEnergy { strain: e.strain, hourglass: e.hourglass }
+        StoredEnergy { strain: e.strain, hourglass: e.hourglass, contact: 0.0 }
     }
 }
 
@@ -166,4 +166,28 @@ fn max_face_area(x: &[[f64; 3]; 8]) -> f64 {
 
 fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+impl Solid {
+    /// Stress (σxx, σyy, σzz, σxy, σyz, σzx) [Pa] of element `e` at natural point `p` ∈ [−1, 1]³ from the trilinear
+    /// displacement field of its nodes: at the centre the uniform stress, at a face the stress including the linear
+    /// (bending) variation that the one-point stress lacks — e.g. the surface stress of a one-element-thick plate.
+    pub fn stress_at(&self, e: usize, p: [f64; 3], u: &[[f64; 3]]) -> [f64; 6] {
+        use crate::element::reference::{adjugate, determinant, jacobian, shape_derivatives};
+        let nodes = self.connectivity[e];
+        let x = nodes.map(|n| self.coordinates[n as usize]);
+        let j = jacobian(&x, &p);
+        let (det, adj) = (determinant(&j), adjugate(&j));
+        let dn = shape_derivatives(&p);
+        let mut grad = [[0.0; 3]; 3];
+        for (i, &n) in nodes.iter().enumerate() {
+            let g: [f64; 3] = std::array::from_fn(|m| (0..3).map(|k| adj[m][k] * dn[i][k]).sum::<f64>() / det);
+            for a in 0..3 {
+                for b in 0..3 {
+                    grad[a][b] += u[n as usize][a] * g[b];
+                }
+            }
+        }
+        self.shapes[self.shape_of[e] as usize].stress_of_gradient(&grad)
+    }
 }

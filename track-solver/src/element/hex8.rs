@@ -173,6 +173,20 @@ impl Hex8 {
         Ok(Self { volume, gradient, hourglass, hourglass_stiffness, lambda, mu })
     }
 
+    /// Stress (σxx, σyy, σzz, σxy, σyz, σzx) [Pa] of a displacement gradient ∂u_i/∂x_j.
+    pub fn stress_of_gradient(&self, grad: &[[f64; 3]; 3]) -> [f64; 6] {
+        let trace = grad[0][0] + grad[1][1] + grad[2][2];
+        let (l, m) = (self.lambda, self.mu);
+        [
+            l * trace + 2.0 * m * grad[0][0],
+            l * trace + 2.0 * m * grad[1][1],
+            l * trace + 2.0 * m * grad[2][2],
+            m * (grad[0][1] + grad[1][0]),
+            m * (grad[1][2] + grad[2][1]),
+            m * (grad[2][0] + grad[0][2]),
+        ]
+    }
+
     /// Internal forces for nodal displacements `u`.
     #[inline]
     pub fn internal_forces(&self, u: &[[f64; 3]; 8]) -> ElementForces {

@@ -1,0 +1,296 @@
+//! The slab track as a [`Structure`]: internal, damping and friction forces.
+//!
+//! - Concrete: hex8 with assumed-strain stabilisation ([`crate::solid::Solid`]); rails: [`crate::rail::Rail`].
+//! - Fastener: f = K·(u_rail − u_slab) per direction (K_x, K_y, K_z), roll moment k_v·b²/12·θ_x on the rail (the
+//!   slab's own rotation is neglected), dampers C on the relative velocities; linear in tension and compression.
+//! - Groove cushion: linear springs in x and y between the SCC-bottom and plate-top nodes.
+//! - Isolation layer: gap g = u_z,upper − u_z,lower + g₀; normal force k_n·A·⟨−g⟩ (compression only), energy
+//!   ½k_n·A·g² while closed.
+//! - Subgrade: gap g = u_z − z_s(x) with the surface elevation z_s (the heave); force k_s·A·⟨−g⟩, damping
+//!   c_s·A·(u̇_z − ż_s) while in contact (ż_s the ground's rate while a heave is ramped).
+//! - Coulomb friction on both interfaces by an elastic predictor and return mapping (Wriggers 2006, §5.2):
+//!   trial f_t = f_t,old + k_t·A·Δs with Δs the tangential relative displacement since the last step; if
+//!   |f_t| > μ·f_n it is scaled back to the cone. The dissipation of a step is the work of the mean force over it
+//!   less the change of the stored energy |f_t|²/(2k_t A) — slip work, and the energy released when a falling normal
+//!   force shrinks the cone. An open contact carries no tangential force. History per contact: (f_t,x, f_t,y, s_x, s_y).
+//! - Optional relaxation damping: mass-proportional α·m·u̇ and, on closed interface springs, dashpots 2ζ·√(k·m_r)
+//!   (m_r the pair's reduced mass; on the subgrade relative to the ground's rate).
+
+use super::model::SlabTrack;
+use crate::integrator::{HistoryEnergy, StoredEnergy, Structure};
+use crate::rail::RAIL_DOFS;
+
+/// History variables per contact.
+const HISTORY: usize = 4;
+
+/// Which contacts act.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum ContactMode<'a> {
+    /// By their gaps (compression only).
+    Actual,
+    /// Every contact closed (the linearised operator).
+    AllClosed,
+    /// As given (isolation pairs, then support nodes), bilateral where closed — the static solver's inner problem.
+    Frozen(&'a [bool]),
+}
+
+impl ContactMode<'_> {
+    #[inline]
+    fn acts(&self, contact: usize, gap: f64) -> bool {
+        match self {
+            ContactMode::Actual => gap < 0.0,
+            ContactMode::AllClosed => true,
+            ContactMode::Frozen(closed) => closed[contact],
+        }
+    }
+}
+
+impl SlabTrack {
+    fn fastener_stiffness(&self) -> [f64; 4] {
+        let f = &self.parameters.fastener;
+        [f.longitudinal_stiffness, f.lateral_stiffness, f.vertical_stiffness, f.vertical_stiffness * f.foot_width * f.foot_width / 12.0]
+    }
+
+    fn fastener_damping(&self) -> [f64; 4] {
+        let f = &self.parameters.fastener;
+        [f.longitudinal_damping, f.lateral_damping, f.vertical_damping, f.vertical_damping * f.foot_width * f.foot_width / 12.0]
+    }
+
+    /// Gap of isolation pair `i` [m].
+    pub fn isolation_gap_of(&self, u: &[f64], i: usize) -> f64 {
+        let q = &self.isolation[i];
+        u[3 * q.upper + 2] - u[3 * q.lower + 2] + self.isolation_gap[i]
+    }
+
+    /// Gap of support node `i` above the subgrade surface [m].
+    pub fn support_gap_of(&self, u: &[f64], i: usize) -> f64 {
+        u[3 * self.support[i].node + 2] - self.surface[i]
+    }
+
+    /// Forces of everything but friction, with the contacts acting as `mode` says.
+    pub(crate) fn elastic_forces(&self, u: &[f64], f: &mut [f64], mode: ContactMode) -> StoredEnergy {
+        f.iter_mut().for_each(|x| *x = 0.0);
+        let ns = 3 * self.solid.nodes();
+        let (u3, _) = u[..ns].as_chunks::<3>();
+        let (f3, _) = f[..ns].as_chunks_mut::<3>();
+        let concrete = self.solid.internal_forces(u3, f3);
+        let mut energy = StoredEnergy { strain: concrete.strain, hourglass: concrete.hourglass, contact: 0.0 };
+        for r in 0..2 {
+            let (off, len) = (self.rail_offset(r), RAIL_DOFS * self.rails[r].nodes());
+            energy.strain += self.rails[r].add_internal_forces(&u[off..off + len], &mut f[off..off + len]);
+        }
+        let k = self.fastener_stiffness();
+        for link in &self.fasteners {
+            let (rn, sn) = (self.rail_offset(link.rail) + RAIL_DOFS * link.rail_node, 3 * link.slab_node);
+            for c in 0..3 {
+                let d = u[rn + c] - u[sn + c];
+                f[rn + c] += k[c] * d;
+                f[sn + c] -= k[c] * d;
+                energy.strain += 0.5 * k[c] * d * d;
+            }
+            f[rn + 3] += k[3] * u[rn + 3];
+            energy.strain += 0.5 * k[3] * u[rn + 3] * u[rn + 3];
+        }
+        for link in &self.cushions {
+            for c in 0..2 {
+                let d = u[3 * link.upper + c] - u[3 * link.lower + c];
+                f[3 * link.upper + c] += link.stiffness * d;
+                f[3 * link.lower + c] -= link.stiffness * d;
+                energy.strain += 0.5 * link.stiffness * d * d;
+            }
+        }
+        let kn = self.parameters.isolation.normal_stiffness;
+        for (i, q) in self.isolation.iter().enumerate() {
+            let g = self.isolation_gap_of(u, i);
+            if mode.acts(i, g) {
+                let k = kn * q.area;
+                f[3 * q.upper + 2] += k * g;
+                f[3 * q.lower + 2] -= k * g;
+                energy.contact += 0.5 * k * g * g;
+            }
+        }
+        let ks = self.parameters.subgrade.stiffness;
+        let ni = self.isolation.len();
+        for (i, s) in self.support.iter().enumerate() {
+            let g = self.support_gap_of(u, i);
+            if mode.acts(ni + i, g) {
+                let k = ks * s.area;
+                f[3 * s.node + 2] += k * g;
+                energy.contact += 0.5 * k * g * g;
+            }
+        }
+        energy
+    }
+
+    /// Coulomb friction of both interfaces (return mapping, updating `history`) with the normal forces of `mode`.
+    pub(crate) fn friction_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64], mode: ContactMode) -> HistoryEnergy {
+        let mut energy = HistoryEnergy::default();
+        let iso = &self.parameters.isolation;
+        for (i, q) in self.isolation.iter().enumerate() {
+            let g = self.isolation_gap_of(u, i);
+            let normal = if mode.acts(i, g) { -iso.normal_stiffness * q.area * g } else { 0.0 };
+            let s = [u[3 * q.upper] - u[3 * q.lower], u[3 * q.upper + 1] - u[3 * q.lower + 1]];
+            let h = &mut history[HISTORY * i..HISTORY * (i + 1)];
+            let (t, stored, dissipated) = friction(h, normal, s, iso.tangential_stiffness * q.area, iso.friction);
+            for c in 0..2 {
+                f[3 * q.upper + c] += t[c];
+                f[3 * q.lower + c] -= t[c];
+            }
+            energy.stored += stored;
+            energy.dissipated += dissipated;
+        }
+        let sub = &self.parameters.subgrade;
+        let base = HISTORY * self.isolation.len();
+        for (i, s) in self.support.iter().enumerate() {
+            let g = self.support_gap_of(u, i);
+            let normal = if mode.acts(self.isolation.len() + i, g) { -sub.stiffness * s.area * g } else { 0.0 };
+            let d = [u[3 * s.node], u[3 * s.node + 1]];
+            let h = &mut history[base + HISTORY * i..base + HISTORY * (i + 1)];
+            let (t, stored, dissipated) = friction(h, normal, d, sub.tangential_stiffness * s.area, sub.friction);
+            f[3 * s.node] += t[0];
+            f[3 * s.node + 1] += t[1];
+            energy.stored += stored;
+            energy.dissipated += dissipated;
+        }
+        energy
+    }
+
+    fn reduced_mass(&self, a: usize, b: Option<usize>) -> f64 {
+        let ma = self.solid.mass[a];
+        match b {
+            Some(b) => ma * self.solid.mass[b] / (ma + self.solid.mass[b]),
+            None => ma,
+        }
+    }
+}
+
+/// Return mapping of one contact: `normal` the normal force (≤ 0: open), `s` the tangential relative displacement,
+/// `k` the tangential stiffness, `mu` the friction coefficient; updates `h` and returns (force, stored, dissipated).
+fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64) -> ([f64; 2], f64, f64) {
+    let old = [h[0], h[1]];
+    let step = [s[0] - h[2], s[1] - h[3]];
+    let trial = [old[0] + k * step[0], old[1] + k * step[1]];
+    h[2] = s[0];
+    h[3] = s[1];
+    let force = if normal <= 0.0 {
+        [0.0; 2]
+    } else {
+        let size = (trial[0] * trial[0] + trial[1] * trial[1]).sqrt();
+        let cap = mu * normal;
+        if size > cap { [trial[0] * cap / size, trial[1] * cap / size] } else { trial }
+    };
+    h[0] = force[0];
+    h[1] = force[1];
+    let energy = |f: [f64; 2]| (f[0] * f[0] + f[1] * f[1]) / (2.0 * k);
+    // Work of the mean force over the step less the change of the stored energy: the slip work, and the stored
+    // energy released when a falling normal force shrinks the cone or the contact opens.
+    let work = 0.5 * ((old[0] + force[0]) * step[0] + (old[1] + force[1]) * step[1]);
+    (force, energy(force), work - (energy(force) - energy(old)))
+}
+
+impl Structure for SlabTrack {
+    fn dofs(&self) -> usize {
+        self.masses.len()
+    }
+
+    fn masses(&self) -> Vec<f64> {
+        self.masses.clone()
+    }
+
+    fn fixed_dofs(&self) -> Vec<usize> {
+        Vec::new()
+    }
+
+    fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy {
+        self.elastic_forces(u, f, ContactMode::Actual)
+    }
+
+    fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
+        self.elastic_forces(u, f, ContactMode::AllClosed);
+        let (kt, ks) = (self.parameters.isolation.tangential_stiffness, self.parameters.subgrade.tangential_stiffness);
+        for q in &self.isolation {
+            for c in 0..2 {
+                let d = kt * q.area * (u[3 * q.upper + c] - u[3 * q.lower + c]);
+                f[3 * q.upper + c] += d;
+                f[3 * q.lower + c] -= d;
+            }
+        }
+        for s in &self.support {
+            for c in 0..2 {
+                f[3 * s.node + c] += ks * s.area * u[3 * s.node + c];
+            }
+        }
+    }
+
+    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
+        let c = self.fastener_damping();
+        for link in &self.fasteners {
+            let (rn, sn) = (self.rail_offset(link.rail) + RAIL_DOFS * link.rail_node, 3 * link.slab_node);
+            for d in 0..3 {
+                let dv = c[d] * (v[rn + d] - v[sn + d]);
+                f[rn + d] += dv;
+                f[sn + d] -= dv;
+            }
+            f[rn + 3] += c[3] * v[rn + 3];
+        }
+        let cs = self.parameters.subgrade.damping;
+        let (ks, kn) = (self.parameters.subgrade.stiffness, self.parameters.isolation.normal_stiffness);
+        for (i, s) in self.support.iter().enumerate() {
+            if self.support_gap_of(u, i) < 0.0 {
+                let mut c = cs * s.area;
+                if self.contact_damping > 0.0 {
+                    c += 2.0 * self.contact_damping * (ks * s.area * self.reduced_mass(s.node, None)).sqrt();
+                }
+                // relative to the ground, which moves while a heave is ramped
+                let ground = self.surface_rate.get(i).copied().unwrap_or(0.0);
+                f[3 * s.node + 2] += c * (v[3 * s.node + 2] - ground);
+            }
+        }
+        if self.contact_damping > 0.0 {
+            for (i, q) in self.isolation.iter().enumerate() {
+                if self.isolation_gap_of(u, i) < 0.0 {
+                    let c = 2.0 * self.contact_damping * (kn * q.area * self.reduced_mass(q.upper, Some(q.lower))).sqrt();
+                    let dv = c * (v[3 * q.upper + 2] - v[3 * q.lower + 2]);
+                    f[3 * q.upper + 2] += dv;
+                    f[3 * q.lower + 2] -= dv;
+                }
+            }
+        }
+        if self.mass_damping != 0.0 {
+            for (k, fk) in f.iter_mut().enumerate() {
+                *fk += self.mass_damping * self.masses[k] * v[k];
+            }
+        }
+    }
+
+    fn history_len(&self) -> usize {
+        HISTORY * (self.isolation.len() + self.support.len())
+    }
+
+    fn add_history_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64]) -> HistoryEnergy {
+        self.friction_forces(u, history, f, ContactMode::Actual)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The return mapping sticks inside the cone (no dissipation), slides on it with the dissipation of the slip, and
+    /// releases an open contact, dissipating what its spring stored.
+    #[test]
+    fn friction_sticks_slides_and_releases() {
+        let mut h = [0.0; 4];
+        let (f, stored, d) = friction(&mut h, 100.0, [1e-3, 0.0], 1e4, 0.5);
+        assert_eq!((f, d), ([10.0, 0.0], 0.0));
+        assert!((stored - 10.0 * 10.0 / 2e4).abs() < 1e-15);
+        let (f, _, d) = friction(&mut h, 100.0, [1e-2, 0.0], 1e4, 0.5);
+        assert!((f[0] - 50.0).abs() < 1e-12 && f[1] == 0.0, "{f:?}");
+        // mean force (10 + 50)/2 over 9e-3 less the stored change (50² − 10²)/2e4
+        assert!((d - (30.0 * 9e-3 - (2500.0 - 100.0) / 2e4)).abs() < 1e-12, "{d}");
+        let (f, stored, d) = friction(&mut h, -1.0, [1e-2, 0.0], 1e4, 0.5);
+        assert_eq!((f, stored), ([0.0; 2], 0.0));
+        assert!((d - 2500.0 / 2e4).abs() < 1e-12, "opening releases the stored energy: {d}");
+        assert_eq!(h[..2], [0.0, 0.0]);
+    }
+}

@@ -1,0 +1,20 @@
+//! The CRTS III slab track of the paper (§2.1, Table 2): rails on fasteners, slabs with their bonded
+//! self-compacting-concrete layer, the isolation layer, foundation plates with grooves and cushions, and the subgrade
+//! with its heave.
+//!
+//! - [`params`]: the parameters, defaults with sources, validation;
+//! - [`layout`]: where the components sit and the grids;
+//! - [`model`]: the assembled model and its links;
+//! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping).
+
+pub mod forces;
+pub mod layout;
+pub mod model;
+pub mod params;
+pub mod preload;
+pub mod probes;
+pub mod statics;
+pub mod variants;
+
+pub use model::SlabTrack;
+pub use params::TrackParameters;

@@ -1,0 +1,319 @@
+//! The implicit static solution of the slab track: the preload's method (b).
+//!
+//! Equilibrium r(u) = f − F(u) = 0 with F the same force laws the explicit solver uses (concrete, rails, fasteners,
+//! cushions, compression-only penalty contacts, Coulomb friction by return mapping from the previous equilibrium).
+//! Solved by the initial-stiffness (modified Newton) method: u ← u + K⁻¹·r(u) with K the linear stiffness plus, for
+//! every closed contact, its normal penalty spring and its stick spring (open contacts keep 1e-6 of both so K stays
+//! definite). K is at least as stiff as the tangent wherever friction slips, so the iteration contracts; it is
+//! refactored only when a contact opens or closes. Converged when no contact changed in the last iteration and the
+//! largest out-of-balance force is ≤ `tolerance` × the largest load. Because the residual uses the explicit solver's
+//! own force laws, the two preload methods differ only by how far each is converged and by the load path (the
+//! heave is applied in `increments` equal steps, each from the previous equilibrium, as the explicit ramp does).
+//!
+//! The fixed-point iteration converges linearly where friction slips (the stick springs are stiffer than the slipping
+//! contact); Anderson acceleration (Walker & Ni, SIAM J. Numer. Anal. 49:1715, 2011; depth 6, restarted when the
+//! contact set changes) speeds it up without extra factorisations.
+//!
+//! The sparsity pattern holds every contact's entries whether active or not, so the symbolic Cholesky factorisation
+//! (faer) and the order of the values are computed once; a status change only refills the values and refactors.
+
+use faer::Side;
+use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
+use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
+
+use super::forces::ContactMode;
+use super::model::SlabTrack;
+use crate::error::TrackError;
+use crate::integrator::Structure;
+use crate::rail::RAIL_DOFS;
+
+/// An equilibrium of the track.
+#[derive(Debug, Clone)]
+pub struct Equilibrium {
+    /// Displacements [m, rad].
+    pub displacement: Vec<f64>,
+    /// Friction history (per contact: tangential force x, y [N]; tangential slide x, y [m]) as the explicit solver
+    /// keeps it ([`crate::integrator::Structure::add_history_forces`]).
+    pub history: Vec<f64>,
+    /// Iterations taken by the last load step.
+    pub iterations: usize,
+    /// Factorisations done by the last load step.
+    pub factorisations: usize,
+}
+
+impl Equilibrium {
+    /// The unloaded state of `track`: zero displacements, no friction force.
+    pub fn at_rest(track: &SlabTrack) -> Self {
+        Self { displacement: vec![0.0; track.dofs()], history: vec![0.0; track.history_len()], iterations: 0, factorisations: 0 }
+    }
+}
+
+/// The assembled pattern of the track's stiffness with the positions of the contact entries.
+pub struct StaticSolver {
+    dofs: usize,
+    symbolic: SymbolicSparseColMat<usize>,
+    argsort: Argsort<usize>,
+    llt: SymbolicLlt<usize>,
+    /// Values of the constant part; the contacts' entries follow in the pattern (normal, tangential x, y; three
+    /// entries each for a pair, one for a support node).
+    base: Vec<f64>,
+}
+
+/// Lower-triangle entries of a spring k between degrees of freedom a and b (b = None: to ground).
+fn spring(indices: &mut Vec<Pair<usize, usize>>, values: &mut Vec<f64>, a: usize, b: Option<usize>, k: f64) {
+    let mut push = |r: usize, c: usize, v: f64| {
+        let (r, c) = if r >= c { (r, c) } else { (c, r) };
+        indices.push(Pair { row: r, col: c });
+        values.push(v);
+    };
+    push(a, a, k);
+    if let Some(b) = b {
+        push(b, b, k);
+        push(a, b, -k);
+    }
+}
+
+impl StaticSolver {
+    /// Assemble the pattern and the constant part of the stiffness, and factorise the pattern symbolically.
+    pub fn new(track: &SlabTrack) -> Result<Self, TrackError> {
+        let n = track.dofs();
+        let mut indices = Vec::new();
+        let mut values = Vec::new();
+        // Concrete: each shape's 24×24 matrix from its linear force function, then every element of that shape.
+        let shapes: Vec<[[f64; 24]; 24]> = track
+            .solid
+            .shapes
+            .iter()
+            .map(|h| {
+                let mut k = [[0.0; 24]; 24];
+                for j in 0..24 {
+                    let mut u = [[0.0; 3]; 8];
+                    u[j / 3][j % 3] = 1.0;
+                    let f = h.internal_forces(&u).force;
+                    for i in 0..24 {
+                        k[i][j] = f[i / 3][i % 3];
+                    }
+                }
+                k
+            })
+            .collect();
+        for (nodes, &shape) in track.solid.connectivity.iter().zip(&track.solid.shape_of) {
+            let k = &shapes[shape as usize];
+            for i in 0..24 {
+                let r = 3 * nodes[i / 3] as usize + i % 3;
+                for j in 0..24 {
+                    let c = 3 * nodes[j / 3] as usize + j % 3;
+                    if r >= c && k[i][j] != 0.0 {
+                        indices.push(Pair { row: r, col: c });
+                        values.push(k[i][j]);
+                    }
+                }
+            }
+        }
+        for r in 0..2 {
+            let mut t = Vec::new();
+            track.rails[r].stiffness_triplets(track.rail_offset(r), &mut t);
+            for (i, j, v) in t {
+                if i >= j {
+                    indices.push(Pair { row: i, col: j });
+                    values.push(v);
+                }
+            }
+        }
+        let f = &track.parameters.fastener;
+        let kf = [f.longitudinal_stiffness, f.lateral_stiffness, f.vertical_stiffness];
+        for link in &track.fasteners {
+            let (rn, sn) = (track.rail_offset(link.rail) + RAIL_DOFS * link.rail_node, 3 * link.slab_node);
+            for c in 0..3 {
+                spring(&mut indices, &mut values, rn + c, Some(sn + c), kf[c]);
+            }
+            spring(&mut indices, &mut values, rn + 3, None, f.vertical_stiffness * f.foot_width * f.foot_width / 12.0);
+        }
+        for link in &track.cushions {
+            for c in 0..2 {
+                spring(&mut indices, &mut values, 3 * link.upper + c, Some(3 * link.lower + c), link.stiffness);
+            }
+        }
+        let base_len = values.len();
+        for q in &track.isolation {
+            for c in [2, 0, 1] {
+                spring(&mut indices, &mut values, 3 * q.upper + c, Some(3 * q.lower + c), 0.0);
+            }
+        }
+        for s in &track.support {
+            for c in [2, 0, 1] {
+                spring(&mut indices, &mut values, 3 * s.node + c, None, 0.0);
+            }
+        }
+        let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &indices)
+            .map_err(|e| TrackError::Solver { what: "assembling the stiffness pattern", why: format!("{e:?}") })?;
+        let llt = SymbolicLlt::try_new(symbolic.as_ref(), Side::Lower)
+            .map_err(|e| TrackError::Solver { what: "symbolic Cholesky factorisation", why: format!("{e:?}") })?;
+        values.truncate(base_len);
+        Ok(Self { dofs: n, symbolic, argsort, llt, base: values })
+    }
+
+    /// Solve one load step of `t` (the track the solver was built for): loads `f` on its current subgrade surface, from the equilibrium `from`; the
+    /// largest out-of-balance force at the end is ≤ `tolerance` × the largest load.
+    pub fn solve(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium, tolerance: f64) -> Result<Equilibrium, TrackError> {
+        let n = self.dofs;
+        if t.dofs() != n || from.displacement.len() != n || from.history.len() != t.history_len() {
+            return Err(TrackError::InvalidParameter {
+                name: "track degrees of freedom",
+                value: t.dofs() as f64,
+                range: "those of the track the solver (and the starting equilibrium) was built for",
+            });
+        }
+        if f.len() != n {
+            return Err(TrackError::InvalidParameter { name: "load vector length", value: f.len() as f64, range: "the track's degrees of freedom" });
+        }
+        let iso = &t.parameters.isolation;
+        let sub = &t.parameters.subgrade;
+        let ni = t.isolation.len();
+        let closed_of = |u: &[f64]| -> Vec<bool> {
+            (0..ni).map(|c| t.isolation_gap_of(u, c) <= 0.0).chain((0..t.support.len()).map(|c| t.support_gap_of(u, c) <= 0.0)).collect()
+        };
+        let load = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
+        let mut u = from.displacement.clone();
+        let mut closed = closed_of(&u);
+        let (mut iterations, mut factorisations) = (0, 0);
+        let started = std::time::Instant::now();
+        let mut force = vec![0.0; n];
+        let mut residual_ratio = f64::INFINITY;
+        for outer in 1..=MAX_STATUS_CHANGES {
+            // Outer: the normal contact status. Inner: equilibrium with that status frozen (bilateral springs),
+            // friction by return mapping, accelerated fixed point on the factorised stiffness.
+            let mut values = self.base.clone();
+            for (c, &is_closed) in closed.iter().enumerate() {
+                let (area, kn, kt, pair) = if c < ni {
+                    (t.isolation[c].area, iso.normal_stiffness, iso.tangential_stiffness, true)
+                } else {
+                    (t.support[c - ni].area, sub.stiffness, sub.tangential_stiffness, false)
+                };
+                let scale = if is_closed { 1.0 } else { 1e-6 };
+                for k in [if is_closed { kn * area } else { 0.0 }, kt * area * scale, kt * area * scale] {
+                    values.push(k);
+                    if pair {
+                        values.push(k);
+                        values.push(-k);
+                    }
+                }
+            }
+            let k = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, &values)
+                .map_err(|e| TrackError::Solver { what: "filling the stiffness matrix", why: format!("{e:?}") })?;
+            let llt = Llt::try_new_with_symbolic(self.llt.clone(), k.as_ref(), Side::Lower).map_err(|e| TrackError::Solver {
+                what: "numeric Cholesky factorisation",
+                why: format!(
+                    "{e:?} with {} of {} contacts closed: the track is not held (does every foundation plate rest on the subgrade?)",
+                    closed.iter().filter(|c| **c).count(),
+                    closed.len()
+                ),
+            })?;
+            factorisations += 1;
+            let factorised = started.elapsed();
+            let mut anderson = Anderson::new(ANDERSON_DEPTH);
+            let mut history = from.history.clone();
+            let mut converged = false;
+            for _ in 0..MAX_INNER {
+                iterations += 1;
+                t.elastic_forces(&u, &mut force, ContactMode::Frozen(&closed));
+                history.copy_from_slice(&from.history);
+                t.friction_forces(&u, &mut history, &mut force, ContactMode::Frozen(&closed));
+                let r: Vec<f64> = f.iter().zip(&force).map(|(a, b)| a - b).collect();
+                residual_ratio = r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / load;
+                if !residual_ratio.is_finite() {
+                    return Err(TrackError::Solver { what: "static solve", why: format!("non-finite out-of-balance force after {iterations} iterations") });
+                }
+                if residual_ratio <= tolerance {
+                    converged = true;
+                    break;
+                }
+                let rhs = faer::Mat::<f64>::from_fn(n, 1, |i, _| r[i]);
+                let du = llt.solve(&rhs);
+                anderson.step(&mut u, (0..n).map(|i| du[(i, 0)]).collect());
+            }
+            // A closed contact that pulls opens; an open one that penetrates closes.
+            let now: Vec<bool> = (0..closed.len())
+                .map(|c| {
+                    let g = if c < ni { t.isolation_gap_of(&u, c) } else { t.support_gap_of(&u, c - ni) };
+                    if closed[c] { g <= 0.0 } else { g < 0.0 }
+                })
+                .collect();
+            let changed = now.iter().zip(&closed).filter(|(a, b)| a != b).count();
+            if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
+                eprintln!(
+                    "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed, {:?} (factorised at {factorised:?})",
+                    started.elapsed()
+                );
+            }
+            if changed == 0 && converged {
+                return Ok(Equilibrium { displacement: u, history, iterations, factorisations });
+            }
+            closed = now;
+        }
+        Err(TrackError::Solver {
+            what: "static equilibrium iteration",
+            why: format!(
+                "no equilibrium after {MAX_STATUS_CHANGES} contact-status passes: out-of-balance force / load {residual_ratio:e} (tolerance {tolerance:e})"
+            ),
+        })
+    }
+}
+
+/// Most contact-status passes per load step.
+const MAX_STATUS_CHANGES: usize = 100;
+
+/// Most equilibrium iterations per status pass.
+const MAX_INNER: usize = 500;
+
+/// Depth of the Anderson acceleration.
+const ANDERSON_DEPTH: usize = 6;
+
+/// Anderson acceleration of the fixed-point map x ← x + g(x): with the differences ΔX, ΔG of the last m iterates
+/// and updates, γ = argmin ‖g − ΔG·γ‖ and x ← x + g − (ΔX + ΔG)·γ.
+struct Anderson {
+    depth: usize,
+    last: Option<(Vec<f64>, Vec<f64>)>,
+    dx: std::collections::VecDeque<Vec<f64>>,
+    dg: std::collections::VecDeque<Vec<f64>>,
+}
+
+impl Anderson {
+    fn new(depth: usize) -> Self {
+        Self { depth, last: None, dx: Default::default(), dg: Default::default() }
+    }
+
+    fn step(&mut self, x: &mut [f64], g: Vec<f64>) {
+        if let Some((x0, g0)) = self.last.take() {
+            self.dx.push_back(x.iter().zip(&x0).map(|(a, b)| a - b).collect());
+            self.dg.push_back(g.iter().zip(&g0).map(|(a, b)| a - b).collect());
+            if self.dx.len() > self.depth {
+                self.dx.pop_front();
+                self.dg.pop_front();
+            }
+        }
+        self.last = Some((x.to_vec(), g.clone()));
+        let m = self.dg.len();
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        let gamma = if m > 0 {
+            let a = nalgebra::DMatrix::<f64>::from_fn(m, m, |i, j| dot(&self.dg[i], &self.dg[j]));
+            let b = nalgebra::DVector::<f64>::from_fn(m, |i, _| dot(&self.dg[i], &g));
+            // Regularised normal equations (Tikhonov 1e-12 relative) keep nearly dependent histories harmless.
+            let trace = (0..m).map(|i| a[(i, i)]).sum::<f64>().max(f64::MIN_POSITIVE);
+            let a = a + nalgebra::DMatrix::<f64>::identity(m, m) * (1e-12 * trace);
+            a.cholesky().map(|c| c.solve(&b))
+        } else {
+            None
+        };
+        for i in 0..x.len() {
+            let mut step = g[i];
+            if let Some(gamma) = &gamma {
+                for k in 0..m {
+                    step -= gamma[k] * (self.dx[k][i] + self.dg[k][i]);
+                }
+            }
+            x[i] += step;
+        }
+    }
+}

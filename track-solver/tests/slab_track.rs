@@ -1,0 +1,184 @@
+//! The assembled CRTS III slab track (coarse mesh): statics under gravity and the frost-heave preload.
+
+use track_solver::integrator::Structure;
+use track_solver::track::statics::{Equilibrium, StaticSolver};
+use track_solver::track::{SlabTrack, TrackParameters};
+
+fn short_track(plates: usize) -> SlabTrack {
+    let mut p = TrackParameters::default();
+    p.length = plates as f64 * 11.34;
+    SlabTrack::new(&p).unwrap()
+}
+
+/// Under gravity on a flat subgrade the subgrade carries the whole weight, every contact stays closed, and every plate node settles by 0.5–1.5 times the mean settlement, weight per area over the subgrade stiffness
+/// (the slabs load the plate's middle).
+#[test]
+fn gravity_is_carried_by_the_subgrade() {
+    let track = short_track(2);
+    let (hex, beams) = track.element_count();
+    println!("{} hex8, {} rail elements, {} dofs, {} shapes", hex, beams, track.dofs(), track.solid.shapes.len());
+    let solver = StaticSolver::new(&track).unwrap();
+    let loads = track.gravity_loads();
+    let weight: f64 = -loads.iter().step_by(1).enumerate().filter(|(i, _)| *i < 3 * track.solid.nodes() && i % 3 == 2).map(|(_, v)| v).sum::<f64>()
+        - (0..2).map(|r| (0..track.rails[r].nodes()).map(|n| loads[track.rail_offset(r) + 6 * n + 2]).sum::<f64>()).sum::<f64>();
+    let s = solver.solve(&track, &loads, &Equilibrium::at_rest(&track), 1e-9).unwrap();
+    let k = track.parameters.subgrade.stiffness;
+    let reaction: f64 = track.support.iter().enumerate().map(|(i, n)| -k * n.area * track.support_gap_of(&s.displacement, i).min(0.0)).sum();
+    println!("weight {weight:.1} N, subgrade reaction {reaction:.1} N, {} iterations", s.iterations);
+    assert!((reaction / weight - 1.0).abs() < 1e-6, "reaction {reaction} vs weight {weight}");
+    let open = (0..track.isolation.len()).filter(|&i| track.isolation_gap_of(&s.displacement, i) >= 0.0).count()
+        + (0..track.support.len()).filter(|&i| track.support_gap_of(&s.displacement, i) >= 0.0).count();
+    assert_eq!(open, 0, "every contact stays closed under gravity");
+    let area = track.layout.length * track.parameters.plate.width;
+    let expected = -weight / area / k;
+    let settlement: Vec<f64> = track.support.iter().map(|n| s.displacement[3 * n.node + 2]).collect();
+    let (low, high) = settlement.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| (a.min(w), b.max(w)));
+    println!("settlement {low:e} … {high:e} m, mean {expected:e} m");
+    assert!(high < 0.0 && low / expected < 1.5 && high / expected > 0.5, "settlement {low} … {high} vs mean {expected}");
+
+}
+
+/// The paper's 10 m / 10 mm heave, crest under the quarter point of a plate (mid-slab), by the implicit method:
+/// the crest lifts the rail by nearly the amplitude, gaps open on the heave's flanks and nowhere far from it.
+#[test]
+fn implicit_heave_preload_lifts_the_track_and_opens_gaps() {
+    let mut track = short_track(4);
+    let crest = track.layout.slabs[2].0 + 0.5 * track.parameters.slab.length;
+    let heave = wheel_rail::heave::CosineHeave::new(0.010, 10.0, crest).unwrap();
+    let start = std::time::Instant::now();
+    let (_, heaved) = track_solver::track::preload::implicit(&mut track, &heave, 10, 1e-6).unwrap();
+    println!("implicit preload {:?}, {} iterations, {} factorisations", start.elapsed(), heaved.iterations, heaved.factorisations);
+    let p = track.profiles(&heaved.displacement);
+    let peak = p.rail_vertical.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let at = p.rail_x[p.rail_vertical.iter().position(|w| *w == peak).unwrap()];
+    println!("rail peak {peak:e} m at {at} m (crest {crest})");
+    let gaps: Vec<f64> = p.gap_x.iter().zip(&p.gap).filter(|(_, g)| **g > 1e-6).map(|(x, _)| *x).collect();
+    println!("gaps > 1 µm from {:?} to {:?}", gaps.first(), gaps.last());
+    for (x, g) in p.gap_x.iter().zip(&p.gap).step_by(4) {
+        println!("x {x:.3} gap {:.3} mm", g * 1e3);
+    }
+    assert!(peak > 0.008 && peak < 0.0105 && (at - crest).abs() < 1.5, "rail peak {peak} at {at}");
+    assert!(!gaps.is_empty() && gaps.iter().all(|x| (x - crest).abs() < 8.0), "gaps near the heave only: {gaps:?}");
+}
+
+/// The paper's Figure 8 check on the coarse mesh: the explicit (ramped, damped, relaxed) and implicit preloads of
+/// the 10 m / 10 mm heave agree within 2% of the peak on the rail's vertical deformation and the foundation plate's
+/// longitudinal top-surface stress along the whole track.
+#[test]
+fn explicit_and_implicit_preloads_agree() {
+    let mut track = short_track(4);
+    let crest = track.layout.slabs[2].0 + 0.5 * track.parameters.slab.length;
+    let heave = wheel_rail::heave::CosineHeave::new(0.010, 10.0, crest).unwrap();
+    let start = std::time::Instant::now();
+    let (_, implicit) = track_solver::track::preload::implicit(&mut track, &heave, 10, 1e-6).unwrap();
+    let t_implicit = start.elapsed();
+    let start = std::time::Instant::now();
+    let controls = track_solver::track::preload::ExplicitControls::default();
+    let (state, report) = track_solver::track::preload::explicit(&mut track, &heave, &controls).unwrap();
+    println!("implicit {t_implicit:?}; explicit {:?}: {report:?}", start.elapsed());
+    let (a, b) = (track.profiles(&implicit.displacement), track.profiles(&state.displacement));
+    let worst = |x: &[f64], y: &[f64]| {
+        let peak = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        x.iter().zip(y).fold(0.0f64, |m, (p, q)| m.max((p - q).abs())) / peak
+    };
+    let rail = worst(&a.rail_vertical, &b.rail_vertical);
+    let stress = worst(&a.plate_stress, &b.plate_stress);
+    println!("largest difference / peak: rail {rail:.4}, plate stress {stress:.4}");
+    if std::env::var_os("PRINT_PROFILES").is_some() {
+        for i in 0..a.plate_x.len() {
+            println!("{:.3} {:.4e} {:.4e}", a.plate_x[i], a.plate_stress[i], b.plate_stress[i]);
+        }
+    }
+    assert!(rail <= 0.02 && stress <= 0.02, "rail {rail}, plate stress {stress}");
+}
+
+/// The four variants for the paper's main case, 5 m / 10 mm: gaps under the plates in B and C only (B's equal to
+/// C's to 1 nm), heave-induced plate stress in C only (A and B carry gravity's, within 5% of the no-frost peak), and
+/// the same rail geometry (displacement + imported irregularity) in A, B and C to 1 nm.
+#[test]
+fn variants_differ_only_where_the_paper_says() {
+    use track_solver::track::variants::{Variant, variants};
+    let mut track = short_track(3);
+    let crest = track.layout.slabs[2].0 + 0.5 * track.parameters.slab.length;
+    let heave = wheel_rail::heave::CosineHeave::new(0.010, 5.0, crest).unwrap();
+    let start = std::time::Instant::now();
+    let states = variants(&mut track, &heave, 2, 1e-6).unwrap();
+    println!("variants in {:?}", start.elapsed());
+    let mut peaks = std::collections::HashMap::new();
+    for s in &states {
+        track.surface.clone_from(&s.surface);
+        let p = track.profiles(&s.displacement);
+        let max_gap = p.gap.iter().cloned().fold(0.0, f64::max);
+        let stress = p.plate_stress.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        println!("{:?}: largest gap {:.3} mm, largest plate stress {:.3} MPa", s.variant, max_gap * 1e3, stress * 1e-6);
+        peaks.insert(s.variant, (max_gap, stress));
+    }
+    let (none, a, b, c) = (peaks[&Variant::NoFrost], peaks[&Variant::ModelA], peaks[&Variant::ModelB], peaks[&Variant::ModelC]);
+    assert!(none.0 < 1e-6 && a.0 < 1e-6, "no gaps without contact loss: {none:?} {a:?}");
+    assert!(b.0 > 1e-4 && (b.0 - c.0).abs() < 1e-9, "gaps in B as in C: {b:?} {c:?}");
+    assert!((a.1 / none.1 - 1.0).abs() < 0.05 && (b.1 / none.1 - 1.0).abs() < 0.05, "A, B unstressed: {none:?} {a:?} {b:?}");
+    assert!(c.1 > 3.0 * none.1, "C carries the heave's bending: {c:?} vs {none:?}");
+    for r in 0..2 {
+        let geometry: Vec<Vec<f64>> = states[1..].iter().map(|s| s.rail_geometry(&track, r)).collect();
+        for g in &geometry[1..] {
+            let d = g.iter().zip(&geometry[0]).fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+            assert!(d < 1e-9, "rail {r}: geometry differs by {d} m");
+        }
+        let lift = geometry[0].iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        assert!(lift > 0.005, "the heave lifts rail {r}: {lift}");
+    }
+}
+
+/// A dynamic case: from the gravity equilibrium, a 100 kN wheel load on each rail runs at 300 km/h over the
+/// undamped track (fasteners' and subgrade's dampers off, friction on) for 0.05 s. The energy account balances —
+/// kinetic + strain + hourglass + contact + dissipated − external work stays within 1% of the largest of the stored
+/// energy and the external work — and the rail under the load deflects by the order the track's stiffness implies.
+#[test]
+fn moving_wheel_loads_keep_the_energy_balance() {
+    use track_solver::integrator::{Checks, ExplicitState};
+    use track_solver::rail::RailLoad;
+    let mut p = TrackParameters::default();
+    p.length = 2.0 * 11.34;
+    p.fastener.vertical_damping = 0.0;
+    p.fastener.lateral_damping = 0.0;
+    p.fastener.longitudinal_damping = 0.0;
+    p.subgrade.damping = 0.0;
+    if std::env::var_os("NO_FRICTION").is_some() {
+        p.isolation.friction = 0.0;
+        p.subgrade.friction = 0.0;
+    }
+    let track = SlabTrack::new(&p).unwrap();
+    let solver = StaticSolver::new(&track).unwrap();
+    let gravity = track.gravity_loads();
+    let rest = solver.solve(&track, &gravity, &Equilibrium::at_rest(&track), 1e-9).unwrap();
+    let dt = 0.9 * track_solver::integrator::stable_step(&track);
+    let n = track.dofs();
+    let mut state = ExplicitState::new(rest.displacement.clone(), vec![0.0; n], 0.0, dt).unwrap();
+    state.history = rest.history.clone();
+    let (speed, x0, load) = (83.33, 6.0, 1e5);
+    let mut worst: f64 = 0.0;
+    let mut scale: f64 = 0.0;
+    let mut start = None;
+    let mut deflection: f64 = 0.0;
+    while state.time() < 0.05 {
+        state
+            .advance(&track, 20, Checks::default(), |t, f| {
+                f.copy_from_slice(&gravity);
+                for r in 0..2 {
+                    track.add_rail_load(r, x0 + speed * t, &RailLoad { force: [0.0, 0.0, -load], torque: 0.0 }, f).unwrap();
+                }
+            })
+            .unwrap();
+        let e = state.energy;
+        let start = *start.get_or_insert(e.balance());
+        scale = scale.max(e.stored()).max(e.external_work.abs());
+        worst = worst.max((e.balance() - start).abs());
+        let x = x0 + speed * state.time();
+        let w = track.rail_point(0, x, &state.displacement, &state.velocity).unwrap().displacement[2]
+            - track.rail_point(0, x, &rest.displacement, &rest.displacement).unwrap().displacement[2];
+        deflection = deflection.min(w);
+    }
+    println!("energy drift {:.2e} of {scale:e} J; rail deflection under the load {:.3} mm; {} steps of {dt:e} s", worst / scale, deflection * 1e3, state.step);
+    assert!(worst <= 0.01 * scale, "energy drift {worst} J of {scale} J");
+    assert!(deflection < -0.3e-3 && deflection > -3e-3, "rail deflection {deflection} m");
+}

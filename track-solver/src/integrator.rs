@@ -24,6 +24,10 @@ pub trait Structure {
     fn fixed_dofs(&self) -> Vec<usize>;
     /// Elastic internal forces of displacements `u` into `f` (overwritten), and the stored energies.
     fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy;
+    /// The same forces without the energy account, for the steps between checks (default: [`Self::internal_forces`]).
+    fn forces(&self, u: &[f64], f: &mut [f64]) {
+        self.internal_forces(u, f);
+    }
     /// Add damping forces of velocities `v` at displacements `u` to `f` (default: none); `u` lets contact damping act
     /// only where a contact is closed.
     fn add_damping_forces(&self, _u: &[f64], _v: &[f64], _f: &mut [f64]) {}
@@ -124,6 +128,7 @@ pub struct ExplicitState {
     previous_external: Vec<f64>,
     previous_displacement: Vec<f64>,
     initial_energy: Option<f64>,
+    elastic: StoredEnergy,
 }
 
 /// Energy account [J].
@@ -223,6 +228,7 @@ impl ExplicitState {
             history: Vec::new(),
             acceleration: Vec::new(),
             initial_energy: None,
+            elastic: StoredEnergy::default(),
         })
     }
 
@@ -261,9 +267,20 @@ impl ExplicitState {
         if self.acceleration.len() != n {
             self.acceleration = vec![0.0; n];
         }
-        for _ in 0..steps {
+        let interval = checks.check_interval.max(1);
+        for taken in 0..steps {
             let t = self.time();
-            let mut stored = structure.internal_forces(&self.displacement, &mut f_int);
+            // Stored energies are evaluated on the first step, on check steps and on the last step of the call;
+            // in between they keep their last value (kinetic energy, work and dissipation are accumulated every step).
+            let account = self.step == 0 || (self.step + 1).is_multiple_of(interval) || taken + 1 == steps;
+            let mut stored = if account {
+                let e = structure.internal_forces(&self.displacement, &mut f_int);
+                self.elastic = e;
+                e
+            } else {
+                structure.forces(&self.displacement, &mut f_int);
+                self.elastic
+            };
             let friction = structure.add_history_forces(&self.displacement, &mut self.history, &mut f_int);
             stored.contact += friction.stored;
             f_damp.iter_mut().for_each(|x| *x = 0.0);
@@ -296,7 +313,7 @@ impl ExplicitState {
             };
             let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
             self.step += 1;
-            if self.step.is_multiple_of(checks.check_interval.max(1)) {
+            if self.step.is_multiple_of(interval) {
                 self.check(initial, checks)?;
             }
         }

@@ -39,7 +39,50 @@ pub struct Solid {
     pub mass: Vec<f64>,
     /// Fixed degrees of freedom (node, direction).
     pub fixed: Vec<(usize, usize)>,
+    /// Independent blocks: contiguous element ranges whose contiguous node ranges no other block touches (a slab
+    /// unit, a foundation plate), found from the mesh order.
+    pub blocks: Vec<Block>,
+    /// Compute the blocks in parallel on the current rayon pool (false: one thread). Each block is summed in the
+    /// same order either way, so the forces are bitwise identical for any number of threads.
+    pub parallel: bool,
     element_step: f64,
+}
+
+/// An independent part of the mesh.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Block {
+    /// Node range.
+    pub nodes: std::ops::Range<usize>,
+    /// Element range.
+    pub elements: std::ops::Range<usize>,
+}
+
+/// Split elements into blocks: a boundary lies after element e where every node of elements ≤ e is below every node
+/// of elements > e.
+fn blocks_of(connectivity: &[[u32; 8]]) -> Vec<Block> {
+    let n = connectivity.len();
+    if n == 0 {
+        return Vec::new();
+    }
+    let low: Vec<usize> = connectivity.iter().map(|e| *e.iter().min().unwrap_or(&0) as usize).collect();
+    let high: Vec<usize> = connectivity.iter().map(|e| *e.iter().max().unwrap_or(&0) as usize).collect();
+    let mut suffix_min = vec![usize::MAX; n + 1];
+    for e in (0..n).rev() {
+        suffix_min[e] = suffix_min[e + 1].min(low[e]);
+    }
+    let mut blocks = Vec::new();
+    let (mut start, mut lo, mut hi) = (0, usize::MAX, 0);
+    for e in 0..n {
+        lo = lo.min(low[e]);
+        hi = hi.max(high[e]);
+        if hi < suffix_min[e + 1] {
+            blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1 });
+            start = e + 1;
+            lo = usize::MAX;
+            hi = 0;
+        }
+    }
+    blocks
 }
 
 impl Solid {
@@ -91,7 +134,8 @@ impl Solid {
             connectivity.push(nodes.map(|n| n as u32));
             shape_of.push(shape);
         }
-        Ok(Self { coordinates: mesh.nodes.clone(), shapes, connectivity, shape_of, mass, fixed: Vec::new(), element_step })
+        let blocks = blocks_of(&connectivity);
+        Ok(Self { coordinates: mesh.nodes.clone(), shapes, connectivity, shape_of, mass, fixed: Vec::new(), blocks, parallel: false, element_step })
     }
 
     /// Number of nodes.
@@ -124,6 +168,46 @@ impl Solid {
         energy
     }
 
+    /// Internal forces of displacements `u` into `f` (overwritten) without the energy account — the explicit
+    /// kernel, block by block, in parallel if [`Solid::parallel`].
+    pub fn forces(&self, u: &[[f64; 3]], f: &mut [[f64; 3]]) {
+        use rayon::prelude::*;
+        let mut parts: Vec<(&Block, &mut [[f64; 3]])> = Vec::with_capacity(self.blocks.len());
+        let mut rest = &mut f[..];
+        let mut at = 0;
+        for b in &self.blocks {
+            let (gap, tail) = rest.split_at_mut(b.nodes.start - at);
+            gap.iter_mut().for_each(|x| *x = [0.0; 3]);
+            let (mine, tail) = tail.split_at_mut(b.nodes.end - b.nodes.start);
+            parts.push((b, mine));
+            rest = tail;
+            at = b.nodes.end;
+        }
+        rest.iter_mut().for_each(|x| *x = [0.0; 3]);
+        let run = |(b, f): &mut (&Block, &mut [[f64; 3]])| self.block_forces(b, u, f);
+        if self.parallel {
+            parts.par_iter_mut().for_each(run);
+        } else {
+            parts.iter_mut().for_each(run);
+        }
+    }
+
+    fn block_forces(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) {
+        f.iter_mut().for_each(|x| *x = [0.0; 3]);
+        let base = b.nodes.start;
+        for e in b.elements.clone() {
+            let nodes = &self.connectivity[e];
+            let ue = nodes.map(|n| u[n as usize]);
+            let r = self.shapes[self.shape_of[e] as usize].forces(&ue);
+            for (i, &n) in nodes.iter().enumerate() {
+                let t = &mut f[n as usize - base];
+                t[0] += r[i][0];
+                t[1] += r[i][1];
+                t[2] += r[i][2];
+            }
+        }
+    }
+
     /// The exact stable step of the assembled, undamped model, 2/ω_max [s] ([`crate::integrator::stable_step`]).
     pub fn stable_step(&self) -> f64 {
         crate::integrator::stable_step(self)
@@ -148,6 +232,12 @@ impl Structure for Solid {
         let (f3, _) = f.as_chunks_mut::<3>();
         let e = Solid::internal_forces(self, u3, f3);
         StoredEnergy { strain: e.strain, hourglass: e.hourglass, contact: 0.0 }
+    }
+
+    fn forces(&self, u: &[f64], f: &mut [f64]) {
+        let (u3, _) = u.as_chunks::<3>();
+        let (f3, _) = f.as_chunks_mut::<3>();
+        Solid::forces(self, u3, f3);
     }
 }
 

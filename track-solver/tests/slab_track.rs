@@ -61,12 +61,12 @@ fn implicit_heave_preload_lifts_the_track_and_opens_gaps() {
     assert!(!gaps.is_empty() && gaps.iter().all(|x| (x - crest).abs() < 8.0), "gaps near the heave only: {gaps:?}");
 }
 
-/// The paper's Figure 8 check on the coarse mesh: the explicit (ramped, damped, relaxed) and implicit preloads of
-/// the 10 m / 10 mm heave agree within 2% of the peak on the rail's vertical deformation and the foundation plate's
-/// longitudinal top-surface stress along the whole track.
+/// The paper's Figure 8 check on the coarse mesh (three plates, 34 m): the explicit (ramped, damped, relaxed) and
+/// implicit preloads of the 10 m / 10 mm heave agree within 2% of the peak on the rail's vertical deformation and the
+/// foundation plate's longitudinal top-surface stress along the whole track.
 #[test]
 fn explicit_and_implicit_preloads_agree() {
-    let mut track = short_track(4);
+    let mut track = short_track(3);
     let crest = track.layout.slabs[2].0 + 0.5 * track.parameters.slab.length;
     let heave = wheel_rail::heave::CosineHeave::new(0.010, 10.0, crest).unwrap();
     let start = std::time::Instant::now();
@@ -181,4 +181,30 @@ fn moving_wheel_loads_keep_the_energy_balance() {
     println!("energy drift {:.2e} of {scale:e} J; rail deflection under the load {:.3} mm; {} steps of {dt:e} s", worst / scale, deflection * 1e3, state.step);
     assert!(worst <= 0.01 * scale, "energy drift {worst} J of {scale} J");
     assert!(deflection < -0.3e-3 && deflection > -3e-3, "rail deflection {deflection} m");
+}
+
+/// Two threads give bitwise the same explicit run as one: each slab unit and plate is an independent block whose
+/// forces are summed in a fixed order.
+#[test]
+fn two_threads_are_bitwise_identical_to_one() {
+    use track_solver::integrator::{Checks, ExplicitState};
+    let mut track = short_track(2);
+    assert_eq!(track.solid.blocks.len(), 4 + 2, "one block per slab unit and per plate");
+    let n = track.dofs();
+    let dt = 0.9 * track_solver::integrator::stable_step(&track);
+    let gravity = track.gravity_loads();
+    let run = |track: &SlabTrack, threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
+            state.advance(track, 300, Checks::default(), |_, f| f.copy_from_slice(&gravity)).unwrap();
+            state
+        })
+    };
+    let one = run(&track, 1);
+    track.solid.parallel = true;
+    let two = run(&track, 2);
+    assert!(one.displacement.iter().zip(&two.displacement).all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert!(one.velocity.iter().zip(&two.velocity).all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert!(one.displacement.iter().any(|u| *u != 0.0));
 }

@@ -187,6 +187,56 @@ impl Hex8 {
         ]
     }
 
+    /// Nodal forces (physical plus hourglass) for nodal displacements `u`, without the split kept for the energy
+    /// account: the kernel of the explicit steps between checks.
+    #[inline]
+    pub fn forces(&self, u: &[[f64; 3]; 8]) -> [[f64; 3]; 8] {
+        let mut grad = [[0.0; 3]; 3];
+        for n in 0..8 {
+            for i in 0..3 {
+                for j in 0..3 {
+                    grad[i][j] += u[n][i] * self.gradient[n][j];
+                }
+            }
+        }
+        let trace = grad[0][0] + grad[1][1] + grad[2][2];
+        let (l, m) = (self.lambda * self.volume, self.mu * self.volume);
+        let (sxy, syz, szx) = (m * (grad[0][1] + grad[1][0]), m * (grad[1][2] + grad[2][1]), m * (grad[0][2] + grad[2][0]));
+        let s = [
+            [l * trace + 2.0 * m * grad[0][0], sxy, szx],
+            [sxy, l * trace + 2.0 * m * grad[1][1], syz],
+            [szx, syz, l * trace + 2.0 * m * grad[2][2]],
+        ];
+        let mut q = [0.0; 12];
+        for i in 0..3 {
+            for a in 0..4 {
+                let g = &self.hourglass[a];
+                q[4 * i + a] = g[0] * u[0][i] + g[1] * u[1][i] + g[2] * u[2][i] + g[3] * u[3][i] + g[4] * u[4][i] + g[5] * u[5][i] + g[6] * u[6][i] + g[7] * u[7][i];
+            }
+        }
+        let mut k = [0.0; 12];
+        for r in 0..12 {
+            let row = &self.hourglass_stiffness[r];
+            let mut acc = 0.0;
+            for c in 0..12 {
+                acc += row[c] * q[c];
+            }
+            k[r] = acc;
+        }
+        let mut force = [[0.0; 3]; 8];
+        for n in 0..8 {
+            let b = &self.gradient[n];
+            for i in 0..3 {
+                force[n][i] = s[i][0] * b[0] + s[i][1] * b[1] + s[i][2] * b[2]
+                    + self.hourglass[0][n] * k[4 * i]
+                    + self.hourglass[1][n] * k[4 * i + 1]
+                    + self.hourglass[2][n] * k[4 * i + 2]
+                    + self.hourglass[3][n] * k[4 * i + 3];
+            }
+        }
+        force
+    }
+
     /// Internal forces for nodal displacements `u`.
     #[inline]
     pub fn internal_forces(&self, u: &[[f64; 3]; 8]) -> ElementForces {
@@ -315,6 +365,18 @@ mod tests {
             }
         }
         assert!((volume - 1.0).abs() < 1e-12, "the seven elements fill the cube: {volume}");
+        // The lean kernel gives the same forces.
+        for (e, nodes) in elements.iter().enumerate() {
+            let xe = nodes.map(|n| x[n]);
+            let h = Hex8::new(e, &xe, &material, stabilisation).unwrap();
+            let u: [[f64; 3]; 8] = std::array::from_fn(|i| [1e-3 * xe[i][1] * xe[i][2], -2e-3 * xe[i][0] * xe[i][2], 1e-3 * xe[i][0] * xe[i][1]]);
+            let (a, b) = (h.forces(&u), h.internal_forces(&u).force);
+            for i in 0..8 {
+                for c in 0..3 {
+                    assert!((a[i][c] - b[i][c]).abs() <= 1e-12 * b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs())), "{a:?} {b:?}");
+                }
+            }
+        }
         for n in 8..16 {
             for c in 0..3 {
                 assert!(nodal[n][c].abs() < 1e-10 * 2000.0, "interior node {n} force {}", nodal[n][c]);

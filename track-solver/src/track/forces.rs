@@ -69,11 +69,19 @@ impl SlabTrack {
 
     /// Forces of everything but friction, with the contacts acting as `mode` says.
     pub(crate) fn elastic_forces(&self, u: &[f64], f: &mut [f64], mode: ContactMode) -> StoredEnergy {
-        f.iter_mut().for_each(|x| *x = 0.0);
+        self.elastic_forces_with(u, f, mode, true)
+    }
+
+    /// [`Self::elastic_forces`], with the concrete's energy split computed only if `account`.
+    fn elastic_forces_with(&self, u: &[f64], f: &mut [f64], mode: ContactMode, account: bool) -> StoredEnergy {
         let ns = 3 * self.solid.nodes();
+        f[ns..].iter_mut().for_each(|x| *x = 0.0);
         let (u3, _) = u[..ns].as_chunks::<3>();
         let (f3, _) = f[..ns].as_chunks_mut::<3>();
-        let concrete = self.solid.internal_forces(u3, f3);
+        let concrete = if account { self.solid.internal_forces(u3, f3) } else {
+            self.solid.forces(u3, f3);
+            Default::default()
+        };
         let mut energy = StoredEnergy { strain: concrete.strain, hourglass: concrete.hourglass, contact: 0.0 };
         for r in 0..2 {
             let (off, len) = (self.rail_offset(r), RAIL_DOFS * self.rails[r].nodes());
@@ -203,6 +211,10 @@ impl Structure for SlabTrack {
 
     fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy {
         self.elastic_forces(u, f, ContactMode::Actual)
+    }
+
+    fn forces(&self, u: &[f64], f: &mut [f64]) {
+        self.elastic_forces_with(u, f, ContactMode::Actual, false);
     }
 
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {

@@ -33,10 +33,13 @@ pub struct ExplicitControls {
     pub mass_damping: f64,
     /// Contact damping ratio ζ of the closed interface springs (0.5).
     pub contact_damping: f64,
-    /// Heave ramp duration [s] (0.2: on the paper mesh 0.05 s left the plate stress 6% off the static path).
+    /// Heave ramp duration [s] (0.4). Measured on the coarse four-plate track, 10 m / 10 mm: largest plate-stress
+    /// difference from the implicit (static-path) preload 6.3% with a 0.05 s ramp, 4.8% with 0.2 s, 1.4% with 0.4 s.
     pub ramp_time: f64,
     /// Mass-proportional damping while the heave rises [1/s] (0).
     pub ramp_mass_damping: f64,
+    /// Gravity ramp duration [s] (0: gravity at once; a 0.05 s ramp changed the heaved state by < 1e-5).
+    pub gravity_ramp_time: f64,
     /// Kinetic / stored energy at convergence (1e-4, issue 4).
     pub kinetic_tolerance: f64,
     /// Largest out-of-balance force / largest load at convergence (1e-3).
@@ -53,8 +56,9 @@ impl Default for ExplicitControls {
             safety: 0.9,
             mass_damping: 200.0,
             contact_damping: 0.5,
-            ramp_time: 0.2,
+            ramp_time: 0.4,
             ramp_mass_damping: 0.0,
+            gravity_ramp_time: 0.0,
             kinetic_tolerance: 1e-4,
             residual_tolerance: 1e-3,
             check_interval: 200,
@@ -168,8 +172,19 @@ pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &Explic
                     track.surface_rate = target.iter().map(|z| rate * z).collect();
                     track.mass_damping = if tau < 1.0 { controls.ramp_mass_damping } else { controls.mass_damping };
                 }
-                state.advance(&*track, controls.check_interval, checks, |_, f| f.copy_from_slice(&loads))?;
-                if taken >= ramp_steps {
+                let weight = if phase == 0 && controls.gravity_ramp_time > 0.0 {
+                    let tau = ((taken as f64) * dt / controls.gravity_ramp_time).min(1.0);
+                    tau * tau * (3.0 - 2.0 * tau)
+                } else {
+                    1.0
+                };
+                state.advance(&*track, controls.check_interval, checks, |_, f| {
+                    for (f, l) in f.iter_mut().zip(&loads) {
+                        *f = weight * l;
+                    }
+                })?;
+                let gravity_steps = if phase == 0 { (controls.gravity_ramp_time / dt).ceil() as u64 } else { 0 };
+                if taken >= ramp_steps.max(gravity_steps) {
                     ratios = convergence(track, &state, &loads, &mut scratch);
                     if ratios.0 <= controls.kinetic_tolerance && ratios.1 <= controls.residual_tolerance {
                         break;

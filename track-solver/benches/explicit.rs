@@ -1,0 +1,79 @@
+//! Explicit-solver speed (issue 4): ns per hex8 element-cycle including the node update, on a plain block and on the
+//! paper-class slab track with one and two threads, and the implicit preload of the paper-class mesh.
+//!
+//! Each benchmark writes `units.txt` (element-cycles per iteration) and `memory.txt` (bytes per element of the
+//! model's and state's vectors) beside criterion's results, for `cargo xtask bench-report`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use std::path::PathBuf;
+use track_solver::element::hex8::Stabilisation;
+use track_solver::integrator::{Checks, ExplicitState, Structure, stable_step};
+use track_solver::material::Elastic;
+use track_solver::mesh::Mesh;
+use track_solver::solid::Solid;
+use track_solver::track::{SlabTrack, TrackParameters};
+
+const STEPS: u64 = 10;
+
+fn sidecar(id: &str, units: f64, bytes_per_element: f64) {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/criterion").join(id);
+    let _ = std::fs::create_dir_all(&dir);
+    let _ = std::fs::write(dir.join("units.txt"), format!("{units}\n"));
+    let _ = std::fs::write(dir.join("memory.txt"), format!("{bytes_per_element}\n"));
+}
+
+/// Bytes of the explicit state per degree of freedom: displacement, velocity, acceleration, previous displacement
+/// and external force, and the integrator's force, damping, external and mass scratch vectors.
+const STATE_BYTES_PER_DOF: f64 = 9.0 * 8.0;
+
+fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements: usize, model_bytes: f64, threads: usize) {
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let n = structure.dofs();
+    let dt = 0.9 * stable_step(structure);
+    let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
+    let checks = Checks { check_interval: 1000, blow_up_factor: 1e12 };
+    let bytes = (model_bytes + STATE_BYTES_PER_DOF * n as f64) / elements as f64;
+    sidecar(id, (elements as u64 * STEPS) as f64, bytes);
+    c.bench_function(id, |b| {
+        b.iter(|| {
+            pool.install(|| {
+                state
+                    .advance(structure, STEPS, checks, |_, f| {
+                        f.iter_mut().for_each(|x| *x = 0.0);
+                        f[2] = -1.0;
+                    })
+                    .unwrap()
+            })
+        })
+    });
+}
+
+fn solid_bytes(s: &Solid) -> f64 {
+    (s.connectivity.len() * (32 + 4) + s.nodes() * (24 + 8)) as f64 + s.shapes.len() as f64 * std::mem::size_of::<track_solver::element::hex8::Hex8>() as f64
+}
+
+fn block(c: &mut Criterion) {
+    let concrete = Elastic::new(3.65e10, 0.2, 2500.0).unwrap();
+    let mesh = Mesh::block([0.0; 3], [10.0, 5.0, 2.0], [100, 50, 20]).unwrap();
+    let solid = Solid::new(&mesh, &concrete, Stabilisation::AssumedStrain).unwrap();
+    let bytes = solid_bytes(&solid);
+    run(c, "track/hex8_element_cycle_block_1e5", &solid, solid.connectivity.len(), bytes, 1);
+}
+
+fn track(c: &mut Criterion) {
+    let mut track = SlabTrack::new(&TrackParameters::paper_class()).unwrap();
+    let elements = track.solid.connectivity.len();
+    println!("paper-class track: {elements} hex8, {} dofs, {} shapes", track.dofs(), track.solid.shapes.len());
+    let bytes = solid_bytes(&track.solid) + (track.isolation.len() + track.support.len()) as f64 * (24.0 + 32.0);
+    for threads in [1, 2] {
+        track.solid.parallel = threads > 1;
+        run(c, &format!("track/paper_class_step_{threads}_threads"), &track, elements, bytes, threads);
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10).measurement_time(std::time::Duration::from_secs(10));
+    targets = block, track
+}
+criterion_main!(benches);

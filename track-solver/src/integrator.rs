@@ -126,7 +126,6 @@ pub struct ExplicitState {
     /// Accelerations ü_{n−1} of the last step taken [m/s² or rad/s²] (allocated on the first step), for probes.
     pub acceleration: Vec<f64>,
     previous_external: Vec<f64>,
-    previous_displacement: Vec<f64>,
     initial_energy: Option<f64>,
     elastic: StoredEnergy,
 }
@@ -218,7 +217,6 @@ impl ExplicitState {
         let n = u0.len();
         Ok(Self {
             previous_external: vec![0.0; n],
-            previous_displacement: u0.clone(),
             displacement: u0,
             velocity: v0,
             step: 0,
@@ -254,9 +252,11 @@ impl ExplicitState {
             });
         }
         let mass = structure.masses();
-        let mut fixed = vec![false; n];
+        // Inverse masses, zero on fixed degrees of freedom (whose velocity is held at zero).
+        let mut inverse: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
         for d in structure.fixed_dofs() {
-            fixed[d] = true;
+            inverse[d] = 0.0;
+            self.velocity[d] = 0.0;
         }
         let mut f_int = vec![0.0; n];
         let mut f_damp = vec![0.0; n];
@@ -289,19 +289,23 @@ impl ExplicitState {
             external(t, &mut f_ext);
             let (mut work, mut dissipated, mut kinetic) = (0.0, 0.0, 0.0);
             let first = self.step == 0;
-            for i in 0..n {
-                let du = self.displacement[i] - self.previous_displacement[i];
-                work += 0.5 * (self.previous_external[i] + f_ext[i]) * du;
-                dissipated += f_damp[i] * du;
-                let a = if fixed[i] { 0.0 } else { (f_ext[i] - f_int[i] - f_damp[i]) / mass[i] };
-                self.acceleration[i] = a;
-                let old = self.velocity[i];
-                let new = if fixed[i] { 0.0 } else if first { old + 0.5 * self.dt * a } else { old + self.dt * a };
-                kinetic += 0.5 * mass[i] * if first { old * old } else { old * new };
-                self.velocity[i] = new;
-                self.previous_displacement[i] = self.displacement[i];
-                self.displacement[i] += self.dt * new;
-                self.previous_external[i] = f_ext[i];
+            let (dt, half) = (self.dt, if first { 0.5 * self.dt } else { self.dt });
+            // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
+            let shift = if first { 0.0 } else { dt };
+            let state = self.displacement.iter_mut().zip(self.velocity.iter_mut()).zip(self.acceleration.iter_mut()).zip(self.previous_external.iter_mut());
+            let forces = f_ext.iter().zip(&f_int).zip(&f_damp).zip(inverse.iter().zip(&mass));
+            for ((((u, v), acc), previous), (((fe, fi), fd), (w, m))) in state.zip(forces) {
+                let old = *v;
+                let du = shift * old;
+                work += 0.5 * (*previous + fe) * du;
+                dissipated += fd * du;
+                let a = (fe - fi - fd) * w;
+                *acc = a;
+                let new = old + half * a;
+                kinetic += 0.5 * m * if first { old * old } else { old * new };
+                *v = new;
+                *u += dt * new;
+                *previous = *fe;
             }
             self.energy = Energies {
                 kinetic,

@@ -74,6 +74,12 @@ pub struct Hex8 {
     pub hourglass: [[f64; 8]; 4],
     /// Hourglass stiffness K_q [N/m], index 4·direction + mode.
     pub hourglass_stiffness: [[f64; 12]; 12],
+    /// The entries of K_q above 1e-12 of its largest, (row, column, value): 24 of 144 for a box.
+    pub hourglass_entries: Vec<(u8, u8, f64)>,
+    /// For an axis-parallel box with edges L_j: c_j = 1/(4L_j), where b̄_Ij = ξ_Ij·c_j and γ_α = Γ_α/8 — the
+    /// kernel then works in the basis {1, ξ, η, ζ, ηζ, ζξ, ξη, ξηζ} with two 8-point Walsh–Hadamard butterflies per
+    /// direction instead of dense products.
+    pub box_scale: Option<[f64; 3]>,
     lambda: f64,
     mu: f64,
 }
@@ -170,7 +176,18 @@ impl Hex8 {
                 (gamma, k)
             }
         };
-        Ok(Self { volume, gradient, hourglass, hourglass_stiffness, lambda, mu })
+        let largest = hourglass_stiffness.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        let hourglass_entries = (0..12)
+            .flat_map(|r| (0..12).map(move |c| (r, c)))
+            .filter(|&(r, c)| hourglass_stiffness[r][c].abs() > 1e-12 * largest)
+            .map(|(r, c)| (r as u8, c as u8, hourglass_stiffness[r][c]))
+            .collect();
+        let scale: [f64; 3] = std::array::from_fn(|j| gradient[0][j].abs());
+        let is_box = stabilisation == Stabilisation::AssumedStrain
+            && (0..8).all(|n| (0..3).all(|j| (gradient[n][j] - XI[n][j] * scale[j]).abs() <= 1e-12 * scale[j]))
+            && (0..4).all(|a| (0..8).all(|n| (hourglass[a][n] - base[a][n] / 8.0).abs() <= 1e-12));
+        let box_scale = is_box.then_some(scale);
+        Ok(Self { volume, gradient, hourglass, hourglass_stiffness, hourglass_entries, box_scale, lambda, mu })
     }
 
     /// Stress (σxx, σyy, σzz, σxy, σyz, σzx) [Pa] of a displacement gradient ∂u_i/∂x_j.
@@ -191,6 +208,9 @@ impl Hex8 {
     /// account: the kernel of the explicit steps between checks.
     #[inline]
     pub fn forces(&self, u: &[[f64; 3]; 8]) -> [[f64; 3]; 8] {
+        if let Some(c) = self.box_scale {
+            return self.box_forces(u, c);
+        }
         let mut grad = [[0.0; 3]; 3];
         for n in 0..8 {
             for i in 0..3 {
@@ -215,13 +235,8 @@ impl Hex8 {
             }
         }
         let mut k = [0.0; 12];
-        for r in 0..12 {
-            let row = &self.hourglass_stiffness[r];
-            let mut acc = 0.0;
-            for c in 0..12 {
-                acc += row[c] * q[c];
-            }
-            k[r] = acc;
+        for &(r, c, v) in &self.hourglass_entries {
+            k[r as usize] += v * q[c as usize];
         }
         let mut force = [[0.0; 3]; 8];
         for n in 0..8 {
@@ -232,6 +247,85 @@ impl Hex8 {
                     + self.hourglass[1][n] * k[4 * i + 1]
                     + self.hourglass[2][n] * k[4 * i + 2]
                     + self.hourglass[3][n] * k[4 * i + 3];
+            }
+        }
+        force
+    }
+
+    /// [`Self::forces`] of a box in the Walsh basis (see [`Hex8::box_scale`]).
+    #[inline]
+    fn box_forces(&self, u: &[[f64; 3]; 8], c: [f64; 3]) -> [[f64; 3]; 8] {
+        // Walsh coefficient a[m] = Σ_n W_m(n)·u_n with W_m the product of the natural coordinates in the mask m
+        // (bit 0 ξ, bit 1 η, bit 2 ζ); node n sits at slot SLOT[n].
+        const SLOT: [usize; 8] = [0, 1, 3, 2, 4, 5, 7, 6];
+        const MODE: [usize; 4] = [6, 5, 3, 7];
+        // Analysis a[m] = Σ_n Π_{b∈m} s_b(n)·u_n with s_b = +1 where bit b of the slot is set, −1 where not.
+        #[inline(always)]
+        fn analysis(a: &mut [f64; 8]) {
+            for bit in [1, 2, 4] {
+                for j in 0..8 {
+                    if j & bit == 0 {
+                        let (x, y) = (a[j], a[j | bit]);
+                        a[j] = x + y;
+                        a[j | bit] = y - x;
+                    }
+                }
+            }
+        }
+        // Synthesis f_n = Σ_m Π_{b∈m} s_b(n)·a[m] (the transpose of the analysis).
+        #[inline(always)]
+        fn synthesis(a: &mut [f64; 8]) {
+            for bit in [1, 2, 4] {
+                for j in 0..8 {
+                    if j & bit == 0 {
+                        let (x, y) = (a[j], a[j | bit]);
+                        a[j] = x - y;
+                        a[j | bit] = x + y;
+                    }
+                }
+            }
+        }
+        let mut w = [[0.0; 8]; 3];
+        for i in 0..3 {
+            for n in 0..8 {
+                w[i][SLOT[n]] = u[n][i];
+            }
+            analysis(&mut w[i]);
+        }
+        let mut grad = [[0.0; 3]; 3];
+        for i in 0..3 {
+            grad[i] = [c[0] * w[i][1], c[1] * w[i][2], c[2] * w[i][4]];
+        }
+        let trace = grad[0][0] + grad[1][1] + grad[2][2];
+        let (l, m) = (self.lambda * self.volume, self.mu * self.volume);
+        let (sxy, syz, szx) = (m * (grad[0][1] + grad[1][0]), m * (grad[1][2] + grad[2][1]), m * (grad[0][2] + grad[2][0]));
+        let s = [
+            [l * trace + 2.0 * m * grad[0][0], sxy, szx],
+            [sxy, l * trace + 2.0 * m * grad[1][1], syz],
+            [szx, syz, l * trace + 2.0 * m * grad[2][2]],
+        ];
+        let mut q = [0.0; 12];
+        for i in 0..3 {
+            for a in 0..4 {
+                q[4 * i + a] = 0.125 * w[i][MODE[a]];
+            }
+        }
+        let mut k = [0.0; 12];
+        for &(r, col, v) in &self.hourglass_entries {
+            k[r as usize] += v * q[col as usize];
+        }
+        let mut force = [[0.0; 3]; 8];
+        for i in 0..3 {
+            let mut a = [0.0; 8];
+            a[1] = s[i][0] * c[0];
+            a[2] = s[i][1] * c[1];
+            a[4] = s[i][2] * c[2];
+            for m in 0..4 {
+                a[MODE[m]] = 0.125 * k[4 * i + m];
+            }
+            synthesis(&mut a);
+            for n in 0..8 {
+                force[n][i] = a[SLOT[n]];
             }
         }
         force
@@ -412,6 +506,26 @@ mod tests {
         assert!(e.contains("element 3"), "{e}");
         let e = Hex8::new(0, &x, &material, Stabilisation::Stiffness { coefficient: 0.7 }).unwrap_err().to_string();
         assert!(e.contains("hourglass coefficient") && e.contains("0.7"), "{e}");
+    }
+
+    /// The box kernel (Walsh butterflies) gives the forces of the general one to 1e-12, and is used for boxes only.
+    #[test]
+    fn box_kernel_matches_the_general_forces() {
+        let material = Elastic::new(3.25e10, 0.2, 2500.0).unwrap();
+        let x = XI.map(|n| [1.0 + 0.15 * (n[0] + 1.0), -0.3 + 0.2 * (n[1] + 1.0), 0.05 * (n[2] + 1.0)]);
+        let h = Hex8::new(0, &x, &material, Stabilisation::AssumedStrain).unwrap();
+        assert!(h.box_scale.is_some(), "a box");
+        let u: [[f64; 3]; 8] = std::array::from_fn(|i| [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]);
+        let (a, b) = (h.forces(&u), h.internal_forces(&u).force);
+        let scale = b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        for i in 0..8 {
+            for c in 0..3 {
+                assert!((a[i][c] - b[i][c]).abs() <= 1e-12 * scale, "node {i} {c}: {} vs {}", a[i][c], b[i][c]);
+            }
+        }
+        let (patch_x, elements) = patch();
+        let xe = elements[0].map(|n| patch_x[n]);
+        assert!(Hex8::new(0, &xe, &material, Stabilisation::AssumedStrain).unwrap().box_scale.is_none(), "a distorted element is no box");
     }
 
     /// Pure bending of a box beam with one element through its depth (ν = 0, so the exact field is u_x = −κ·x·z,

@@ -41,6 +41,12 @@ pub trait Structure {
     fn add_history_forces(&self, _u: &[f64], _history: &mut [f64], _f: &mut [f64]) -> HistoryEnergy {
         HistoryEnergy::default()
     }
+    /// Whether the integrator may update the degrees of freedom in parallel on the current rayon pool (default
+    /// false). The update runs in fixed chunks whose partial sums are added in order, so results do not depend on
+    /// the number of threads.
+    fn parallel(&self) -> bool {
+        false
+    }
     /// The linear(ised) force operator that bounds the stable step: every contact closed, every friction spring
     /// sticking. Default: the internal forces.
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
@@ -67,6 +73,9 @@ pub struct StoredEnergy {
     /// Energy stored in penalty contacts (and, in an explicit state, in sticking friction springs).
     pub contact: f64,
 }
+
+/// Degrees of freedom per chunk of the parallel update.
+const CHUNK: usize = 8192;
 
 /// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
 /// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
@@ -287,26 +296,38 @@ impl ExplicitState {
             structure.add_damping_forces(&self.displacement, &self.velocity, &mut f_damp);
             f_ext.iter_mut().for_each(|x| *x = 0.0);
             external(t, &mut f_ext);
-            let (mut work, mut dissipated, mut kinetic) = (0.0, 0.0, 0.0);
             let first = self.step == 0;
             let (dt, half) = (self.dt, if first { 0.5 * self.dt } else { self.dt });
             // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
             let shift = if first { 0.0 } else { dt };
-            let state = self.displacement.iter_mut().zip(self.velocity.iter_mut()).zip(self.acceleration.iter_mut()).zip(self.previous_external.iter_mut());
-            let forces = f_ext.iter().zip(&f_int).zip(&f_damp).zip(inverse.iter().zip(&mass));
-            for ((((u, v), acc), previous), (((fe, fi), fd), (w, m))) in state.zip(forces) {
-                let old = *v;
-                let du = shift * old;
-                work += 0.5 * (*previous + fe) * du;
-                dissipated += fd * du;
-                let a = (fe - fi - fd) * w;
-                *acc = a;
-                let new = old + half * a;
-                kinetic += 0.5 * m * if first { old * old } else { old * new };
-                *v = new;
-                *u += dt * new;
-                *previous = *fe;
-            }
+            let update = |(((u, v), acc), previous): (((&mut [f64], &mut [f64]), &mut [f64]), &mut [f64]), (((fe, fi), fd), (w, m)): (((&[f64], &[f64]), &[f64]), (&[f64], &[f64]))| {
+                let (mut work, mut dissipated, mut kinetic) = (0.0, 0.0, 0.0);
+                for i in 0..u.len() {
+                    let old = v[i];
+                    let du = shift * old;
+                    work += 0.5 * (previous[i] + fe[i]) * du;
+                    dissipated += fd[i] * du;
+                    let a = (fe[i] - fi[i] - fd[i]) * w[i];
+                    acc[i] = a;
+                    let new = old + half * a;
+                    kinetic += 0.5 * m[i] * if first { old * old } else { old * new };
+                    v[i] = new;
+                    u[i] += dt * new;
+                    previous[i] = fe[i];
+                }
+                (work, dissipated, kinetic)
+            };
+            let sums: Vec<(f64, f64, f64)> = if structure.parallel() {
+                use rayon::prelude::*;
+                let state = self.displacement.par_chunks_mut(CHUNK).zip(self.velocity.par_chunks_mut(CHUNK)).zip(self.acceleration.par_chunks_mut(CHUNK)).zip(self.previous_external.par_chunks_mut(CHUNK));
+                let forces = f_ext.par_chunks(CHUNK).zip(f_int.par_chunks(CHUNK)).zip(f_damp.par_chunks(CHUNK)).zip(inverse.par_chunks(CHUNK).zip(mass.par_chunks(CHUNK)));
+                state.zip(forces).map(|(a, b)| update(a, b)).collect()
+            } else {
+                let state = self.displacement.chunks_mut(CHUNK).zip(self.velocity.chunks_mut(CHUNK)).zip(self.acceleration.chunks_mut(CHUNK)).zip(self.previous_external.chunks_mut(CHUNK));
+                let forces = f_ext.chunks(CHUNK).zip(f_int.chunks(CHUNK)).zip(f_damp.chunks(CHUNK)).zip(inverse.chunks(CHUNK).zip(mass.chunks(CHUNK)));
+                state.zip(forces).map(|(a, b)| update(a, b)).collect()
+            };
+            let (work, dissipated, kinetic) = sums.iter().fold((0.0, 0.0, 0.0), |s, c| (s.0 + c.0, s.1 + c.1, s.2 + c.2));
             self.energy = Energies {
                 kinetic,
                 strain: stored.strain,

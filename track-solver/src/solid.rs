@@ -234,6 +234,10 @@ impl Structure for Solid {
         StoredEnergy { strain: e.strain, hourglass: e.hourglass, contact: 0.0 }
     }
 
+    fn parallel(&self) -> bool {
+        self.parallel
+    }
+
     fn forces(&self, u: &[f64], f: &mut [f64]) {
         let (u3, _) = u.as_chunks::<3>();
         let (f3, _) = f.as_chunks_mut::<3>();

@@ -208,3 +208,42 @@ fn two_threads_are_bitwise_identical_to_one() {
     assert!(one.velocity.iter().zip(&two.velocity).all(|(a, b)| a.to_bits() == b.to_bits()));
     assert!(one.displacement.iter().any(|u| *u != 0.0));
 }
+
+/// Bad input is refused before anything is built or stepped, with the parameter, its value and the accepted range.
+#[test]
+fn bad_track_input_is_refused_with_clear_messages() {
+    let refuse = |p: TrackParameters, words: &[&str]| {
+        let e = SlabTrack::new(&p).unwrap_err().to_string();
+        for w in words {
+            assert!(e.contains(w), "{w:?} in {e:?}");
+        }
+    };
+    let base = TrackParameters::default();
+    refuse(TrackParameters { length: -1.0, ..base.clone() }, &["model length", "-1", "> 0"]);
+    let mut p = base.clone();
+    p.slab.depth = 0.0;
+    refuse(p, &["slab depth", "0", "> 0"]);
+    let mut p = base.clone();
+    p.plate.material.young = -3e10;
+    refuse(p, &["foundation-plate Young's modulus", "-30000000000"]);
+    let mut p = base.clone();
+    p.slab.width = 3.5;
+    refuse(p, &["slab width", "3.5", "overhang"]);
+    let mut p = base.clone();
+    p.slab.length = 5.5;
+    refuse(p, &["slab length + gap", "fastener spacings"]);
+    let mut p = base.clone();
+    p.rail_half_spacing = 1.3;
+    refuse(p, &["rail half-spacing", "1.3", "half the slab width"]);
+    let mut p = TrackParameters::paper_class();
+    p.memory_limit = Some(1e6);
+    refuse(p, &["estimated model memory", "mesh too fine", "coarsen"]);
+    let mut p = base.clone();
+    p.mesh.rail_elements_per_bay = 2;
+    refuse(p, &["rail elements per fastener bay", "quarter"]);
+    // a heave reaching past the model's end
+    let mut track = short_track(2);
+    let heave = wheel_rail::heave::CosineHeave::new(0.01, 30.0, 11.0).unwrap();
+    let e = track_solver::track::preload::implicit(&mut track, &heave, 1, 1e-6).unwrap_err().to_string();
+    assert!(e.contains("heave") && e.contains("inside the model"), "{e}");
+}

@@ -33,6 +33,30 @@ const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[(
     "≤ 1 µs (issue 3)",
 )];
 
+/// Explicit-solver benchmarks, reported per element-cycle: (criterion id, what, target). Each writes `units.txt`
+/// (element-cycles per iteration) and `memory.txt` (bytes per element) beside its results.
+const PER_ELEMENT: &[(&str, &str, &str)] = &[
+    (
+        "track/hex8_element_cycle_block_1e5",
+        "10 explicit steps of a 1e5-element concrete block (assumed-strain hex8 boxes), node update included, 1 thread",
+        "≤ 20 ns per element-cycle on one core; ≤ 300 B per element",
+    ),
+    (
+        "track/paper_class_step_1_threads",
+        "10 explicit steps of the paper-class slab track (≈ 0.1 m, 124.7 m): concrete, rails, fasteners, grooves, contacts, friction, dampers",
+        "(per element-cycle, all of the track's work included)",
+    ),
+    (
+        "track/paper_class_step_2_threads",
+        "the same on 2 threads (concrete blocks in parallel; bitwise identical to 1 thread)",
+        "two-core speed-up ≥ 1.7× on ≥ 1e5 elements",
+    ),
+];
+
+fn read_number(path: &Path) -> Option<f64> {
+    std::fs::read_to_string(path).ok()?.trim().parse().ok()
+}
+
 /// Median [ns] and the width of its 95% confidence interval [ns] from criterion's estimates.json.
 fn read_estimate(dir: &Path) -> Result<(f64, f64)> {
     let path = dir.join("new").join("estimates.json");
@@ -60,10 +84,32 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
         let speed = simulated.map(|s| format!("{:.0}×", s / (median_ns * 1e-9))).unwrap_or_else(|| "–".into());
         let _ = writeln!(out, "| `{id}` | {what} | {median_ns:.1} ns | {width:.1} ns | {speed} | {target} |");
     }
+    let mut per_element = String::from(
+        "\n## Explicit solver, per element-cycle\n\n| benchmark | what | median per element-cycle | 95% CI width | bytes per element | target |\n|---|---|---|---|---|---|\n",
+    );
+    let mut single = None;
+    for (id, what, target) in PER_ELEMENT {
+        let dir = criterion.join(id);
+        let Ok((median_ns, width)) = read_estimate(&dir) else { continue };
+        let Some(units) = read_number(&dir.join("units.txt")) else { continue };
+        found += 1;
+        let bytes = read_number(&dir.join("memory.txt")).map_or("–".into(), |b| format!("{b:.0} B"));
+        let _ = writeln!(per_element, "| `{id}` | {what} | {:.1} ns | {:.1} ns | {bytes} | {target} |", median_ns / units, width / units);
+        if id.ends_with("1_threads") {
+            single = Some(median_ns);
+        }
+        if let (true, Some(one)) = (id.ends_with("2_threads"), single) {
+            let _ = writeln!(per_element, "\nTwo-thread speed-up on the paper-class track: {:.2}×.", one / median_ns);
+        }
+    }
+    out.push_str(&per_element);
     if found == 0 {
         anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());
     }
-    out.push_str("\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo bench -p wheel-rail --bench contact && cargo xtask bench-report`.\n");
+    out.push_str(
+        "\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo bench -p wheel-rail --bench contact && \
+cargo bench -p track-solver --bench explicit && cargo xtask bench-report`.\n",
+    );
     let path = root.join("docs").join("benchmarks.md");
     std::fs::write(&path, out)?;
     println!("wrote {}", path.display());

@@ -217,6 +217,10 @@ impl Structure for SlabTrack {
         self.elastic_forces_with(u, f, ContactMode::Actual, false);
     }
 
+    fn parallel(&self) -> bool {
+        self.solid.parallel
+    }
+
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
         self.elastic_forces(u, f, ContactMode::AllClosed);
         let (kt, ks) = (self.parameters.isolation.tangential_stiffness, self.parameters.subgrade.tangential_stiffness);

@@ -292,6 +292,11 @@ impl SlabTrack {
         })
     }
 
+    /// Number of degrees of freedom.
+    pub fn masses_len(&self) -> usize {
+        self.masses.len()
+    }
+
     /// First degree of freedom of rail `r`.
     pub fn rail_offset(&self, r: usize) -> usize {
         3 * self.solid.nodes() + r * RAIL_DOFS * self.rails[0].nodes()

@@ -17,7 +17,8 @@ pub struct TrackParameters {
     pub slab: Layer,
     /// Gap between slabs (and between foundation plates, which end at slab gaps) [m] (0.07 [L]).
     pub slab_gap: f64,
-    /// Self-compacting concrete layer, bonded to the slab, same plan as the slab: depth 0.10 m (Table 2).
+    /// Self-compacting concrete layer, bonded to the slab: depth 0.10 m (Table 2). It is cast under each slab and
+    /// takes the slab's plan: only its depth and material are used.
     pub scc: Layer,
     /// Foundation plate: 3.10 m wide, 0.10 m deep as Table 2 prints it (real plates ≈ 0.30 m; a parameter), length
     /// from `slabs_per_plate`.
@@ -289,13 +290,6 @@ impl TrackParameters {
             return Err(TrackError::InvalidParameter { name: "element layers (slab, SCC, plate)", value: *l as f64, range: "≥ 1 each" });
         }
         // Fit of the components.
-        if self.scc.width > self.slab.width + 1e-9 || self.scc.length != self.slab.length {
-            return Err(TrackError::InvalidParameter {
-                name: "SCC width [m]",
-                value: self.scc.width,
-                range: "≤ the slab width, with the slab's length (the SCC layer is cast under each slab)",
-            });
-        }
         if self.slab.width > self.plate.width {
             return Err(TrackError::InvalidParameter {
                 name: "slab width [m]",
@@ -318,7 +312,7 @@ impl TrackParameters {
         if end <= 0.0 {
             return Err(TrackError::InvalidParameter { name: "slab gap [m]", value: self.slab_gap, range: "< one fastener spacing" });
         }
-        if self.groove.length > 0.5 * self.slab.length || self.groove.width > self.scc.width {
+        if self.groove.length > 0.5 * self.slab.length || self.groove.width > self.slab.width {
             return Err(TrackError::InvalidParameter {
                 name: "groove length [m]",
                 value: self.groove.length,

@@ -1,8 +1,9 @@
 //! Explicit-solver speed (issue 4): ns per hex8 element-cycle including the node update, on a plain block and on the
 //! paper-class slab track with one and two threads, and the implicit preload of the paper-class mesh.
 //!
-//! Each benchmark writes `units.txt` (element-cycles per iteration) and `memory.txt` (bytes per element of the
-//! model's and state's vectors) beside criterion's results, for `cargo xtask bench-report`.
+//! Each benchmark writes `units.txt` (element-cycles per iteration), `memory.txt` (bytes per element of the
+//! model's and state's vectors) and `step.txt` (simulated seconds per iteration at 0.9 × the stable step) beside
+//! criterion's results, for `cargo xtask bench-report`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::path::PathBuf;
@@ -15,11 +16,12 @@ use track_solver::track::{SlabTrack, TrackParameters};
 
 const STEPS: u64 = 10;
 
-fn sidecar(id: &str, units: f64, bytes_per_element: f64) {
+fn sidecar(id: &str, units: f64, bytes_per_element: f64, dt: f64) {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/criterion").join(id);
     let _ = std::fs::create_dir_all(&dir);
     let _ = std::fs::write(dir.join("units.txt"), format!("{units}\n"));
     let _ = std::fs::write(dir.join("memory.txt"), format!("{bytes_per_element}\n"));
+    let _ = std::fs::write(dir.join("step.txt"), format!("{}\n", dt * STEPS as f64));
 }
 
 /// Bytes of the explicit state per degree of freedom: displacement, velocity, acceleration, previous displacement
@@ -33,7 +35,7 @@ fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements
     let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
     let checks = Checks { check_interval: 1000, blow_up_factor: 1e12 };
     let bytes = (model_bytes + STATE_BYTES_PER_DOF * n as f64) / elements as f64;
-    sidecar(id, (elements as u64 * STEPS) as f64, bytes);
+    sidecar(id, (elements as u64 * STEPS) as f64, bytes, dt);
     c.bench_function(id, |b| {
         b.iter(|| {
             pool.install(|| {

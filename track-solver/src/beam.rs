@@ -3,7 +3,7 @@
 //!
 //! Degrees of freedom per node: deflection w (up) and rotation θ = dw/dx. Element stiffness (EI/L³)·[[12, 6L, −12, 6L],
 //! [6L, 4L², −6L, 2L²], [−12, −6L, 12, −6L], [6L, 2L², −6L, 4L²]]. Lumped mass m·L per node (half at the ends) and
-//! rotary inertia m·L³/12 (m·L³/24 at the ends: the second moment of the node's share of the beam). The foundation is
+//! rotary inertia m·L³/12 at every node (the second moment of an interior node's share of the beam; kept at the ends too). The foundation is
 //! lumped to the nodes: stiffness k·L and damping c·L per node (half at the ends), pushing the beam towards the
 //! foundation surface z_s(x); a tensionless foundation only pushes (when w < z_s), and its damping acts only where it is
 //! in contact. An optional mass-proportional damping serves relaxation to a static state. Loads between nodes are distributed

@@ -263,6 +263,29 @@ impl Rail {
     }
 }
 
+impl Rail {
+    /// Dashpots for a rail end that let waves leave the model (per degree of freedom u_x, u_y, u_z, θ_x, θ_y, θ_z)
+    /// [N·s/m, N·m·s/rad]: the impedances of the rail continuing beyond the end. Axial ρA·c₀ (c₀ = √(E/ρ)) and
+    /// torsion √(GK·ρJ_p) are exact for every frequency; bending is dispersive, and the dashpots
+    /// c_w = (EI)^¼(ρA)^¾·ω^½ on the displacement and c_θ = (EI)^¾(ρA)^¼·ω^−½ on the rotation absorb a propagating
+    /// wave of angular frequency ω exactly (from V = −EI·w‴ and M = EI·w″ of a wave running out of the end), and
+    /// others partly. The explicit scheme damps with the lagging velocity, stable only while c·Δt/m < 2: the
+    /// rotational c_θ on the end node's rotary inertia exceeds that on the track's step (≈ 3.5 for CHN60 at 500 Hz),
+    /// so the track uses the first four (axial, both translations, torsion) and leaves c_θ out.
+    pub fn end_dashpots(&self, frequency: f64) -> [f64; 6] {
+        let s = &self.section;
+        let rho_a = s.mass_per_length();
+        let omega = 2.0 * std::f64::consts::PI * frequency;
+        let bending = |i: f64| {
+            let ei = s.young * i;
+            (ei.powf(0.25) * rho_a.powf(0.75) * omega.sqrt(), ei.powf(0.75) * rho_a.powf(0.25) / omega.sqrt())
+        };
+        let (vw, vt) = bending(s.vertical_inertia);
+        let (lw, lt) = bending(s.lateral_inertia);
+        [rho_a * (s.young / s.density).sqrt(), lw, vw, (s.torsional_rigidity * s.density * s.polar_inertia).sqrt(), vt, lt]
+    }
+}
+
 /// Nodal forces of one bending plane for (w₁, w₁', w₂, w₂').
 #[inline]
 fn bending(ei: f64, l: f64, q: &[f64; 4]) -> [f64; 4] {
@@ -289,7 +312,74 @@ fn hermite_slope(s: f64, l: f64) -> [f64; 4] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::integrator::{Checks, ExplicitState, StoredEnergy, Structure};
     use crate::statics::LinearSystem;
+
+    /// A free rail with optional end dashpots at `frequency`.
+    struct FreeRail(Rail, Option<f64>);
+
+    impl Structure for FreeRail {
+        fn dofs(&self) -> usize {
+            RAIL_DOFS * self.0.nodes()
+        }
+        fn masses(&self) -> Vec<f64> {
+            self.0.masses()
+        }
+        fn fixed_dofs(&self) -> Vec<usize> {
+            Vec::new()
+        }
+        fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy {
+            f.iter_mut().for_each(|x| *x = 0.0);
+            StoredEnergy { strain: self.0.add_internal_forces(u, f), ..Default::default() }
+        }
+        fn add_damping_forces(&self, _u: &[f64], v: &[f64], f: &mut [f64]) {
+            if let Some(frequency) = self.1 {
+                let c = self.0.end_dashpots(frequency);
+                for node in [0, self.0.nodes() - 1] {
+                    for k in 0..4 {
+                        f[RAIL_DOFS * node + k] += c[k] * v[RAIL_DOFS * node + k];
+                    }
+                }
+            }
+        }
+    }
+
+    /// End dashpots let waves leave: a 500 Hz vertical force burst (Ricker wavelet) at the middle of a free 40 m
+    /// rail, then the energy left in the rail once its bending waves have run past both ends — with the axial,
+    /// translational and torsional dashpots (no rotational ones, see [`Rail::end_dashpots`]) at most 12% of what is
+    /// left without them (measured 9.5%); an axial burst leaves at most 1%.
+    #[test]
+    fn end_dashpots_absorb_outgoing_waves() {
+        let rail = Rail::new((0..=254).map(|i| 0.1575 * i as f64).collect(), 0.75, 0.0, RailSection::chn60()).unwrap();
+        let middle = 0.5 * 254.0 * 0.1575;
+        let left = |dashpots: Option<f64>, direction: usize| {
+            let structure = FreeRail(rail.clone(), dashpots);
+            let n = structure.dofs();
+            let dt = 0.9 * crate::integrator::stable_step(&structure);
+            let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
+            let (f0, t0) = (500.0, 3e-3);
+            let ricker = |t: f64| {
+                let a = (std::f64::consts::PI * f0 * (t - t0)).powi(2);
+                1e4 * (1.0 - 2.0 * a) * (-a).exp()
+            };
+            let end = 0.04; // bending group speed at 500 Hz ≈ 2 km/s: 20 m in 10 ms, and slower low frequencies
+            while state.time() < end {
+                state
+                    .advance(&structure, 10, Checks::default(), |t, f| {
+                        let mut load = RailLoad::default();
+                        load.force[direction] = ricker(t);
+                        rail.add_load(middle, &load, f).unwrap();
+                    })
+                    .unwrap();
+            }
+            state.energy.kinetic + state.energy.strain
+        };
+        for (direction, limit) in [(2, 0.12), (0, 0.01)] {
+            let (open, absorbed) = (left(None, direction), left(Some(500.0), direction));
+            println!("direction {direction}: energy left {absorbed:e} J with dashpots, {open:e} J without");
+            assert!(absorbed <= limit * open, "direction {direction}: {absorbed} vs {open}");
+        }
+    }
 
     /// Statics of a 1.26 m rail (eight 0.1575 m elements) against beam theory, exact at the nodes for cubic
     /// elements (tolerance 1e-9): simply supported with a mid-span vertical force, w = PL³/(48EI_y), and a lateral

@@ -88,6 +88,7 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
         "\n## Explicit solver, per element-cycle\n\n| benchmark | what | median per element-cycle | 95% CI width | bytes per element | target |\n|---|---|---|---|---|---|\n",
     );
     let mut single = None;
+    let mut runs = Vec::new();
     for (id, what, target) in PER_ELEMENT {
         let dir = criterion.join(id);
         let Ok((median_ns, width)) = read_estimate(&dir) else { continue };
@@ -98,11 +99,26 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
         if id.ends_with("1_threads") {
             single = Some(median_ns);
         }
+        if id.starts_with("track/paper_class") {
+            if let Some(simulated) = read_number(&dir.join("step.txt")) {
+                let minutes = 1.4 / simulated * median_ns * 1e-9 / 60.0;
+                runs.push(format!(
+                    "- `{id}`: {:.3e} s simulated per iteration → the paper-class 1.4 s run (settling and running) at this \
+rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the measured step, contacts as in the bench)",
+                    simulated
+                ));
+            }
+        }
         if let (true, Some(one)) = (id.ends_with("2_threads"), single) {
             let _ = writeln!(per_element, "\nTwo-thread speed-up on the paper-class track: {:.2}×.", one / median_ns);
         }
     }
     out.push_str(&per_element);
+    if !runs.is_empty() {
+        out.push_str("\n");
+        out.push_str(&runs.join("\n"));
+        out.push('\n');
+    }
     if found == 0 {
         anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());
     }

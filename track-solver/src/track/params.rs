@@ -33,6 +33,10 @@ pub struct TrackParameters {
     /// Height of the rail's node line (neutral axis) above the slab top [m] (0.11: pad and plate ≈ 0.03 m plus the
     /// CHN60 neutral axis ≈ 0.08 m above the foot [L]); geometry only — the fasteners act at the nodes.
     pub rail_height: f64,
+    /// Absorbing rail ends: the reference frequency of the end dashpots [Hz] (500: above the rail-on-fastener cut-on
+    /// ≈ 160 Hz, where the rail's waves propagate; [`crate::rail::Rail::end_dashpots`]); `None` leaves the ends free.
+    /// The concrete needs none: slab and plate gaps stop its waves, and the subgrade damps them.
+    pub rail_end_dashpots: Option<f64>,
     /// Fasteners.
     pub fastener: Fastener,
     /// Grooves of the foundation plate with their cushions (two per slab).
@@ -166,6 +170,7 @@ impl Default for TrackParameters {
             rail: RailSection::chn60(),
             rail_half_spacing: 0.7465,
             rail_height: 0.11,
+            rail_end_dashpots: Some(500.0),
             fastener: Fastener {
                 spacing: 0.63,
                 vertical_stiffness: 4e7,
@@ -318,6 +323,9 @@ impl TrackParameters {
                 value: self.groove.length,
                 range: "≤ half the slab length, and the groove width ≤ the SCC width (two grooves per slab)",
             });
+        }
+        if let Some(f) = self.rail_end_dashpots {
+            positive("rail end-dashpot frequency [Hz]", f)?;
         }
         if let Some(limit) = self.memory_limit {
             positive("memory limit [B]", limit)?;

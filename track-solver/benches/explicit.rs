@@ -36,7 +36,10 @@ fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements
     let checks = Checks { check_interval: 1000, blow_up_factor: 1e12 };
     let bytes = (model_bytes + STATE_BYTES_PER_DOF * n as f64) / elements as f64;
     sidecar(id, (elements as u64 * STEPS) as f64, bytes, dt);
-    c.bench_function(id, |b| {
+    let (group, name) = id.split_once('/').unwrap_or(("track", id));
+    let mut g = c.benchmark_group(group);
+    g.sample_size(10).measurement_time(std::time::Duration::from_secs(10));
+    g.bench_function(name, |b| {
         b.iter(|| {
             pool.install(|| {
                 state
@@ -48,6 +51,7 @@ fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements
             })
         })
     });
+    g.finish();
 }
 
 fn solid_bytes(s: &Solid) -> f64 {

@@ -77,6 +77,12 @@ pub struct StoredEnergy {
 /// Degrees of freedom per chunk of the parallel update.
 const CHUNK: usize = 8192;
 
+/// One chunk of the state the update writes: displacement, velocity, acceleration, previous external force.
+type StateChunk<'a> = (((&'a mut [f64], &'a mut [f64]), &'a mut [f64]), &'a mut [f64]);
+
+/// One chunk of what the update reads: external, internal and damping forces, inverse mass and mass.
+type ForceChunk<'a> = (((&'a [f64], &'a [f64]), &'a [f64]), (&'a [f64], &'a [f64]));
+
 /// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
 /// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
 /// from above: it is scaled by 1 − 1e-3, and callers apply their own safety factor (0.9 in practice); the tests check
@@ -300,7 +306,7 @@ impl ExplicitState {
             let (dt, half) = (self.dt, if first { 0.5 * self.dt } else { self.dt });
             // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
             let shift = if first { 0.0 } else { dt };
-            let update = |(((u, v), acc), previous): (((&mut [f64], &mut [f64]), &mut [f64]), &mut [f64]), (((fe, fi), fd), (w, m)): (((&[f64], &[f64]), &[f64]), (&[f64], &[f64]))| {
+            let update = |(((u, v), acc), previous): StateChunk<'_>, (((fe, fi), fd), (w, m)): ForceChunk<'_>| {
                 let (mut work, mut dissipated, mut kinetic) = (0.0, 0.0, 0.0);
                 for i in 0..u.len() {
                     let old = v[i];

@@ -122,7 +122,7 @@ impl Rail {
         if x.len() < 2 {
             return Err(TrackError::InvalidParameter { name: "rail nodes", value: x.len() as f64, range: "≥ 2" });
         }
-        if let Some(w) = x.windows(2).find(|w| !(w[1] > w[0]) || !w[0].is_finite() || !w[1].is_finite()) {
+        if let Some(w) = x.windows(2).find(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) || !w[0].is_finite() || !w[1].is_finite()) {
             return Err(TrackError::InvalidParameter { name: "rail element length [m]", value: w[1] - w[0], range: "finite and > 0 (nodes strictly increasing)" });
         }
         Ok(Self { x, y, z, section })

@@ -5,9 +5,7 @@ use track_solver::track::statics::{Equilibrium, StaticSolver};
 use track_solver::track::{SlabTrack, TrackParameters};
 
 fn short_track(plates: usize) -> SlabTrack {
-    let mut p = TrackParameters::default();
-    p.length = plates as f64 * 11.34;
-    SlabTrack::new(&p).unwrap()
+    SlabTrack::new(&TrackParameters { length: plates as f64 * 11.34, ..Default::default() }).unwrap()
 }
 
 /// Under gravity on a flat subgrade the subgrade carries the whole weight, every contact stays closed, and every plate node settles by 0.5–1.5 times the mean settlement, weight per area over the subgrade stiffness
@@ -137,8 +135,7 @@ fn variants_differ_only_where_the_paper_says() {
 fn moving_wheel_loads_keep_the_energy_balance() {
     use track_solver::integrator::{Checks, ExplicitState};
     use track_solver::rail::RailLoad;
-    let mut p = TrackParameters::default();
-    p.length = 2.0 * 11.34;
+    let mut p = TrackParameters { length: 2.0 * 11.34, ..Default::default() };
     p.fastener.vertical_damping = 0.0;
     p.fastener.lateral_damping = 0.0;
     p.fastener.longitudinal_damping = 0.0;

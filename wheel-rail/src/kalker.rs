@@ -32,6 +32,7 @@ pub struct KalkerCoefficients {
 type Row = (f64, [[f64; 3]; 4]);
 
 /// Kalker (1990) table E.3 as printed in railway-data.md §4 (rows a/b = 0.1…1.0, then b/a = 0.9…0.1 as s = 2 − b/a).
+#[allow(clippy::approx_constant)] // the printed 3.14 entries are table values, not π
 const TABLE: [Row; 19] = [
     (0.1, [[2.51, 3.31, 4.85], [2.51, 2.52, 2.53], [0.334, 0.473, 0.731], [6.42, 8.28, 11.7]]),
     (0.2, [[2.59, 3.37, 4.81], [2.59, 2.63, 2.66], [0.483, 0.603, 0.809], [3.46, 4.27, 5.66]]),

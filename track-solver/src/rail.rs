@@ -155,29 +155,37 @@ impl Rail {
 
     /// Add the elastic forces of displacements `u` (6 per node) to `f`; returns the strain energy [J].
     pub fn add_internal_forces(&self, u: &[f64], f: &mut [f64]) -> f64 {
-        let s = &self.section;
-        let (ea, gk, eiy, eiz) = (s.young * s.area, s.torsional_rigidity, s.young * s.vertical_inertia, s.young * s.lateral_inertia);
         let mut energy = 0.0;
         for (e, w) in self.x.windows(2).enumerate() {
-            let l = w[1] - w[0];
-            let (a, b) = (RAIL_DOFS * e, RAIL_DOFS * (e + 1));
-            // axial and torsion
-            for (c, k) in [(0, ea / l), (3, gk / l)] {
-                let d = u[b + c] - u[a + c];
-                f[a + c] -= k * d;
-                f[b + c] += k * d;
-                energy += 0.5 * k * d * d;
-            }
-            // vertical (w = u_z, w' = −θ_y) and lateral (v = u_y, v' = θ_z) bending
-            for (c, r, sign, ei) in [(2, 4, -1.0, eiy), (1, 5, 1.0, eiz)] {
-                let q = [u[a + c], sign * u[a + r], u[b + c], sign * u[b + r]];
-                let g = bending(ei, l, &q);
-                f[a + c] += g[0];
-                f[a + r] += sign * g[1];
-                f[b + c] += g[2];
-                f[b + r] += sign * g[3];
-                energy += 0.5 * (0..4).map(|k| g[k] * q[k]).sum::<f64>();
-            }
+            let range = RAIL_DOFS * e..RAIL_DOFS * (e + 2);
+            energy += self.add_element_forces(w[1] - w[0], &u[range.clone()], &mut f[range]);
+        }
+        energy
+    }
+
+    /// Add the forces of one element of length `l` with the 12 end-node displacements `u` to `f`; returns its
+    /// strain energy [J].
+    fn add_element_forces(&self, l: f64, u: &[f64], f: &mut [f64]) -> f64 {
+        let s = &self.section;
+        let (ea, gk, eiy, eiz) = (s.young * s.area, s.torsional_rigidity, s.young * s.vertical_inertia, s.young * s.lateral_inertia);
+        let (a, b) = (0, RAIL_DOFS);
+        let mut energy = 0.0;
+        // axial and torsion
+        for (c, k) in [(0, ea / l), (3, gk / l)] {
+            let d = u[b + c] - u[a + c];
+            f[a + c] -= k * d;
+            f[b + c] += k * d;
+            energy += 0.5 * k * d * d;
+        }
+        // vertical (w = u_z, w' = −θ_y) and lateral (v = u_y, v' = θ_z) bending
+        for (c, r, sign, ei) in [(2, 4, -1.0, eiy), (1, 5, 1.0, eiz)] {
+            let q = [u[a + c], sign * u[a + r], u[b + c], sign * u[b + r]];
+            let g = bending(ei, l, &q);
+            f[a + c] += g[0];
+            f[a + r] += sign * g[1];
+            f[b + c] += g[2];
+            f[b + r] += sign * g[3];
+            energy += 0.5 * (0..4).map(|k| g[k] * q[k]).sum::<f64>();
         }
         energy
     }
@@ -193,15 +201,16 @@ impl Rail {
         Some((e, ((x - self.x[e]) / l).clamp(0.0, 1.0)))
     }
 
+    /// The element at `x` as (first degrees of freedom of its two nodes, local coordinate, length); outside the rail
+    /// an error naming `what`.
+    fn element_at(&self, x: f64, what: &'static str) -> Result<((usize, usize), f64, f64), TrackError> {
+        let (e, s) = self.locate(x).ok_or(TrackError::InvalidParameter { name: what, value: x, range: "within the rail's extent" })?;
+        Ok(((RAIL_DOFS * e, RAIL_DOFS * (e + 1)), s, self.x[e + 1] - self.x[e]))
+    }
+
     /// Add `load` at `x` to the nodal forces `f` (consistent nodal loads). Outside the rail it is an error.
     pub fn add_load(&self, x: f64, load: &RailLoad, f: &mut [f64]) -> Result<(), TrackError> {
-        let (e, s) = self.locate(x).ok_or(TrackError::InvalidParameter {
-            name: "rail load position [m]",
-            value: x,
-            range: "within the rail's extent",
-        })?;
-        let l = self.x[e + 1] - self.x[e];
-        let (a, b) = (RAIL_DOFS * e, RAIL_DOFS * (e + 1));
+        let ((a, b), s, l) = self.element_at(x, "rail load position [m]")?;
         let h = hermite(s, l);
         let lin = [1.0 - s, s];
         for (k, node) in [a, b].into_iter().enumerate() {
@@ -217,13 +226,7 @@ impl Rail {
 
     /// The rail's state at `x` from nodal displacements `u` and velocities `v`.
     pub fn point(&self, u: &[f64], v: &[f64], x: f64) -> Result<RailPoint, TrackError> {
-        let (e, s) = self.locate(x).ok_or(TrackError::InvalidParameter {
-            name: "rail probe position [m]",
-            value: x,
-            range: "within the rail's extent",
-        })?;
-        let l = self.x[e + 1] - self.x[e];
-        let (a, b) = (RAIL_DOFS * e, RAIL_DOFS * (e + 1));
+        let ((a, b), s, l) = self.element_at(x, "rail probe position [m]")?;
         let h = hermite(s, l);
         let dh = hermite_slope(s, l);
         let lin = [1.0 - s, s];
@@ -247,11 +250,10 @@ impl Rail {
     pub fn stiffness_triplets(&self, offset: usize, out: &mut Vec<(usize, usize, f64)>) {
         let mut u = [0.0; 2 * RAIL_DOFS];
         for (e, w) in self.x.windows(2).enumerate() {
-            let element = Rail { x: w.to_vec(), ..self.clone() };
             for j in 0..2 * RAIL_DOFS {
                 u[j] = 1.0;
                 let mut f = [0.0; 2 * RAIL_DOFS];
-                element.add_internal_forces(&u, &mut f);
+                self.add_element_forces(w[1] - w[0], &u, &mut f);
                 u[j] = 0.0;
                 for (i, v) in f.iter().enumerate() {
                     if *v != 0.0 {

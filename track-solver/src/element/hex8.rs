@@ -342,13 +342,8 @@ impl Hex8 {
                 }
             }
         }
-        let trace = grad[0][0] + grad[1][1] + grad[2][2];
-        let (l, m) = (self.lambda, self.mu);
-        let s = [
-            [l * trace + 2.0 * m * grad[0][0], m * (grad[0][1] + grad[1][0]), m * (grad[0][2] + grad[2][0])],
-            [m * (grad[0][1] + grad[1][0]), l * trace + 2.0 * m * grad[1][1], m * (grad[1][2] + grad[2][1])],
-            [m * (grad[0][2] + grad[2][0]), m * (grad[1][2] + grad[2][1]), l * trace + 2.0 * m * grad[2][2]],
-        ];
+        let stress = self.stress_of_gradient(&grad);
+        let s = [[stress[0], stress[3], stress[5]], [stress[3], stress[1], stress[4]], [stress[5], stress[4], stress[2]]];
         let mut force = [[0.0; 3]; 8];
         for n in 0..8 {
             for i in 0..3 {
@@ -376,7 +371,7 @@ impl Hex8 {
                 force[n][i] += hourglass_force[n][i];
             }
         }
-        ElementForces { force, stress: [s[0][0], s[1][1], s[2][2], s[0][1], s[1][2], s[2][0]], hourglass_force }
+        ElementForces { force, stress, hourglass_force }
     }
 }
 

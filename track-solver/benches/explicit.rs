@@ -24,9 +24,9 @@ fn sidecar(id: &str, units: f64, bytes_per_element: f64, dt: f64) {
     let _ = std::fs::write(dir.join("step.txt"), format!("{}\n", dt * STEPS as f64));
 }
 
-/// Bytes of the explicit state per degree of freedom: displacement, velocity, acceleration, previous displacement
-/// and external force, and the integrator's force, damping, external and mass scratch vectors.
-const STATE_BYTES_PER_DOF: f64 = 9.0 * 8.0;
+/// Bytes per degree of freedom besides the solid's nodes: the state's displacement, velocity and acceleration, the
+/// integrator's internal-force, external-force and inverse-mass vectors, and the structure's own mass vector.
+const STATE_BYTES_PER_DOF: f64 = 7.0 * 8.0;
 
 fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements: usize, model_bytes: f64, threads: usize) {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
@@ -45,7 +45,7 @@ fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements
                 state
                     .advance(structure, STEPS, checks, |_, f| {
                         f.iter_mut().for_each(|x| *x = 0.0);
-                        f[2] = -1.0;
+                        f[2] = -1.0; // f arrives zeroed
                     })
                     .unwrap()
             })

@@ -150,20 +150,26 @@ impl Structure for BeamOnFoundation {
         StoredEnergy { strain, hourglass: 0.0, contact: 0.0 }
     }
 
-    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
+    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
         let cl = self.foundation.damping * self.spacing;
+        let mut power = 0.0;
         for i in 0..self.nodes {
             let open = self.foundation.tensionless && u[2 * i] - self.foundation.surface[i] >= 0.0;
             if cl != 0.0 && !open {
-                f[2 * i] += cl * self.share(i) * v[2 * i];
+                let d = cl * self.share(i) * v[2 * i];
+                f[2 * i] += d;
+                power += d * v[2 * i];
             }
         }
         if self.mass_damping != 0.0 {
             let m = self.masses();
             for (k, fk) in f.iter_mut().enumerate() {
-                *fk += self.mass_damping * m[k] * v[k];
+                let d = self.mass_damping * m[k] * v[k];
+                *fk += d;
+                power += d * v[k];
             }
         }
+        power
     }
 }
 

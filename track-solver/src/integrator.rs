@@ -28,9 +28,12 @@ pub trait Structure {
     fn forces(&self, u: &[f64], f: &mut [f64]) {
         self.internal_forces(u, f);
     }
-    /// Add damping forces of velocities `v` at displacements `u` to `f` (default: none); `u` lets contact damping act
-    /// only where a contact is closed.
-    fn add_damping_forces(&self, _u: &[f64], _v: &[f64], _f: &mut [f64]) {}
+    /// Add damping forces of velocities `v` at displacements `u` to `f` (default: none) and return their power
+    /// Σ f_d·v [W] (the integrator books Δt times it as dissipation); `u` lets contact damping act only where a
+    /// contact is closed.
+    fn add_damping_forces(&self, _u: &[f64], _v: &[f64], _f: &mut [f64]) -> f64 {
+        0.0
+    }
     /// Number of history variables (friction states) the structure keeps in an [`ExplicitState`] (default 0).
     fn history_len(&self) -> usize {
         0
@@ -77,11 +80,13 @@ pub struct StoredEnergy {
 /// Degrees of freedom per chunk of the parallel update.
 const CHUNK: usize = 8192;
 
-/// One chunk of the state the update writes: displacement, velocity, acceleration, previous external force.
-type StateChunk<'a> = (((&'a mut [f64], &'a mut [f64]), &'a mut [f64]), &'a mut [f64]);
+/// One chunk of the state the update writes: displacement, velocity, acceleration (written on the last step of a
+/// call only).
+type StateChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a mut [f64]);
 
-/// One chunk of what the update reads: external, internal and damping forces, inverse mass and mass.
-type ForceChunk<'a> = (((&'a [f64], &'a [f64]), &'a [f64]), (&'a [f64], &'a [f64]));
+/// One chunk of what the update reads: external (zeroed once read, ready for the next step) and internal (with
+/// damping) forces, and the inverse masses.
+type ForceChunk<'a> = ((&'a mut [f64], &'a [f64]), &'a [f64]);
 
 /// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
 /// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
@@ -138,9 +143,12 @@ pub struct ExplicitState {
     pub energy: Energies,
     /// History variables of the structure (friction states; allocated on the first step).
     pub history: Vec<f64>,
-    /// Accelerations ü_{n−1} of the last step taken [m/s² or rad/s²] (allocated on the first step), for probes.
+    /// Accelerations ü_{n−1} of the last step taken [m/s² or rad/s²] (allocated on the first step; written on the
+    /// last step of each [`Self::advance`] call, which is where probes read them).
     pub acceleration: Vec<f64>,
-    previous_external: Vec<f64>,
+    /// ½F_{n−1}·Δu_n: the half of the last trapezoid of the external work that the current step books (the
+    /// trapezoid sum ½(F_{n−1}+F_n)·Δu_n, regrouped so no copy of F_{n−1} is kept).
+    pending_work: f64,
     initial_energy: Option<f64>,
     elastic: StoredEnergy,
 }
@@ -229,9 +237,8 @@ impl ExplicitState {
         if !(dt.is_finite() && dt > 0.0) {
             return Err(TrackError::InvalidParameter { name: "time step [s]", value: dt, range: "finite and > 0" });
         }
-        let n = u0.len();
         Ok(Self {
-            previous_external: vec![0.0; n],
+            pending_work: 0.0,
             displacement: u0,
             velocity: v0,
             step: 0,
@@ -266,15 +273,14 @@ impl ExplicitState {
                 range: "the structure's number of degrees of freedom",
             });
         }
-        let mass = structure.masses();
-        // Inverse masses, zero on fixed degrees of freedom (whose velocity is held at zero).
-        let mut inverse: Vec<f64> = mass.iter().map(|m| 1.0 / m).collect();
+        // Inverse masses, zero on fixed degrees of freedom (whose velocity is held at zero); the kinetic energy uses
+        // their inverse, so no copy of the masses is kept.
+        let mut inverse: Vec<f64> = structure.masses().iter().map(|m| 1.0 / m).collect();
         for d in structure.fixed_dofs() {
             inverse[d] = 0.0;
             self.velocity[d] = 0.0;
         }
         let mut f_int = vec![0.0; n];
-        let mut f_damp = vec![0.0; n];
         let mut f_ext = vec![0.0; n];
         if self.history.len() != structure.history_len() {
             self.history = vec![0.0; structure.history_len()];
@@ -285,9 +291,10 @@ impl ExplicitState {
         let interval = checks.check_interval.max(1);
         for taken in 0..steps {
             let t = self.time();
-            // Stored energies are evaluated on the first step, on check steps and on the last step of the call;
-            // in between they keep their last value (kinetic energy, work and dissipation are accumulated every step).
-            let account = self.step == 0 || (self.step + 1).is_multiple_of(interval) || taken + 1 == steps;
+            // Stored and kinetic energies are evaluated on the first step, on check steps and on the last step of
+            // the call; in between they keep their last value (work and dissipation are accumulated every step).
+            let last = taken + 1 == steps;
+            let account = self.step == 0 || (self.step + 1).is_multiple_of(interval) || last;
             let mut stored = if account {
                 let e = structure.internal_forces(&self.displacement, &mut f_int);
                 self.elastic = e;
@@ -298,49 +305,59 @@ impl ExplicitState {
             };
             let friction = structure.add_history_forces(&self.displacement, &mut self.history, &mut f_int);
             stored.contact += friction.stored;
-            f_damp.iter_mut().for_each(|x| *x = 0.0);
-            structure.add_damping_forces(&self.displacement, &self.velocity, &mut f_damp);
-            f_ext.iter_mut().for_each(|x| *x = 0.0);
+            // Damping forces join the internal ones (they are subtracted alike); their work over the step is the
+            // power at u̇_{n−½} times Δt.
+            let damping_power = structure.add_damping_forces(&self.displacement, &self.velocity, &mut f_int);
+            // f_ext is zero here: allocated so, and zeroed by the update that read it.
             external(t, &mut f_ext);
             let first = self.step == 0;
             let (dt, half) = (self.dt, if first { 0.5 * self.dt } else { self.dt });
             // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
             let shift = if first { 0.0 } else { dt };
-            let update = |(((u, v), acc), previous): StateChunk<'_>, (((fe, fi), fd), (w, m)): ForceChunk<'_>| {
-                let (mut work, mut dissipated, mut kinetic) = (0.0, 0.0, 0.0);
+            // Per chunk: F_n·Δu_n, F_n·Δu_{n+1} and the kinetic energy.
+            let update = |((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>| {
+                let (mut behind, mut ahead, mut kinetic) = (0.0, 0.0, 0.0);
                 for i in 0..u.len() {
                     let old = v[i];
-                    let du = shift * old;
-                    work += 0.5 * (previous[i] + fe[i]) * du;
-                    dissipated += fd[i] * du;
-                    let a = (fe[i] - fi[i] - fd[i]) * w[i];
-                    acc[i] = a;
+                    let a = (fe[i] - fi[i]) * w[i];
                     let new = old + half * a;
-                    kinetic += 0.5 * m[i] * if first { old * old } else { old * new };
+                    behind += fe[i] * old;
+                    ahead += fe[i] * new;
+                    fe[i] = 0.0;
+                    if account {
+                        let m = if w[i] > 0.0 { 1.0 / w[i] } else { 0.0 };
+                        kinetic += 0.5 * m * if first { old * old } else { old * new };
+                    }
+                    if last {
+                        acc[i] = a;
+                    }
                     v[i] = new;
                     u[i] += dt * new;
-                    previous[i] = fe[i];
                 }
-                (work, dissipated, kinetic)
+                (behind * shift, ahead * dt, kinetic)
             };
             let sums: Vec<(f64, f64, f64)> = if structure.parallel() {
                 use rayon::prelude::*;
-                let state = self.displacement.par_chunks_mut(CHUNK).zip(self.velocity.par_chunks_mut(CHUNK)).zip(self.acceleration.par_chunks_mut(CHUNK)).zip(self.previous_external.par_chunks_mut(CHUNK));
-                let forces = f_ext.par_chunks(CHUNK).zip(f_int.par_chunks(CHUNK)).zip(f_damp.par_chunks(CHUNK)).zip(inverse.par_chunks(CHUNK).zip(mass.par_chunks(CHUNK)));
+                let state = self.displacement.par_chunks_mut(CHUNK).zip(self.velocity.par_chunks_mut(CHUNK)).zip(self.acceleration.par_chunks_mut(CHUNK));
+                let forces = f_ext.par_chunks_mut(CHUNK).zip(f_int.par_chunks(CHUNK)).zip(inverse.par_chunks(CHUNK));
                 state.zip(forces).map(|(a, b)| update(a, b)).collect()
             } else {
-                let state = self.displacement.chunks_mut(CHUNK).zip(self.velocity.chunks_mut(CHUNK)).zip(self.acceleration.chunks_mut(CHUNK)).zip(self.previous_external.chunks_mut(CHUNK));
-                let forces = f_ext.chunks(CHUNK).zip(f_int.chunks(CHUNK)).zip(f_damp.chunks(CHUNK)).zip(inverse.chunks(CHUNK).zip(mass.chunks(CHUNK)));
+                let state = self.displacement.chunks_mut(CHUNK).zip(self.velocity.chunks_mut(CHUNK)).zip(self.acceleration.chunks_mut(CHUNK));
+                let forces = f_ext.chunks_mut(CHUNK).zip(f_int.chunks(CHUNK)).zip(inverse.chunks(CHUNK));
                 state.zip(forces).map(|(a, b)| update(a, b)).collect()
             };
-            let (work, dissipated, kinetic) = sums.iter().fold((0.0, 0.0, 0.0), |s, c| (s.0 + c.0, s.1 + c.1, s.2 + c.2));
+            let (behind, ahead, kinetic) = sums.iter().fold((0.0, 0.0, 0.0), |s, c| (s.0 + c.0, s.1 + c.1, s.2 + c.2));
+            // Trapezoid ½(F_{n−1} + F_n)·Δu_n = (the pending ½F_{n−1}·Δu_n) + ½F_n·Δu_n; ½F_n·Δu_{n+1} is pending.
+            let work = self.pending_work + 0.5 * behind;
+            self.pending_work = 0.5 * ahead;
+            let kinetic = if account { kinetic } else { self.energy.kinetic };
             self.energy = Energies {
                 kinetic,
                 strain: stored.strain,
                 hourglass: stored.hourglass,
                 contact: stored.contact,
                 external_work: self.energy.external_work + work,
-                dissipated: self.energy.dissipated + dissipated + friction.dissipated,
+                dissipated: self.energy.dissipated + shift * damping_power + friction.dissipated,
             };
             let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
             self.step += 1;

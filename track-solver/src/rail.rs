@@ -334,15 +334,19 @@ mod tests {
             f.iter_mut().for_each(|x| *x = 0.0);
             StoredEnergy { strain: self.0.add_internal_forces(u, f), ..Default::default() }
         }
-        fn add_damping_forces(&self, _u: &[f64], v: &[f64], f: &mut [f64]) {
+        fn add_damping_forces(&self, _u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
+            let mut power = 0.0;
             if let Some(frequency) = self.1 {
                 let c = self.0.end_dashpots(frequency);
                 for node in [0, self.0.nodes() - 1] {
                     for k in 0..4 {
-                        f[RAIL_DOFS * node + k] += c[k] * v[RAIL_DOFS * node + k];
+                        let d = c[k] * v[RAIL_DOFS * node + k];
+                        f[RAIL_DOFS * node + k] += d;
+                        power += d * v[RAIL_DOFS * node + k];
                     }
                 }
             }
+            power
         }
     }
 

@@ -9,20 +9,13 @@
 //! L_e/c_d with L_e = V/A_max (the element volume over its largest face area, LS-DYNA's choice) and c_d the
 //! dilatational speed; the exact limit of the assembled model, 2/ω_max, comes from power iteration on M⁻¹K.
 
+pub use crate::element::hex8::InternalEnergy;
 use crate::element::hex8::{Hex8, Stabilisation};
 use crate::error::TrackError;
 use crate::integrator::{StoredEnergy, Structure};
 use crate::material::Elastic;
 use crate::mesh::Mesh;
 
-/// Energies of the current state [J].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct InternalEnergy {
-    /// Strain energy of the physical stresses.
-    pub strain: f64,
-    /// Energy stored in the hourglass springs.
-    pub hourglass: f64,
-}
 
 /// A hex8 solid.
 #[derive(Debug, Clone)]
@@ -148,29 +141,20 @@ impl Solid {
         self.element_step
     }
 
-    /// Internal forces of displacements `u` into `f` (overwritten), and the stored energies.
+    /// Internal forces of displacements `u` into `f` (overwritten), and the stored energies (summed per block, the
+    /// blocks in order, so the account too is independent of the number of threads).
     pub fn internal_forces(&self, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
-        f.iter_mut().for_each(|x| *x = [0.0; 3]);
-        let mut energy = InternalEnergy::default();
-        for (nodes, &shape) in self.connectivity.iter().zip(&self.shape_of) {
-            let ue = nodes.map(|n| u[n as usize]);
-            let r = self.shapes[shape as usize].internal_forces(&ue);
-            for (i, &n) in nodes.iter().enumerate() {
-                let n = n as usize;
-                for c in 0..3 {
-                    f[n][c] += r.force[i][c];
-                    let hg = r.hourglass_force[i][c];
-                    energy.hourglass += 0.5 * hg * ue[i][c];
-                    energy.strain += 0.5 * (r.force[i][c] - hg) * ue[i][c];
-                }
-            }
-        }
-        energy
+        self.assemble::<true>(u, f)
     }
 
     /// Internal forces of displacements `u` into `f` (overwritten) without the energy account — the explicit
-    /// kernel, block by block, in parallel if [`Solid::parallel`].
+    /// kernel of the steps between checks.
     pub fn forces(&self, u: &[[f64; 3]], f: &mut [[f64; 3]]) {
+        self.assemble::<false>(u, f);
+    }
+
+    /// Block by block, in parallel if [`Solid::parallel`]; nodes outside every block get zero force.
+    fn assemble<const ENERGY: bool>(&self, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
         use rayon::prelude::*;
         let mut parts: Vec<(&Block, &mut [[f64; 3]])> = Vec::with_capacity(self.blocks.len());
         let mut rest = &mut f[..];
@@ -184,21 +168,27 @@ impl Solid {
             at = b.nodes.end;
         }
         rest.iter_mut().for_each(|x| *x = [0.0; 3]);
-        let run = |(b, f): &mut (&Block, &mut [[f64; 3]])| self.block_forces(b, u, f);
-        if self.parallel {
-            parts.par_iter_mut().for_each(run);
-        } else {
-            parts.iter_mut().for_each(run);
-        }
+        let run = |(b, f): &mut (&Block, &mut [[f64; 3]])| self.block_forces::<ENERGY>(b, u, f);
+        let energies: Vec<InternalEnergy> = if self.parallel { parts.par_iter_mut().map(run).collect() } else { parts.iter_mut().map(run).collect() };
+        energies.iter().fold(InternalEnergy::default(), |s, e| InternalEnergy { strain: s.strain + e.strain, hourglass: s.hourglass + e.hourglass })
     }
 
-    fn block_forces(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) {
+    fn block_forces<const ENERGY: bool>(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
         f.iter_mut().for_each(|x| *x = [0.0; 3]);
         let base = b.nodes.start;
+        let mut energy = InternalEnergy::default();
         for e in b.elements.clone() {
             let nodes = &self.connectivity[e];
             let ue = nodes.map(|n| u[n as usize]);
-            let r = self.shapes[self.shape_of[e] as usize].forces(&ue);
+            let shape = &self.shapes[self.shape_of[e] as usize];
+            let r = if ENERGY {
+                let (r, w) = shape.forces_and_energy(&ue);
+                energy.strain += w.strain;
+                energy.hourglass += w.hourglass;
+                r
+            } else {
+                shape.forces(&ue)
+            };
             for (i, &n) in nodes.iter().enumerate() {
                 let t = &mut f[n as usize - base];
                 t[0] += r[i][0];
@@ -206,6 +196,7 @@ impl Solid {
                 t[2] += r[i][2];
             }
         }
+        energy
     }
 
     /// The exact stable step of the assembled, undamped model, 2/ω_max [s] ([`crate::integrator::stable_step`]).

@@ -84,6 +84,15 @@ pub struct Hex8 {
     mu: f64,
 }
 
+/// Energies of a state [J].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct InternalEnergy {
+    /// Strain energy of the physical stresses.
+    pub strain: f64,
+    /// Energy stored in the hourglass springs.
+    pub hourglass: f64,
+}
+
 /// The internal force of one element, split for energy accounting.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ElementForces {
@@ -208,8 +217,22 @@ impl Hex8 {
     /// account: the kernel of the explicit steps between checks.
     #[inline]
     pub fn forces(&self, u: &[[f64; 3]; 8]) -> [[f64; 3]; 8] {
+        self.forces_with::<false>(u).0
+    }
+
+    /// [`Self::forces`] and the energies stored by them: strain ½V·σ:∇u and hourglass ½q·K_q·q [J] — the same
+    /// account as [`Self::internal_forces`] (½ f·u of each part) at the lean kernel's cost.
+    #[inline]
+    pub fn forces_and_energy(&self, u: &[[f64; 3]; 8]) -> ([[f64; 3]; 8], InternalEnergy) {
+        let (f, [strain, hourglass]) = self.forces_with::<true>(u);
+        (f, InternalEnergy { strain, hourglass })
+    }
+
+    /// The lean kernel; with `ENERGY` it also returns (strain, hourglass) energy.
+    #[inline(always)]
+    fn forces_with<const ENERGY: bool>(&self, u: &[[f64; 3]; 8]) -> ([[f64; 3]; 8], [f64; 2]) {
         if let Some(c) = self.box_scale {
-            return self.box_forces(u, c);
+            return self.box_forces::<ENERGY>(u, c);
         }
         let mut grad = [[0.0; 3]; 3];
         for n in 0..8 {
@@ -238,6 +261,7 @@ impl Hex8 {
         for &(r, c, v) in &self.hourglass_entries {
             k[r as usize] += v * q[c as usize];
         }
+        let energy = if ENERGY { energies(&s, &grad, &q, &k) } else { [0.0; 2] };
         let mut force = [[0.0; 3]; 8];
         for n in 0..8 {
             let b = &self.gradient[n];
@@ -249,12 +273,12 @@ impl Hex8 {
                     + self.hourglass[3][n] * k[4 * i + 3];
             }
         }
-        force
+        (force, energy)
     }
 
     /// [`Self::forces`] of a box in the Walsh basis (see [`Hex8::box_scale`]).
-    #[inline]
-    fn box_forces(&self, u: &[[f64; 3]; 8], c: [f64; 3]) -> [[f64; 3]; 8] {
+    #[inline(always)]
+    fn box_forces<const ENERGY: bool>(&self, u: &[[f64; 3]; 8], c: [f64; 3]) -> ([[f64; 3]; 8], [f64; 2]) {
         // Walsh coefficient a[m] = Σ_n W_m(n)·u_n with W_m the product of the natural coordinates in the mask m
         // (bit 0 ξ, bit 1 η, bit 2 ζ); node n sits at slot SLOT[n].
         const SLOT: [usize; 8] = [0, 1, 3, 2, 4, 5, 7, 6];
@@ -314,6 +338,7 @@ impl Hex8 {
         for &(r, col, v) in &self.hourglass_entries {
             k[r as usize] += v * q[col as usize];
         }
+        let energy = if ENERGY { energies(&s, &grad, &q, &k) } else { [0.0; 2] };
         let mut force = [[0.0; 3]; 8];
         for i in 0..3 {
             let mut a = [0.0; 8];
@@ -328,7 +353,7 @@ impl Hex8 {
                 force[n][i] = a[SLOT[n]];
             }
         }
-        force
+        (force, energy)
     }
 
     /// Internal forces for nodal displacements `u`.
@@ -373,6 +398,19 @@ impl Hex8 {
         }
         ElementForces { force, stress, hourglass_force }
     }
+}
+
+/// Strain energy ½Σ s_ij·∇u_ij (s = V·σ, symmetric) and hourglass energy ½Σ q_r·k_r (k = K_q·q) [J].
+#[inline(always)]
+fn energies(s: &[[f64; 3]; 3], grad: &[[f64; 3]; 3], q: &[f64; 12], k: &[f64; 12]) -> [f64; 2] {
+    let mut strain = 0.0;
+    for i in 0..3 {
+        for j in 0..3 {
+            strain += s[i][j] * grad[i][j];
+        }
+    }
+    let hourglass: f64 = q.iter().zip(k).map(|(a, b)| a * b).sum();
+    [0.5 * strain, 0.5 * hourglass]
 }
 
 /// The dual of the hourglass base in the nodal basis {1, x, y, z, Γ_1..Γ_4}: the rows of its inverse that belong to
@@ -521,6 +559,31 @@ mod tests {
         let (patch_x, elements) = patch();
         let xe = elements[0].map(|n| patch_x[n]);
         assert!(Hex8::new(0, &xe, &material, Stabilisation::AssumedStrain).unwrap().box_scale.is_none(), "a distorted element is no box");
+    }
+
+    /// The lean kernel's energies equal ½ f·u of the physical and of the hourglass part of the general forces, to
+    /// 1e-12 relative, on a box and on a distorted element, for both stabilisations.
+    #[test]
+    fn lean_kernel_energies_match_the_split_forces() {
+        let material = Elastic::new(3.25e10, 0.2, 2500.0).unwrap();
+        let (patch_x, elements) = patch();
+        let boxed = XI.map(|n| [1.0 + 0.15 * (n[0] + 1.0), -0.3 + 0.2 * (n[1] + 1.0), 0.05 * (n[2] + 1.0)]);
+        let distorted = elements[0].map(|n| patch_x[n]);
+        let u: [[f64; 3]; 8] = std::array::from_fn(|i| [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]);
+        for x in [boxed, distorted] {
+            for stabilisation in [Stabilisation::AssumedStrain, Stabilisation::Stiffness { coefficient: 0.05 }] {
+                let h = Hex8::new(0, &x, &material, stabilisation).unwrap();
+                let r = h.internal_forces(&u);
+                let dot = |f: &[[f64; 3]; 8]| 0.5 * (0..8).map(|n| (0..3).map(|c| f[n][c] * u[n][c]).sum::<f64>()).sum::<f64>();
+                let hourglass = dot(&r.hourglass_force);
+                let strain = dot(&r.force) - hourglass;
+                let (_, e) = h.forces_and_energy(&u);
+                let scale = strain.abs() + hourglass.abs();
+                assert!(hourglass > 1e-6 * scale, "the displacements excite the hourglass modes");
+                assert!((e.strain - strain).abs() <= 1e-12 * scale, "strain {} vs {strain}", e.strain);
+                assert!((e.hourglass - hourglass).abs() <= 1e-12 * scale, "hourglass {} vs {hourglass}", e.hourglass);
+            }
+        }
     }
 
     /// Pure bending of a box beam with one element through its depth (ν = 0, so the exact field is u_x = −κ·x·z,

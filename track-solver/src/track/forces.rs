@@ -23,7 +23,7 @@ use crate::integrator::{HistoryEnergy, StoredEnergy, Structure};
 use crate::rail::RAIL_DOFS;
 
 /// History variables per contact.
-const HISTORY: usize = 4;
+pub(crate) const HISTORY: usize = 4;
 
 /// Which contacts act.
 #[derive(Debug, Clone, Copy)]
@@ -38,7 +38,7 @@ pub(crate) enum ContactMode<'a> {
 
 impl ContactMode<'_> {
     #[inline]
-    fn acts(&self, contact: usize, gap: f64) -> bool {
+    pub(crate) fn acts(&self, contact: usize, gap: f64) -> bool {
         match self {
             ContactMode::Actual => gap < 0.0,
             ContactMode::AllClosed => true,
@@ -109,63 +109,18 @@ impl SlabTrack {
                 energy.strain += 0.5 * link.stiffness * d * d;
             }
         }
-        let kn = self.parameters.isolation.normal_stiffness;
-        for (i, q) in self.isolation.iter().enumerate() {
-            let g = self.isolation_gap_of(u, i);
-            if mode.acts(i, g) {
-                let k = kn * q.area;
-                f[3 * q.upper + 2] += k * g;
-                f[3 * q.lower + 2] -= k * g;
-                energy.contact += 0.5 * k * g * g;
-            }
-        }
-        let ks = self.parameters.subgrade.stiffness;
-        let ni = self.isolation.len();
-        for (i, s) in self.support.iter().enumerate() {
-            let g = self.support_gap_of(u, i);
-            if mode.acts(ni + i, g) {
-                let k = ks * s.area;
-                f[3 * s.node + 2] += k * g;
-                energy.contact += 0.5 * k * g * g;
-            }
-        }
+        let (f3, _) = f[..ns].as_chunks_mut::<3>();
+        energy.contact += self.normal_pass(u, f3, mode);
         energy
     }
 
     /// Coulomb friction of both interfaces (return mapping, updating `history`) with the normal forces of `mode`.
     pub(crate) fn friction_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64], mode: ContactMode) -> HistoryEnergy {
-        let mut energy = HistoryEnergy::default();
-        let iso = &self.parameters.isolation;
-        for (i, q) in self.isolation.iter().enumerate() {
-            let g = self.isolation_gap_of(u, i);
-            let normal = if mode.acts(i, g) { -iso.normal_stiffness * q.area * g } else { 0.0 };
-            let s = [u[3 * q.upper] - u[3 * q.lower], u[3 * q.upper + 1] - u[3 * q.lower + 1]];
-            let h = &mut history[HISTORY * i..HISTORY * (i + 1)];
-            let (t, stored, dissipated) = friction(h, normal, s, iso.tangential_stiffness * q.area, iso.friction);
-            for c in 0..2 {
-                f[3 * q.upper + c] += t[c];
-                f[3 * q.lower + c] -= t[c];
-            }
-            energy.stored += stored;
-            energy.dissipated += dissipated;
-        }
-        let sub = &self.parameters.subgrade;
-        let base = HISTORY * self.isolation.len();
-        for (i, s) in self.support.iter().enumerate() {
-            let g = self.support_gap_of(u, i);
-            let normal = if mode.acts(self.isolation.len() + i, g) { -sub.stiffness * s.area * g } else { 0.0 };
-            let d = [u[3 * s.node], u[3 * s.node + 1]];
-            let h = &mut history[base + HISTORY * i..base + HISTORY * (i + 1)];
-            let (t, stored, dissipated) = friction(h, normal, d, sub.tangential_stiffness * s.area, sub.friction);
-            f[3 * s.node] += t[0];
-            f[3 * s.node + 1] += t[1];
-            energy.stored += stored;
-            energy.dissipated += dissipated;
-        }
-        energy
+        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
+        self.friction_pass(u, history, f3, mode)
     }
 
-    fn reduced_mass(&self, a: usize, b: Option<usize>) -> f64 {
+    pub(crate) fn reduced_mass(&self, a: usize, b: Option<usize>) -> f64 {
         let ma = self.solid.mass[a];
         match b {
             Some(b) => ma * self.solid.mass[b] / (ma + self.solid.mass[b]),
@@ -176,7 +131,7 @@ impl SlabTrack {
 
 /// Return mapping of one contact: `normal` the normal force (≤ 0: open), `s` the tangential relative displacement,
 /// `k` the tangential stiffness, `mu` the friction coefficient; updates `h` and returns (force, stored, dissipated).
-fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64) -> ([f64; 2], f64, f64) {
+pub(crate) fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64) -> ([f64; 2], f64, f64) {
     let old = [h[0], h[1]];
     let step = [s[0] - h[2], s[1] - h[3]];
     let trial = [old[0] + k * step[0], old[1] + k * step[1]];
@@ -240,14 +195,17 @@ impl Structure for SlabTrack {
         }
     }
 
-    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) {
+    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
+        let mut power = 0.0;
         if let Some(frequency) = self.parameters.rail_end_dashpots {
             for (r, rail) in self.rails.iter().enumerate() {
                 let c = rail.end_dashpots(frequency);
                 for node in [0, rail.nodes() - 1] {
                     let d = self.rail_offset(r) + RAIL_DOFS * node;
                     for k in 0..4 {
-                        f[d + k] += c[k] * v[d + k];
+                        let force = c[k] * v[d + k];
+                        f[d + k] += force;
+                        power += force * v[d + k];
                     }
                 }
             }
@@ -256,40 +214,39 @@ impl Structure for SlabTrack {
         for link in &self.fasteners {
             let (rn, sn) = (self.rail_offset(link.rail) + RAIL_DOFS * link.rail_node, 3 * link.slab_node);
             for d in 0..3 {
-                let dv = c[d] * (v[rn + d] - v[sn + d]);
-                f[rn + d] += dv;
-                f[sn + d] -= dv;
+                let rate = v[rn + d] - v[sn + d];
+                let force = c[d] * rate;
+                f[rn + d] += force;
+                f[sn + d] -= force;
+                power += force * rate;
             }
-            f[rn + 3] += c[3] * v[rn + 3];
+            let roll = c[3] * v[rn + 3];
+            f[rn + 3] += roll;
+            power += roll * v[rn + 3];
         }
-        let cs = self.parameters.subgrade.damping;
-        let (ks, kn) = (self.parameters.subgrade.stiffness, self.parameters.isolation.normal_stiffness);
-        for (i, s) in self.support.iter().enumerate() {
-            if self.support_gap_of(u, i) < 0.0 {
-                let mut c = cs * s.area;
-                if self.contact_damping > 0.0 {
-                    c += 2.0 * self.contact_damping * (ks * s.area * self.reduced_mass(s.node, None)).sqrt();
-                }
-                // relative to the ground, which moves while a heave is ramped
-                let ground = self.surface_rate.get(i).copied().unwrap_or(0.0);
-                f[3 * s.node + 2] += c * (v[3 * s.node + 2] - ground);
-            }
-        }
-        if self.contact_damping > 0.0 {
-            for (i, q) in self.isolation.iter().enumerate() {
-                if self.isolation_gap_of(u, i) < 0.0 {
-                    let c = 2.0 * self.contact_damping * (kn * q.area * self.reduced_mass(q.upper, Some(q.lower))).sqrt();
-                    let dv = c * (v[3 * q.upper + 2] - v[3 * q.lower + 2]);
-                    f[3 * q.upper + 2] += dv;
-                    f[3 * q.lower + 2] -= dv;
-                }
-            }
-        }
+        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
+        power += self.contact_damping_pass(u, v, f3);
         if self.mass_damping != 0.0 {
-            for (k, fk) in f.iter_mut().enumerate() {
-                *fk += self.mass_damping * self.masses[k] * v[k];
-            }
+            use rayon::prelude::*;
+            const CHUNK: usize = 8192;
+            let alpha = self.mass_damping;
+            let run = |((f, m), v): ((&mut [f64], &[f64]), &[f64])| {
+                let mut p = 0.0;
+                for k in 0..f.len() {
+                    let force = alpha * m[k] * v[k];
+                    f[k] += force;
+                    p += force * v[k];
+                }
+                p
+            };
+            let parts: Vec<f64> = if self.solid.parallel {
+                f.par_chunks_mut(CHUNK).zip(self.masses.par_chunks(CHUNK)).zip(v.par_chunks(CHUNK)).map(run).collect()
+            } else {
+                f.chunks_mut(CHUNK).zip(self.masses.chunks(CHUNK)).zip(v.chunks(CHUNK)).map(run).collect()
+            };
+            power += parts.iter().sum::<f64>();
         }
+        power
     }
 
     fn history_len(&self) -> usize {

@@ -5,8 +5,10 @@
 //! - [`params`]: the parameters, defaults with sources, validation;
 //! - [`layout`]: where the components sit and the grids;
 //! - [`model`]: the assembled model and its links;
-//! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping).
+//! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping);
+//! - [`contacts`]: the interface passes, plate by plate in parallel.
 
+pub mod contacts;
 pub mod forces;
 pub mod layout;
 pub mod model;

@@ -97,6 +97,8 @@ pub struct SlabTrack {
     /// Rate of the subgrade surface per support node [m/s] (empty: at rest), while a heave is ramped.
     pub surface_rate: Vec<f64>,
     pub(crate) masses: Vec<f64>,
+    /// The contacts grouped by plate for the parallel interface passes ([`super::contacts`]).
+    pub(crate) contact_groups: Vec<super::contacts::ContactGroup>,
 }
 
 /// Bytes the model needs per element and per node (measured layout: connectivity and shape index per element;
@@ -273,6 +275,7 @@ impl SlabTrack {
             masses.extend(rail.masses());
         }
         let (nisolation, nsupport) = (isolation.len(), support.len());
+        let contact_groups = super::contacts::groups_of(&isolation, &support, &component)?;
         Ok(Self {
             parameters: p.clone(),
             layout,
@@ -289,6 +292,7 @@ impl SlabTrack {
             contact_damping: 0.0,
             surface_rate: Vec::new(),
             masses,
+            contact_groups,
         })
     }
 

@@ -1,0 +1,189 @@
+//! The paper-class run: the explicit Model-C preload of a heave on the paper-class mesh (gravity settling, the heave
+//! ramped and relaxed — [`track_solver::track::preload::explicit`]), then one CRH3 car's eight static wheel loads
+//! (78.48 kN each, axles 2.5 m apart in a bogie, bogie centres 17.375 m apart; railway-data.md §2) running at
+//! 300 km/h over the heave on the undamped-by-relaxation track (fastener, subgrade and rail-end damping only).
+//! Records Position A (slab end over the plate end nearest the crest: vertical displacement and acceleration),
+//! Position B (plate–subgrade contact pressure where the preload's gap is largest) and the rail under the leading
+//! wheel; writes `docs/paper-run/` (CSV, SVG, Markdown with the wall-clock time).
+//!
+//! `cargo run --release -p track-solver --example paper_run -- [coarse|paper] [wavelength m] [amplitude m] [run s]`
+//! (defaults: paper, 5, 0.010, 0.8). The loads enter with a smooth 0.05 s ramp so that their sudden appearance
+//! does not shake the track; the leading axle starts 25 m from the model's start.
+
+use plotters::prelude::*;
+use std::fmt::Write as _;
+use std::time::Instant;
+use track_solver::integrator::Checks;
+use track_solver::rail::RailLoad;
+use track_solver::track::preload::{self, ExplicitControls};
+use track_solver::track::{SlabTrack, TrackParameters};
+use wheel_rail::heave::CosineHeave;
+
+/// Static wheel load of the CRH3 (64 t on 8 wheels) [N] (railway-data.md §2).
+const WHEEL_LOAD: f64 = 78_480.0;
+/// Axle positions behind the leading axle [m]: 2.5 m axle distance, 17.375 m bogie distance (paper Table 1).
+const AXLES: [f64; 4] = [0.0, 2.5, 17.375, 19.875];
+/// Speed [m/s] (300 km/h, paper §3).
+const SPEED: f64 = 300.0 / 3.6;
+/// Load ramp [s].
+const RAMP: f64 = 0.05;
+/// Leading axle at the start of the run [m].
+const START: f64 = 25.0;
+
+fn plot(path: &std::path::Path, title: &str, y_label: &str, t: &[f64], y: &[f64]) -> Result<(), Box<dyn std::error::Error>> {
+    let root = SVGBackend::new(path, (1000, 380)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let (lo, hi) = y.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let pad = 0.05 * (hi - lo).max(1e-12);
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 18))
+        .margin(12)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(t[0]..*t.last().unwrap_or(&1.0), (lo - pad)..(hi + pad))?;
+    chart.configure_mesh().x_desc("time since the loads started [s]").y_desc(y_label).draw()?;
+    chart.draw_series(LineSeries::new(t.iter().cloned().zip(y.iter().cloned()), BLUE.stroke_width(1)))?;
+    root.present()?;
+    Ok(())
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mesh = args.first().map(String::as_str).unwrap_or("paper");
+    let wavelength: f64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(5.0);
+    let amplitude: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.010);
+    let run_time: f64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(0.8);
+    let parameters = match mesh {
+        "coarse" => TrackParameters::default(),
+        "paper" => TrackParameters::paper_class(),
+        other => return Err(format!("mesh must be coarse or paper, not {other}").into()),
+    };
+    let wall = Instant::now();
+    let mut track = SlabTrack::new(&parameters)?;
+    track.solid.parallel = true;
+    let (hex, beams) = track.element_count();
+    let plate = track.layout.plates[track.layout.plates.len() / 2];
+    let crest = plate.0 + 0.5 * parameters.slab.length;
+    let heave = CosineHeave::new(amplitude, wavelength, crest)?;
+    let end = START + SPEED * run_time;
+    if START - AXLES[3] < 1.0 || end > track.layout.length - 1.0 {
+        return Err(format!("the car must stay on the model: axles from {:.1} m to {end:.1} m on a {:.1} m track", START - AXLES[3], track.layout.length).into());
+    }
+    let built = wall.elapsed().as_secs_f64();
+    let preload_start = Instant::now();
+    let controls = ExplicitControls::default();
+    let (mut state, report) = preload::explicit(&mut track, &heave, &controls)?;
+    let t_preload = preload_start.elapsed().as_secs_f64();
+    let preload_time = state.time();
+    let a_node = track.position_a(crest);
+    let b_support = track.position_b(&state.displacement);
+    let gravity = track.gravity_loads();
+    let t0 = state.time();
+    let steps = (run_time / state.dt).ceil() as u64;
+    let record_every = ((0.5e-3 / state.dt).round() as u64).max(1);
+    let checks = Checks { check_interval: record_every, blow_up_factor: 1e6 };
+    let mut rows: Vec<[f64; 6]> = Vec::new();
+    // The preload's heave does work through the rising ground that is not external work, so the balance is taken
+    // over the moving-load phase: (change of the balance) / (external work in the phase).
+    let (balance0, work0) = (state.energy.balance(), state.energy.external_work);
+    let run_start = Instant::now();
+    let mut failure = None;
+    let mut taken = 0;
+    while taken < steps {
+        let k = record_every.min(steps - taken);
+        let result = state.advance(&track, k, checks, |t, f| {
+            f.copy_from_slice(&gravity);
+            let s = ((t - t0) / RAMP).clamp(0.0, 1.0);
+            let weight = s * s * (3.0 - 2.0 * s);
+            let lead = START + SPEED * (t - t0);
+            for offset in AXLES {
+                for rail in 0..2 {
+                    // On the model by construction (checked above); a failure here would be a bug, so it panics.
+                    track.add_rail_load(rail, lead - offset, &RailLoad { force: [0.0, 0.0, -weight * WHEEL_LOAD], torque: 0.0 }, f).expect("wheel on the rail");
+                }
+            }
+        });
+        if let Err(e) = result {
+            failure = Some(e);
+            break;
+        }
+        taken += k;
+        let t = state.time() - t0;
+        let lead = START + SPEED * t;
+        let rail = track.rail_point(0, lead, &state.displacement, &state.velocity)?;
+        let pressure = b_support.map_or(f64::NAN, |i| track.contact_pressure(&state.displacement, i));
+        let e = state.energy;
+        rows.push([t, state.displacement[3 * a_node + 2], state.acceleration[3 * a_node + 2], pressure, rail.displacement[2], (e.balance() - balance0) / (e.external_work - work0).abs().max(f64::MIN_POSITIVE)]);
+    }
+    let t_run = run_start.elapsed().as_secs_f64();
+    let total = wall.elapsed().as_secs_f64();
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/paper-run");
+    std::fs::create_dir_all(&dir)?;
+    let name = format!("{mesh}-{wavelength}m-{:.0}mm", amplitude * 1e3);
+    let mut csv = csv::Writer::from_path(dir.join(format!("{name}.csv")))?;
+    csv.write_record([
+        "time since the loads started [s]",
+        "Position A slab vertical displacement [m]",
+        "Position A slab vertical acceleration [m/s^2]",
+        "Position B contact pressure [Pa]",
+        "rail 0 vertical displacement under the leading wheel [m]",
+        "energy balance change / external work, moving-load phase [1]",
+    ])?;
+    for r in &rows {
+        csv.write_record(r.iter().map(|v| v.to_string()))?;
+    }
+    csv.flush()?;
+    let col = |c: usize| rows.iter().map(|r| r[c]).collect::<Vec<f64>>();
+    let t = col(0);
+    if t.len() > 1 {
+        plot(&dir.join(format!("{name}-position-a-displacement.svg")), &format!("Position A slab vertical displacement, {name}"), "w [mm]", &t, &col(1).iter().map(|v| v * 1e3).collect::<Vec<_>>())?;
+        plot(&dir.join(format!("{name}-position-a-acceleration.svg")), &format!("Position A slab vertical acceleration, {name}"), "a [m/s²]", &t, &col(2))?;
+        plot(&dir.join(format!("{name}-position-b-pressure.svg")), &format!("Position B plate–subgrade contact pressure, {name}"), "p [kPa]", &t, &col(3).iter().map(|v| v * 1e-3).collect::<Vec<_>>())?;
+    }
+    let range = |c: usize| col(c).iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let simulated = state.time();
+    let mut md = String::new();
+    writeln!(md, "# Paper-class run {name}: Model-C preload, then one CRH3 car at 300 km/h\n")?;
+    writeln!(
+        md,
+        "Model: {:.2} m, {hex} hex8 + {beams} rail elements, {} degrees of freedom, built in {built:.1} s. Heave {:.0} mm over {wavelength} m, crest at x = {crest:.3} m.\n",
+        track.layout.length,
+        track.masses_len(),
+        amplitude * 1e3
+    )?;
+    writeln!(md, "| phase | simulated [s] | steps | wall clock [s] |\n|---|---|---|---|")?;
+    writeln!(md, "| explicit preload (gravity, {} s heave ramp, relaxation) | {preload_time:.4} | {} | {t_preload:.1} |", controls.ramp_time, report.steps[0] + report.steps[1])?;
+    writeln!(md, "| moving loads | {:.4} | {taken} | {t_run:.1} |", simulated - preload_time)?;
+    writeln!(md, "| total (incl. building) | {simulated:.4} | {} | {total:.1} |\n", state.step)?;
+    writeln!(md, "Δt = {:.4e} s (0.9 × the stable step), 2 threads; {:.1} µs per step, {:.1} ns per hex8 element-cycle in the moving-load phase.\n", state.dt, t_run / taken.max(1) as f64 * 1e6, t_run / (taken.max(1) as f64 * hex as f64) * 1e9)?;
+    writeln!(md, "Preload end: kinetic/stored {:.1e}, out-of-balance/load {:.1e}.", report.kinetic_ratio, report.residual_ratio)?;
+    let (a_lo, a_hi) = range(1);
+    let (acc_lo, acc_hi) = range(2);
+    let (p_lo, p_hi) = range(3);
+    let (w_lo, w_hi) = range(4);
+    let (b_lo, b_hi) = range(5);
+    writeln!(
+        md,
+        "Position A (node {a_node}, x = {:.3} m): displacement {:.3} to {:.3} mm, acceleration {acc_lo:.2} to {acc_hi:.2} m/s². Position B: {}. Rail under the leading wheel: {:.3} to {:.3} mm. Energy balance change / external work in the moving-load phase: {b_lo:.2e} to {b_hi:.2e}.\n",
+        track.solid.coordinates[a_node][0],
+        a_lo * 1e3,
+        a_hi * 1e3,
+        match b_support {
+            Some(i) => format!("support node at x = {:.3} m, contact pressure {:.1} to {:.1} kPa", track.solid.coordinates[track.support[i].node][0], p_lo * 1e-3, p_hi * 1e-3),
+            None => "no contact loss".into(),
+        },
+        w_lo * 1e3,
+        w_hi * 1e3
+    )?;
+    if let Some(e) = &failure {
+        writeln!(md, "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n")?;
+    }
+    writeln!(md, "Files: `{name}.csv` (every {record_every} steps), `{name}-position-a-displacement.svg`, `{name}-position-a-acceleration.svg`, `{name}-position-b-pressure.svg`.\n")?;
+    writeln!(md, "Produced by `cargo run --release -p track-solver --example paper_run -- {mesh} {wavelength} {amplitude} {run_time}`.")?;
+    std::fs::write(dir.join(format!("{name}.md")), &md)?;
+    println!("{md}");
+    match failure {
+        Some(e) => Err(format!("run failed after {taken} steps: {e} (results so far in {})", dir.display()).into()),
+        None => Ok(()),
+    }
+}

@@ -77,12 +77,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let preload_time = state.time();
     let a_node = track.position_a(crest);
     let b_support = track.position_b(&state.displacement);
+    // The isolation pair and the support node under Position A (nearest in plan), to tell the slab unit's motion
+    // from the plate's.
+    let plan = |n: usize| [track.solid.coordinates[n][0], track.solid.coordinates[n][1]];
+    let near = |n: usize, at: [f64; 2]| (plan(n)[0] - at[0]).powi(2) + (plan(n)[1] - at[1]).powi(2);
+    let a_plan = plan(a_node);
+    let a_pair = (0..track.isolation.len()).min_by(|&i, &j| near(track.isolation[i].upper, a_plan).total_cmp(&near(track.isolation[j].upper, a_plan))).unwrap_or(0);
+    let a_support = (0..track.support.len()).min_by(|&i, &j| near(track.support[i].node, a_plan).total_cmp(&near(track.support[j].node, a_plan))).unwrap_or(0);
     let gravity = track.gravity_loads();
     let t0 = state.time();
     let steps = (run_time / state.dt).ceil() as u64;
     let record_every = ((0.5e-3 / state.dt).round() as u64).max(1);
     let checks = Checks { check_interval: record_every, blow_up_factor: 1e6 };
-    let mut rows: Vec<[f64; 6]> = Vec::new();
+    let mut rows: Vec<[f64; 8]> = Vec::new();
     // The preload's heave does work through the rising ground that is not external work, so the balance is taken
     // over the moving-load phase: (change of the balance) / (external work in the phase).
     let (balance0, work0) = (state.energy.balance(), state.energy.external_work);
@@ -113,7 +120,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let rail = track.rail_point(0, lead, &state.displacement, &state.velocity)?;
         let pressure = b_support.map_or(f64::NAN, |i| track.contact_pressure(&state.displacement, i));
         let e = state.energy;
-        rows.push([t, state.displacement[3 * a_node + 2], state.acceleration[3 * a_node + 2], pressure, rail.displacement[2], (e.balance() - balance0) / (e.external_work - work0).abs().max(f64::MIN_POSITIVE)]);
+        rows.push([
+            t,
+            state.displacement[3 * a_node + 2],
+            state.acceleration[3 * a_node + 2],
+            pressure, rail.displacement[2],
+            (e.balance() - balance0) / (e.external_work - work0).abs().max(f64::MIN_POSITIVE),
+            track.isolation_gap_of(&state.displacement, a_pair),
+            track.support_gap_of(&state.displacement, a_support),
+        ]);
     }
     let t_run = run_start.elapsed().as_secs_f64();
     let total = wall.elapsed().as_secs_f64();
@@ -128,6 +143,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "Position B contact pressure [Pa]",
         "rail 0 vertical displacement under the leading wheel [m]",
         "energy balance change / external work, moving-load phase [1]",
+        "isolation-layer gap under Position A [m]",
+        "plate-subgrade gap under Position A [m]",
     ])?;
     for r in &rows {
         csv.write_record(r.iter().map(|v| v.to_string()))?;
@@ -162,6 +179,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (p_lo, p_hi) = range(3);
     let (w_lo, w_hi) = range(4);
     let (b_lo, b_hi) = range(5);
+    let (_, iso_hi) = range(6);
+    let (sub_lo, sub_hi) = range(7);
     writeln!(
         md,
         "Position A (node {a_node}, x = {:.3} m): displacement {:.3} to {:.3} mm, acceleration {acc_lo:.2} to {acc_hi:.2} m/s². Position B: {}. Rail under the leading wheel: {:.3} to {:.3} mm. Energy balance change / external work in the moving-load phase: {b_lo:.2e} to {b_hi:.2e}.\n",
@@ -175,6 +194,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         w_lo * 1e3,
         w_hi * 1e3
     )?;
+    writeln!(md, "Under Position A: isolation-layer gap up to {:.3} mm (slab unit off the plate), plate–subgrade gap {:.3} to {:.3} mm.\n", iso_hi * 1e3, sub_lo * 1e3, sub_hi * 1e3)?;
     if let Some(e) = &failure {
         writeln!(md, "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n")?;
     }

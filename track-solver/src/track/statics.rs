@@ -154,9 +154,7 @@ impl StaticSolver {
         Ok(Self { dofs: n, symbolic, argsort, llt, base: values })
     }
 
-    /// Solve one load step of `t` (the track the solver was built for): loads `f` on its current subgrade surface, from the equilibrium `from`; the
-    /// largest out-of-balance force at the end is ≤ `tolerance` × the largest load.
-    pub fn solve(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium, tolerance: f64) -> Result<Equilibrium, TrackError> {
+    fn check(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium) -> Result<(), TrackError> {
         let n = self.dofs;
         if t.dofs() != n || from.displacement.len() != n || from.history.len() != t.history_len() {
             return Err(TrackError::InvalidParameter {
@@ -168,8 +166,52 @@ impl StaticSolver {
         if f.len() != n {
             return Err(TrackError::InvalidParameter { name: "load vector length", value: f.len() as f64, range: "the track's degrees of freedom" });
         }
-        let iso = &t.parameters.isolation;
-        let sub = &t.parameters.subgrade;
+        Ok(())
+    }
+
+    /// The stiffness values with the contacts `closed` (isolation pairs, then support nodes): a closed contact adds
+    /// its normal and stick springs, an open one 1e-6 of the stick spring only (so K stays definite).
+    fn values(&self, t: &SlabTrack, closed: &[bool]) -> Vec<f64> {
+        let (iso, sub) = (&t.parameters.isolation, &t.parameters.subgrade);
+        let ni = t.isolation.len();
+        let mut values = self.base.clone();
+        for (c, &is_closed) in closed.iter().enumerate() {
+            let (area, kn, kt, pair) = if c < ni {
+                (t.isolation[c].area, iso.normal_stiffness, iso.tangential_stiffness, true)
+            } else {
+                (t.support[c - ni].area, sub.stiffness, sub.tangential_stiffness, false)
+            };
+            let scale = if is_closed { 1.0 } else { 1e-6 };
+            for k in [if is_closed { kn * area } else { 0.0 }, kt * area * scale, kt * area * scale] {
+                values.push(k);
+                if pair {
+                    values.push(k);
+                    values.push(-k);
+                }
+            }
+        }
+        values
+    }
+
+    /// Factorise the stiffness `values` (in the pattern's order).
+    fn factorise(&self, values: &[f64], closed: &[bool]) -> Result<Llt<usize, f64>, TrackError> {
+        let k = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, values)
+            .map_err(|e| TrackError::Solver { what: "filling the stiffness matrix", why: format!("{e:?}") })?;
+        Llt::try_new_with_symbolic(self.llt.clone(), k.as_ref(), Side::Lower).map_err(|e| TrackError::Solver {
+            what: "numeric Cholesky factorisation",
+            why: format!(
+                "{e:?} with {} of {} contacts closed: the track is not held (does every foundation plate rest on the subgrade?)",
+                closed.iter().filter(|c| **c).count(),
+                closed.len()
+            ),
+        })
+    }
+
+    /// Solve one load step of `t` (the track the solver was built for): loads `f` on its current subgrade surface, from the equilibrium `from`; the
+    /// largest out-of-balance force at the end is ≤ `tolerance` × the largest load.
+    pub fn solve(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium, tolerance: f64) -> Result<Equilibrium, TrackError> {
+        self.check(t, f, from)?;
+        let n = self.dofs;
         let ni = t.isolation.len();
         let closed_of = |u: &[f64]| -> Vec<bool> {
             (0..ni).map(|c| t.isolation_gap_of(u, c) <= 0.0).chain((0..t.support.len()).map(|c| t.support_gap_of(u, c) <= 0.0)).collect()
@@ -184,32 +226,7 @@ impl StaticSolver {
         for outer in 1..=MAX_STATUS_CHANGES {
             // Outer: the normal contact status. Inner: equilibrium with that status frozen (bilateral springs),
             // friction by return mapping, accelerated fixed point on the factorised stiffness.
-            let mut values = self.base.clone();
-            for (c, &is_closed) in closed.iter().enumerate() {
-                let (area, kn, kt, pair) = if c < ni {
-                    (t.isolation[c].area, iso.normal_stiffness, iso.tangential_stiffness, true)
-                } else {
-                    (t.support[c - ni].area, sub.stiffness, sub.tangential_stiffness, false)
-                };
-                let scale = if is_closed { 1.0 } else { 1e-6 };
-                for k in [if is_closed { kn * area } else { 0.0 }, kt * area * scale, kt * area * scale] {
-                    values.push(k);
-                    if pair {
-                        values.push(k);
-                        values.push(-k);
-                    }
-                }
-            }
-            let k = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, &values)
-                .map_err(|e| TrackError::Solver { what: "filling the stiffness matrix", why: format!("{e:?}") })?;
-            let llt = Llt::try_new_with_symbolic(self.llt.clone(), k.as_ref(), Side::Lower).map_err(|e| TrackError::Solver {
-                what: "numeric Cholesky factorisation",
-                why: format!(
-                    "{e:?} with {} of {} contacts closed: the track is not held (does every foundation plate rest on the subgrade?)",
-                    closed.iter().filter(|c| **c).count(),
-                    closed.len()
-                ),
-            })?;
+            let llt = self.factorise(&self.values(t, &closed), &closed)?;
             factorisations += 1;
             let factorised = started.elapsed();
             let mut anderson = Anderson::new(ANDERSON_DEPTH);
@@ -270,6 +287,7 @@ const MAX_INNER: usize = 500;
 /// Depth of the Anderson acceleration.
 const ANDERSON_DEPTH: usize = 6;
 
+
 /// Anderson acceleration of the fixed-point map x ← x + g(x): with the differences ΔX, ΔG of the last m iterates
 /// and updates, γ = argmin ‖g − ΔG·γ‖ and x ← x + g − (ΔX + ΔG)·γ.
 struct Anderson {
@@ -277,27 +295,40 @@ struct Anderson {
     last: Option<(Vec<f64>, Vec<f64>)>,
     dx: std::collections::VecDeque<Vec<f64>>,
     dg: std::collections::VecDeque<Vec<f64>>,
+    gram: Vec<Vec<f64>>,
 }
 
 impl Anderson {
     fn new(depth: usize) -> Self {
-        Self { depth, last: None, dx: Default::default(), dg: Default::default() }
+        Self { depth, last: None, dx: Default::default(), dg: Default::default(), gram: Vec::new() }
     }
 
     fn step(&mut self, x: &mut [f64], g: Vec<f64>) {
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
         if let Some((x0, g0)) = self.last.take() {
             self.dx.push_back(x.iter().zip(&x0).map(|(a, b)| a - b).collect());
-            self.dg.push_back(g.iter().zip(&g0).map(|(a, b)| a - b).collect());
+            let new: Vec<f64> = g.iter().zip(&g0).map(|(a, b)| a - b).collect();
+            // The Gram matrix ΔGᵀΔG is kept and bordered by the new column: 2m dot products per step, not m².
+            let mut row: Vec<f64> = self.dg.iter().map(|d| dot(d, &new)).collect();
+            row.push(dot(&new, &new));
+            for (r, v) in self.gram.iter_mut().zip(&row) {
+                r.push(*v);
+            }
+            self.gram.push(row);
+            self.dg.push_back(new);
             if self.dx.len() > self.depth {
                 self.dx.pop_front();
                 self.dg.pop_front();
+                self.gram.remove(0);
+                for r in &mut self.gram {
+                    r.remove(0);
+                }
             }
         }
         self.last = Some((x.to_vec(), g.clone()));
         let m = self.dg.len();
-        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
         let gamma = if m > 0 {
-            let a = nalgebra::DMatrix::<f64>::from_fn(m, m, |i, j| dot(&self.dg[i], &self.dg[j]));
+            let a = nalgebra::DMatrix::<f64>::from_fn(m, m, |i, j| self.gram[i][j]);
             let b = nalgebra::DVector::<f64>::from_fn(m, |i, _| dot(&self.dg[i], &g));
             // Regularised normal equations (Tikhonov 1e-12 relative) keep nearly dependent histories harmless.
             let trace = (0..m).map(|i| a[(i, i)]).sum::<f64>().max(f64::MIN_POSITIVE);

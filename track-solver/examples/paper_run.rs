@@ -89,7 +89,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = (run_time / state.dt).ceil() as u64;
     let record_every = ((0.5e-3 / state.dt).round() as u64).max(1);
     let checks = Checks { check_interval: record_every, blow_up_factor: 1e6 };
-    let mut rows: Vec<[f64; 8]> = Vec::new();
+    let mut rows: Vec<[f64; 9]> = Vec::new();
     // The preload's heave does work through the rising ground that is not external work, so the balance is taken
     // over the moving-load phase: (change of the balance) / (external work in the phase).
     let (balance0, work0) = (state.energy.balance(), state.energy.external_work);
@@ -128,6 +128,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (e.balance() - balance0) / (e.external_work - work0).abs().max(f64::MIN_POSITIVE),
             track.isolation_gap_of(&state.displacement, a_pair),
             track.support_gap_of(&state.displacement, a_support),
+            e.hourglass / (e.strain + e.hourglass).max(f64::MIN_POSITIVE),
         ]);
     }
     let t_run = run_start.elapsed().as_secs_f64();
@@ -145,6 +146,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "energy balance change / external work, moving-load phase [1]",
         "isolation-layer gap under Position A [m]",
         "plate-subgrade gap under Position A [m]",
+        "hourglass / (strain + hourglass) energy [1]",
     ])?;
     for r in &rows {
         csv.write_record(r.iter().map(|v| v.to_string()))?;
@@ -181,6 +183,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (b_lo, b_hi) = range(5);
     let (_, iso_hi) = range(6);
     let (sub_lo, sub_hi) = range(7);
+    let (hg_lo, hg_hi) = range(8);
     writeln!(
         md,
         "Position A (node {a_node}, x = {:.3} m): displacement {:.3} to {:.3} mm, acceleration {acc_lo:.2} to {acc_hi:.2} m/s². Position B: {}. Rail under the leading wheel: {:.3} to {:.3} mm. Energy balance change / external work in the moving-load phase: {b_lo:.2e} to {b_hi:.2e}.\n",
@@ -195,6 +198,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         w_hi * 1e3
     )?;
     writeln!(md, "Under Position A: isolation-layer gap up to {:.3} mm (slab unit off the plate), plate–subgrade gap {:.3} to {:.3} mm.\n", iso_hi * 1e3, sub_lo * 1e3, sub_hi * 1e3)?;
+    writeln!(
+        md,
+        "Hourglass share of the stored strain energy (assumed-strain stabilisation: the physical bending part of the one-point element): {:.2}% to {:.2}%.\n",
+        hg_lo * 100.0,
+        hg_hi * 100.0
+    )?;
     if let Some(e) = &failure {
         writeln!(md, "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n")?;
     }

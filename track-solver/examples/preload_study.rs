@@ -4,7 +4,8 @@
 //!
 //! `cargo run --release -p track-solver --example preload_study -- [coarse|paper] [wavelength m] [amplitude m] [implicit-only]`
 //! (defaults: paper, 10, 0.010; `HEAVE_INCREMENTS`, default 2, sets the implicit heave steps — on the coarse
-//! four-plate track 1 and 10 increments differ by 0.4% in plate stress).
+//! four-plate track 1 and 10 increments differ by 0.4% in plate stress; `PLATE_DEPTH` [m] overrides the foundation
+//! plate's depth, 0.10 m by default as Table 2 prints it).
 
 use plotters::prelude::*;
 use std::fmt::Write as _;
@@ -46,11 +47,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let amplitude: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.010);
     let implicit_only = args.get(3).is_some_and(|s| s == "implicit-only");
     let increments: usize = std::env::var("HEAVE_INCREMENTS").ok().map(|s| s.parse()).transpose()?.unwrap_or(2);
-    let parameters = match mesh {
+    let mut parameters = match mesh {
         "coarse" => TrackParameters::default(),
         "paper" => TrackParameters::paper_class(),
         other => return Err(format!("mesh must be coarse or paper, not {other}").into()),
     };
+    // PLATE_DEPTH [m] overrides the foundation plate's depth (Table 2 prints 0.10 m; the data sheet's real plate is
+    // 0.30 m) — the sensitivity study; the output names carry it.
+    let plate_depth: Option<f64> = std::env::var("PLATE_DEPTH").ok().map(|s| s.parse()).transpose()?;
+    if let Some(d) = plate_depth {
+        parameters.plate.depth = d;
+    }
     let built = Instant::now();
     let mut track = SlabTrack::new(&parameters)?;
     track.solid.parallel = true;
@@ -61,14 +68,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         plate.0 + 0.5 * parameters.slab.length
     };
     let heave = CosineHeave::new(amplitude, wavelength, crest)?;
-    let name = format!("{mesh}-{wavelength}m-{:.0}mm", amplitude * 1e3);
+    let name = match plate_depth {
+        Some(d) => format!("{mesh}-{wavelength}m-{:.0}mm-plate-{:.0}mm", amplitude * 1e3, d * 1e3),
+        None => format!("{mesh}-{wavelength}m-{:.0}mm", amplitude * 1e3),
+    };
     let mut summary = String::new();
     writeln!(summary, "# Preload {name}: explicit vs implicit (paper Figure 8)\n")?;
     writeln!(
         summary,
-        "Model: {:.2} m, {hex} hex8 + {beams} rail elements, {} degrees of freedom, built in {:.1} s. Heave: {:.0} mm over {wavelength} m, crest at x = {crest:.3} m (quarter point of the middle plate).\n",
+        "Model: {:.2} m, {hex} hex8 + {beams} rail elements, {} degrees of freedom, foundation plate {:.2} m deep, built in {:.1} s. Heave: {:.0} mm over {wavelength} m, crest at x = {crest:.3} m (quarter point of the middle plate).\n",
         track.layout.length,
         track.masses_len(),
+        parameters.plate.depth,
         built.elapsed().as_secs_f64(),
         amplitude * 1e3
     )?;
@@ -112,7 +123,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         a.plate_stress.iter().cloned().fold(f64::NEG_INFINITY, f64::max) * 1e-6
     )?;
     writeln!(summary, "Profiles: `{name}-rail.csv`, `{name}-plate.csv`, `{name}-gap.csv`; plots: `{name}-rail.svg`, `{name}-stress.svg`, `{name}-gap.svg`.\n")?;
-    writeln!(summary, "Produced by `cargo run --release -p track-solver --example preload_study -- {mesh} {wavelength} {amplitude}`.")?;
+    let env = match plate_depth {
+        Some(d) => format!("PLATE_DEPTH={d} "),
+        None => String::new(),
+    };
+    writeln!(summary, "Produced by `{env}cargo run --release -p track-solver --example preload_study -- {mesh} {wavelength} {amplitude}`.")?;
     let mut csv = csv::Writer::from_path(dir.join(format!("{name}-rail.csv")))?;
     csv.write_record(["x [m]", "rail vertical implicit [m]", "rail vertical explicit [m]"])?;
     for i in 0..a.rail_x.len() {

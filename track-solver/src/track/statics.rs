@@ -5,8 +5,9 @@
 //! Solved by the initial-stiffness (modified Newton) method: u ← u + K⁻¹·r(u) with K the linear stiffness plus, for
 //! every closed contact, its normal penalty spring and its stick spring (open contacts keep 1e-6 of both so K stays
 //! definite). K is at least as stiff as the tangent wherever friction slips, so the iteration contracts; it is
-//! refactored only when a contact opens or closes. Converged when no contact changed in the last iteration and the
-//! largest out-of-balance force is ≤ `tolerance` × the largest load. Because the residual uses the explicit solver's
+//! refactored only when a contact opens or closes — checked after every solve from the second of a pass on, so
+//! the friction is converged only under the final status (primal–dual active-set style). Converged when no
+//! contact changed in the last iteration and the largest out-of-balance force is ≤ `tolerance` × the largest load. Because the residual uses the explicit solver's
 //! own force laws, the two preload methods differ only by how far each is converged and by the load path (the
 //! heave is applied in `increments` equal steps, each from the previous equilibrium, as the explicit ramp does).
 //!
@@ -216,6 +217,15 @@ impl StaticSolver {
         let closed_of = |u: &[f64]| -> Vec<bool> {
             (0..ni).map(|c| t.isolation_gap_of(u, c) <= 0.0).chain((0..t.support.len()).map(|c| t.support_gap_of(u, c) <= 0.0)).collect()
         };
+        // A closed contact that pulls opens; an open one that penetrates closes.
+        let status_of = |u: &[f64], closed: &[bool]| -> Vec<bool> {
+            (0..closed.len())
+                .map(|c| {
+                    let g = if c < ni { t.isolation_gap_of(u, c) } else { t.support_gap_of(u, c - ni) };
+                    if closed[c] { g <= 0.0 } else { g < 0.0 }
+                })
+                .collect()
+        };
         let load = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
         let mut u = from.displacement.clone();
         let mut closed = closed_of(&u);
@@ -232,7 +242,7 @@ impl StaticSolver {
             let mut anderson = Anderson::new(ANDERSON_DEPTH);
             let mut history = from.history.clone();
             let mut converged = false;
-            for _ in 0..MAX_INNER {
+            for inner in 0..MAX_INNER {
                 iterations += 1;
                 t.elastic_forces(&u, &mut force, ContactMode::Frozen(&closed));
                 history.copy_from_slice(&from.history);
@@ -246,21 +256,33 @@ impl StaticSolver {
                     converged = true;
                     break;
                 }
+                // A status that has already changed is taken at once (after MIN_INNER solves): converging the
+                // friction under a status about to be replaced costs solves and gains nothing. Measured on the
+                // coarse 124.7 m track, 10 m / 10 mm, 2 increments: 936 iterations, 23 factorisations, 33.3 s when
+                // every pass converged; 99 iterations, 19 factorisations, 12.1 s so (1 solve: 26 factorisations; 3:
+                // 116 iterations, 19 factorisations), the same equilibrium to the tolerance.
+                if inner >= MIN_INNER && status_of(&u, &closed) != closed {
+                    break;
+                }
                 let rhs = faer::Mat::<f64>::from_fn(n, 1, |i, _| r[i]);
                 let du = llt.solve(&rhs);
                 anderson.step(&mut u, (0..n).map(|i| du[(i, 0)]).collect());
             }
-            // A closed contact that pulls opens; an open one that penetrates closes.
-            let now: Vec<bool> = (0..closed.len())
-                .map(|c| {
-                    let g = if c < ni { t.isolation_gap_of(&u, c) } else { t.support_gap_of(&u, c - ni) };
-                    if closed[c] { g <= 0.0 } else { g < 0.0 }
-                })
-                .collect();
+            let now = status_of(&u, &closed);
             let changed = now.iter().zip(&closed).filter(|(a, b)| a != b).count();
             if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
+                let gaps: Vec<f64> = (0..closed.len())
+                    .filter(|&c| now[c] != closed[c])
+                    .map(|c| if c < ni { t.isolation_gap_of(&u, c) } else { t.support_gap_of(&u, c - ni) }.abs())
+                    .collect();
+                let over = |e: f64| gaps.iter().filter(|g| **g > e).count();
                 eprintln!(
-                    "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed, {:?} (factorised at {factorised:?})",
+                    "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed (|gap| > 1e-9/1e-8/1e-7/1e-6 m: {}/{}/{}/{}; isolation {}), {:?} (factorised at {factorised:?})",
+                    over(1e-9),
+                    over(1e-8),
+                    over(1e-7),
+                    over(1e-6),
+                    (0..ni).filter(|&c| now[c] != closed[c]).count(),
                     started.elapsed()
                 );
             }
@@ -283,6 +305,9 @@ const MAX_STATUS_CHANGES: usize = 100;
 
 /// Most equilibrium iterations per status pass.
 const MAX_INNER: usize = 500;
+
+/// Fewest inner iterations (solves) of a status pass before a changed status ends it.
+const MIN_INNER: usize = 2;
 
 /// Depth of the Anderson acceleration.
 const ANDERSON_DEPTH: usize = 6;

@@ -217,12 +217,16 @@ impl StaticSolver {
         let closed_of = |u: &[f64]| -> Vec<bool> {
             (0..ni).map(|c| t.isolation_gap_of(u, c) <= 0.0).chain((0..t.support.len()).map(|c| t.support_gap_of(u, c) <= 0.0)).collect()
         };
-        // A closed contact that pulls opens; an open one that penetrates closes.
+        // A closed contact that pulls opens; an open one that penetrates closes — by more than `tolerance` × the
+        // largest displacement, so contacts at the edge of the contact zone do not chatter on nanometres (measured
+        // on the paper-class mesh: passes flipping 2–3 contacts with |gap| < 1e-9 m, 15 s each). The status error
+        // this leaves is a force of at most k·A·ε on such a contact.
         let status_of = |u: &[f64], closed: &[bool]| -> Vec<bool> {
+            let eps = tolerance * u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
             (0..closed.len())
                 .map(|c| {
                     let g = if c < ni { t.isolation_gap_of(u, c) } else { t.support_gap_of(u, c - ni) };
-                    if closed[c] { g <= 0.0 } else { g < 0.0 }
+                    if closed[c] { g <= eps } else { g < -eps }
                 })
                 .collect()
         };

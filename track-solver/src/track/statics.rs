@@ -260,13 +260,17 @@ impl StaticSolver {
                     converged = true;
                     break;
                 }
-                // A status that has already changed is taken at once (after MIN_INNER solves): converging the
+                // A status that has already changed much is taken at once (after MIN_INNER solves): converging the
                 // friction under a status about to be replaced costs solves and gains nothing. Measured on the
                 // coarse 124.7 m track, 10 m / 10 mm, 2 increments: 936 iterations, 23 factorisations, 33.3 s when
-                // every pass converged; 99 iterations, 19 factorisations, 12.1 s so (1 solve: 26 factorisations; 3:
-                // 116 iterations, 19 factorisations), the same equilibrium to the tolerance.
-                if inner >= MIN_INNER && status_of(&u, &closed) != closed {
-                    break;
+                // every pass converged; 99 iterations, 19 factorisations, 12.1 s when any change ended a pass after
+                // 2 solves — but on the paper-class mesh the last few contacts then flipped on unbalanced states
+                // for tens of passes, so a few changes wait for the balance.
+                if inner >= MIN_INNER {
+                    let changes = status_of(&u, &closed).iter().zip(&closed).filter(|(a, b)| a != b).count();
+                    if changes > closed.len() / MANY_CHANGES || (changes > 0 && residual_ratio <= EARLY_RESIDUAL) {
+                        break;
+                    }
                 }
                 let rhs = faer::Mat::<f64>::from_fn(n, 1, |i, _| r[i]);
                 let du = llt.solve(&rhs);
@@ -312,6 +316,13 @@ const MAX_INNER: usize = 500;
 
 /// Fewest inner iterations (solves) of a status pass before a changed status ends it.
 const MIN_INNER: usize = 2;
+
+/// A pass ends early on more than 1/MANY_CHANGES of the contacts changed, whatever the balance…
+const MANY_CHANGES: usize = 1000;
+
+/// …and on any change once the out-of-balance force is below this fraction of the largest load (a few contacts'
+/// status judged from an unbalanced state would flip back and forth: measured on the paper-class mesh).
+const EARLY_RESIDUAL: f64 = 1e-3;
 
 /// Depth of the Anderson acceleration.
 const ANDERSON_DEPTH: usize = 6;

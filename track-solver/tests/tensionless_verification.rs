@@ -103,7 +103,8 @@ fn explicit_relaxation_and_implicit_statics_agree() {
     let lambda = 10.0;
     let heave = move |x: f64| if x.abs() < lambda / 2.0 { 0.5 * 10e-3 * (1.0 + (2.0 * std::f64::consts::PI * x / lambda).cos()) } else { 0.0 };
     let flat = |_: f64| 0.0;
-    let cases: [(&str, f64, &dyn Fn(f64) -> f64); 2] = [("uplift 3e5 N", 3e5, &flat), ("heave 10 mm", 0.0, &heave)];
+    type Surface<'a> = &'a dyn Fn(f64) -> f64;
+    let cases: [(&str, f64, Surface); 2] = [("uplift 3e5 N", 3e5, &flat), ("heave 10 mm", 0.0, &heave)];
     for (name, force, surface) in cases {
         // A coarser mesh (0.1 m) keeps the explicit run short: the stable step grows with the square of the spacing.
         let dx = 0.1;

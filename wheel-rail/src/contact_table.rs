@@ -199,13 +199,12 @@ pub fn wheel_contact(pair: &ProfilePair, side: crate::creepage::Side, y: f64, ro
     Ok((placed.contact(s, y, roll, u), gap))
 }
 
+/// The (left, right) wheels' contact and clearance [m] at one lateral displacement and roll.
+pub type WheelPairContact = [(WheelContact, f64); 2];
+
 /// A table over lateral displacement and roll: `grid[i][j]` is the (left, right) contact and clearance at
 /// `lateral[i]`, `roll[j]` ([`wheel_contact`]).
-pub fn contact_grid(
-    pair: &ProfilePair,
-    lateral: &[f64],
-    roll: &[f64],
-) -> Result<Vec<Vec<[(WheelContact, f64); 2]>>, WheelRailError> {
+pub fn contact_grid(pair: &ProfilePair, lateral: &[f64], roll: &[f64]) -> Result<Vec<Vec<WheelPairContact>>, WheelRailError> {
     use crate::creepage::Side;
     lateral
         .iter()
@@ -226,7 +225,9 @@ pub fn contact_table(pair: &ProfilePair, y_max: f64, step: f64) -> Result<Vec<Co
     let mut rows = Vec::with_capacity(2 * n as usize + 1);
     for k in -n..=n {
         let y = k as f64 * step;
-        let difference = |phi: f64| -> Result<(f64, (f64, f64), (f64, f64)), WheelRailError> {
+        // (left − right minimum gap [m], left and right (gap [m], wheel coordinate [m]))
+        type Difference = (f64, (f64, f64), (f64, f64));
+        let difference = |phi: f64| -> Result<Difference, WheelRailError> {
             let miss = || WheelRailError::InvalidParameter { name: "wheelset lateral displacement [m]", value: y, range: "where both wheels lie over their rails" };
             let l = placed.gap(1.0, y, phi).ok_or_else(miss)?;
             let r = placed.gap(-1.0, y, phi).ok_or_else(miss)?;

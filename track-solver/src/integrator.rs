@@ -3,13 +3,17 @@
 //!
 //! ü_n = M⁻¹(F_ext(t_n) − F_int(u_n)),  u̇_{n+½} = u̇_{n−½} + Δt·ü_n (u̇_½ = u̇_0 + ½Δt·ü_0),  u_{n+1} = u_n + Δt·u̇_{n+½}.
 //!
-//! Time is t_n = t0 + n·Δt, counted in steps. Energy accounting at every step: kinetic ½Σm·u̇_{n−½}·u̇_{n+½} (the
+//! Time is t_n = t0 + n·Δt, counted in steps. Energy account: external work by the trapezoid rule
+//! W += ½(F_{n−1} + F_n)·(u_n − u_{n−1}) and the dissipation at every step; kinetic ½Σm·u̇_{n−½}·u̇_{n+½} (the
 //! product form, which with the internal energy ½uᵀKu is exactly conserved by the undamped central-difference
-//! scheme; the square of the averaged velocity would oscillate by O((ωΔt)²)), internal (strain and hourglass) from the element forces, external work by the trapezoid
-//! rule W += ½(F_{n−1} + F_n)·(u_n − u_{n−1}). Checked every `check_interval` steps: non-finite displacements, and an
-//! energy blow-up (kinetic + internal larger than `blow_up_factor` × (external work + initial energy)), each reported
-//! with the time, the step and the degree of freedom where it is worst. Damping forces act with the velocity of the
-//! half step before (u̇_{n−½}), as usual in explicit codes; their work is booked as dissipation.
+//! scheme; the square of the averaged velocity would oscillate by O((ωΔt)²)) and internal (strain and hourglass)
+//! energy from the element forces on the first step, on check steps and on the last step of each call — so the
+//! account is exact wherever it can be read. The trapezoid is regrouped as ½F_n·(Δu_n + Δu_{n+1}) less the half
+//! still pending, so no copy of F_{n−1} is kept. Checked every `check_interval` steps: non-finite displacements,
+//! and an energy blow-up (kinetic + internal larger than `blow_up_factor` × (external work + initial energy)), each
+//! reported with the time, the step and the degree of freedom where it is worst. Damping forces act with the
+//! velocity of the half step before (u̇_{n−½}), as usual in explicit codes; they join the internal forces and their
+//! work Δt·Σf_d·u̇_{n−½} is booked as dissipation.
 
 use crate::error::TrackError;
 

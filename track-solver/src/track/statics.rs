@@ -15,6 +15,9 @@
 //! contact); Anderson acceleration (Walker & Ni, SIAM J. Numer. Anal. 49:1715, 2011; depth 6, restarted when the
 //! contact set changes) speeds it up without extra factorisations.
 //!
+//! With the environment variable `TRACK_STATICS_TRACE` set, each status pass prints one line to stderr (out-of-balance,
+//! solves so far, contacts changed by gap size, time).
+//!
 //! The sparsity pattern holds every contact's entries whether active or not, so the symbolic Cholesky factorisation
 //! (faer) and the order of the values are computed once; a status change only refills the values and refactors.
 

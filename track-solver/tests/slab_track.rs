@@ -15,6 +15,10 @@ fn gravity_is_carried_by_the_subgrade() {
     let track = short_track(2);
     let (hex, beams) = track.element_count();
     println!("{} hex8, {} rail elements, {} dofs, {} shapes", hex, beams, track.dofs(), track.solid.shapes.len());
+    for parameters in [TrackParameters::default(), TrackParameters::paper_class()] {
+        let t = SlabTrack::new(&parameters).unwrap();
+        assert!(t.solid.shapes.iter().all(|h| h.box_scale.is_some()), "every element shape of the track runs the box kernel");
+    }
     let solver = StaticSolver::new(&track).unwrap();
     let loads = track.gravity_loads();
     let weight: f64 = -loads.iter().step_by(1).enumerate().filter(|(i, _)| *i < 3 * track.solid.nodes() && i % 3 == 2).map(|(_, v)| v).sum::<f64>()

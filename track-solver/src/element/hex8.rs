@@ -63,6 +63,14 @@ pub enum Stabilisation {
     AssumedStrain,
 }
 
+/// The (row, column) entries of K_q that an axis-parallel box's assumed-strain stabilisation fills (index
+/// 4·direction + mode): each mode couples to itself and to the modes of the other directions whose strains combine
+/// with its own (shear and Poisson coupling).
+pub const BOX_PATTERN: [(u8, u8); 24] = [
+    (0, 0), (0, 5), (0, 10), (1, 1), (1, 4), (2, 2), (2, 8), (3, 3), (4, 1), (4, 4), (5, 0), (5, 5),
+    (5, 10), (6, 6), (6, 9), (7, 7), (8, 2), (8, 8), (9, 6), (9, 9), (10, 0), (10, 5), (10, 10), (11, 11),
+];
+
 /// A precomputed element shape and material (shared by all elements of the same shape).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Hex8 {
@@ -80,6 +88,8 @@ pub struct Hex8 {
     /// kernel then works in the basis {1, ξ, η, ζ, ηζ, ζξ, ξη, ξηζ} with two 8-point Walsh–Hadamard butterflies per
     /// direction instead of dense products.
     pub box_scale: Option<[f64; 3]>,
+    /// A box's K_q entries at [`BOX_PATTERN`], for the box kernel (a constant pattern the compiler unrolls).
+    pub box_hourglass: [f64; 24],
     lambda: f64,
     mu: f64,
 }
@@ -195,8 +205,13 @@ impl Hex8 {
         let is_box = stabilisation == Stabilisation::AssumedStrain
             && (0..8).all(|n| (0..3).all(|j| (gradient[n][j] - XI[n][j] * scale[j]).abs() <= 1e-12 * scale[j]))
             && (0..4).all(|a| (0..8).all(|n| (hourglass[a][n] - base[a][n] / 8.0).abs() <= 1e-12));
-        let box_scale = is_box.then_some(scale);
-        Ok(Self { volume, gradient, hourglass, hourglass_stiffness, hourglass_entries, box_scale, lambda, mu })
+        // A box's K_q has the fixed pattern BOX_PATTERN (measured: 24 entries for every box); anything outside it
+        // sends the element to the general kernel.
+        let in_pattern = |r: usize, c: usize| BOX_PATTERN.contains(&(r as u8, c as u8));
+        let fits = (0..12).all(|r| (0..12).all(|c| in_pattern(r, c) || hourglass_stiffness[r][c].abs() <= 1e-12 * largest));
+        let box_scale = (is_box && fits).then_some(scale);
+        let box_hourglass = BOX_PATTERN.map(|(r, c)| hourglass_stiffness[r as usize][c as usize]);
+        Ok(Self { volume, gradient, hourglass, hourglass_stiffness, hourglass_entries, box_scale, box_hourglass, lambda, mu })
     }
 
     /// Stress (σxx, σyy, σzz, σxy, σyz, σzx) [Pa] of a displacement gradient ∂u_i/∂x_j.
@@ -335,7 +350,7 @@ impl Hex8 {
             }
         }
         let mut k = [0.0; 12];
-        for &(r, col, v) in &self.hourglass_entries {
+        for (&(r, col), v) in BOX_PATTERN.iter().zip(&self.box_hourglass) {
             k[r as usize] += v * q[col as usize];
         }
         let energy = if ENERGY { energies(&s, &grad, &q, &k) } else { [0.0; 2] };
@@ -559,6 +574,18 @@ mod tests {
         let (patch_x, elements) = patch();
         let xe = elements[0].map(|n| patch_x[n]);
         assert!(Hex8::new(0, &xe, &material, Stabilisation::AssumedStrain).unwrap().box_scale.is_none(), "a distorted element is no box");
+        // Every box, whatever its proportions and Poisson's ratio, fills only BOX_PATTERN and runs the box kernel.
+        for nu in [0.0, 0.2, 0.3, 0.45] {
+            let material = Elastic::new(3.25e10, nu, 2500.0).unwrap();
+            for size in [[0.15, 0.2, 0.05], [0.1575, 0.1, 0.105], [1.0, 0.01, 0.3], [0.05, 2.0, 0.05]] {
+                let x = XI.map(|n| [size[0] * (n[0] + 1.0), size[1] * (n[1] + 1.0), size[2] * (n[2] + 1.0)]);
+                let h = Hex8::new(0, &x, &material, Stabilisation::AssumedStrain).unwrap();
+                assert!(h.box_scale.is_some(), "box {size:?}, ν = {nu}");
+                let (a, b) = (h.forces(&u), h.internal_forces(&u).force);
+                let scale = b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+                assert!((0..8).all(|i| (0..3).all(|c| (a[i][c] - b[i][c]).abs() <= 1e-12 * scale)), "box {size:?}, ν = {nu}");
+            }
+        }
     }
 
     /// The lean kernel's energies equal ½ f·u of the physical and of the hourglass part of the general forces, to

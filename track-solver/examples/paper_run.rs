@@ -10,7 +10,7 @@
 //! (defaults: paper, 5, 0.010, 0.8). The loads enter with a smooth 0.05 s ramp so that their sudden appearance
 //! does not shake the track; the leading axle starts 25 m from the model's start.
 
-use plotters::prelude::*;
+use plotters::prelude::BLUE;
 use std::fmt::Write as _;
 use std::time::Instant;
 use track_solver::integrator::Checks;
@@ -30,21 +30,12 @@ const RAMP: f64 = 0.05;
 /// Leading axle at the start of the run [m].
 const START: f64 = 25.0;
 
+#[path = "common/plot.rs"]
+mod plot;
+
 fn plot(path: &std::path::Path, title: &str, y_label: &str, t: &[f64], y: &[f64]) -> Result<(), Box<dyn std::error::Error>> {
-    let root = SVGBackend::new(path, (1000, 380)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (lo, hi) = y.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-    let pad = 0.05 * (hi - lo).max(1e-12);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(t[0]..*t.last().unwrap_or(&1.0), (lo - pad)..(hi + pad))?;
-    chart.configure_mesh().x_desc("time since the loads started [s]").y_desc(y_label).draw()?;
-    chart.draw_series(LineSeries::new(t.iter().cloned().zip(y.iter().cloned()), BLUE.stroke_width(1)))?;
-    root.present()?;
-    Ok(())
+    let series = [("", y.to_vec(), BLUE)];
+    plot::lines(path, title, "time since the loads started [s]", y_label, t, &series, &plot::Style { size: (1000, 380), stroke: 1, legend: false })
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -7,32 +7,18 @@
 //! four-plate track 1 and 10 increments differ by 0.4% in plate stress; `PLATE_DEPTH` [m] overrides the foundation
 //! plate's depth, 0.10 m by default as Table 2 prints it).
 
-use plotters::prelude::*;
+use plotters::prelude::{BLACK, BLUE, RED, RGBColor};
 use std::fmt::Write as _;
 use std::time::Instant;
 use track_solver::track::preload::{self, ExplicitControls, Profiles};
 use track_solver::track::{SlabTrack, TrackParameters};
 use wheel_rail::heave::CosineHeave;
 
+#[path = "common/plot.rs"]
+mod plot;
+
 fn plot(path: &std::path::Path, title: &str, y_label: &str, x: &[f64], series: &[(&str, Vec<f64>, RGBColor)]) -> Result<(), Box<dyn std::error::Error>> {
-    let root = SVGBackend::new(path, (1000, 420)).into_drawing_area();
-    root.fill(&WHITE)?;
-    let (lo, hi) = series.iter().flat_map(|s| s.1.iter()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-    let pad = 0.05 * (hi - lo).max(1e-12);
-    let mut chart = ChartBuilder::on(&root)
-        .caption(title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(40)
-        .y_label_area_size(70)
-        .build_cartesian_2d(x[0]..*x.last().unwrap_or(&1.0), (lo - pad)..(hi + pad))?;
-    chart.configure_mesh().x_desc("x along the track [m]").y_desc(y_label).draw()?;
-    for (name, y, colour) in series {
-        let c = *colour;
-        chart.draw_series(LineSeries::new(x.iter().cloned().zip(y.iter().cloned()), c.stroke_width(2)))?.label(*name).legend(move |(a, b)| PathElement::new(vec![(a, b), (a + 20, b)], c));
-    }
-    chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw()?;
-    root.present()?;
-    Ok(())
+    plot::lines(path, title, "x along the track [m]", y_label, x, series, &plot::Style { size: (1000, 420), stroke: 2, legend: true })
 }
 
 fn worst(a: &[f64], b: &[f64]) -> f64 {

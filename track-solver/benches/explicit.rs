@@ -11,7 +11,7 @@ use track_solver::element::hex8::Stabilisation;
 use track_solver::integrator::{Checks, ExplicitState, Structure, stable_step};
 use track_solver::material::Elastic;
 use track_solver::mesh::Mesh;
-use track_solver::solid::Solid;
+use track_solver::solid::{Kernel, Solid};
 use track_solver::track::{SlabTrack, TrackParameters};
 
 const STEPS: u64 = 10;
@@ -61,9 +61,19 @@ fn solid_bytes(s: &Solid) -> f64 {
 fn block(c: &mut Criterion) {
     let concrete = Elastic::new(3.65e10, 0.2, 2500.0).unwrap();
     let mesh = Mesh::block([0.0; 3], [10.0, 5.0, 2.0], [100, 50, 20]).unwrap();
-    let solid = Solid::new(&mesh, &concrete, Stabilisation::AssumedStrain).unwrap();
+    let mut solid = Solid::new(&mesh, &concrete, Stabilisation::AssumedStrain).unwrap();
     let bytes = solid_bytes(&solid);
-    run(c, "track/hex8_element_cycle_block_1e5", &solid, solid.connectivity.len(), bytes, 1);
+    let elements = solid.connectivity.len();
+    run(c, "track/hex8_element_cycle_block_1e5", &solid, elements, bytes, 1);
+    // The element loop alone (no node update), under a displacement field that strains every element.
+    let u: Vec<[f64; 3]> = (0..solid.nodes()).map(|i| std::array::from_fn(|k| 1e-7 * ((i * 7919 + k * 131) % 1000) as f64)).collect();
+    let mut f = vec![[0.0; 3]; solid.nodes()];
+    sidecar("track/hex8_forces_block_1e5", (elements as u64 * STEPS) as f64, bytes / elements as f64, 0.0);
+    c.benchmark_group("track").sample_size(10).bench_function("hex8_forces_block_1e5", |b| {
+        b.iter(|| (0..STEPS).for_each(|_| solid.forces(&u, &mut f)))
+    });
+    solid.kernel = Kernel::Scalar;
+    run(c, "track/hex8_element_cycle_block_1e5_scalar", &solid, elements, bytes, 1);
 }
 
 fn track(c: &mut Criterion) {

@@ -4,12 +4,19 @@
 //! one precomputed [`Hex8`] record, so a structured layer mesh stores only its connectivity and a shape index per
 //! element (36 B) — the precomputed data (about 1.5 kB per shape) stays in cache.
 //!
+//! The element loop runs block by block ([`Block`]); inside a block, runs of four consecutive box elements of one
+//! shape go through the box kernel together ([`crate::element::box_batch`]), compiled for AVX2 when the CPU has it
+//! (detected at run time, [`Kernel`]); other elements one at a time.
+//!
 //! Lumped mass ρV/8 per element node (fem-verification-and-performance.md §1). Internal forces are assembled element
 //! by element; prescribed (fixed) degrees of freedom carry no acceleration. The element-by-element stable step is
 //! L_e/c_d with L_e = V/A_max (the element volume over its largest face area, LS-DYNA's choice) and c_d the
 //! dilatational speed; the exact limit of the assembled model, 2/ω_max, comes from power iteration on M⁻¹K.
 
 pub use crate::element::hex8::InternalEnergy;
+pub use crate::element::box_batch::BATCH_LANES;
+use crate::element::box_batch::{gather_any, gather_row, row_lines, scatter_any, scatter_row};
+use crate::element::box_kernel::box_forces;
 use crate::element::hex8::{Hex8, Stabilisation};
 use crate::error::TrackError;
 use crate::integrator::{StoredEnergy, Structure};
@@ -38,7 +45,23 @@ pub struct Solid {
     /// Compute the blocks in parallel on the current rayon pool (false: one thread). Each block is summed in the
     /// same order either way, so the forces are bitwise identical for any number of threads.
     pub parallel: bool,
+    /// How the element loop runs (default [`Kernel::Native`]); every choice gives bitwise the same forces.
+    pub kernel: Kernel,
     element_step: f64,
+}
+
+/// The element loop's instruction choice. `Batched` and `Native` give bitwise the same forces and energies; `Scalar`
+/// differs from them in the rounding of the sums at nodes shared by the elements of a row batch (tested), so the
+/// choice is about speed only.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Kernel {
+    /// One element at a time, baseline instructions.
+    Scalar,
+    /// Runs of [`BATCH_LANES`] boxes of one shape together, baseline instructions (SSE2 on x86-64).
+    Batched,
+    /// Batched, compiled for AVX2 when the CPU has it (detected at run time), otherwise as `Batched`.
+    #[default]
+    Native,
 }
 
 /// An independent part of the mesh.
@@ -128,7 +151,7 @@ impl Solid {
             shape_of.push(shape);
         }
         let blocks = blocks_of(&connectivity);
-        Ok(Self { coordinates: mesh.nodes.clone(), shapes, connectivity, shape_of, mass, fixed: Vec::new(), blocks, parallel: false, element_step })
+        Ok(Self { coordinates: mesh.nodes.clone(), shapes, connectivity, shape_of, mass, fixed: Vec::new(), blocks, parallel: false, kernel: Kernel::default(), element_step })
     }
 
     /// Number of nodes.
@@ -174,13 +197,66 @@ impl Solid {
     }
 
     fn block_forces<const ENERGY: bool>(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
+        match self.kernel {
+            Kernel::Scalar => self.block_body::<ENERGY, false>(b, u, f),
+            Kernel::Batched => self.block_body::<ENERGY, true>(b, u, f),
+            Kernel::Native => {
+                #[cfg(target_arch = "x86_64")]
+                if std::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the CPU has AVX2, the only feature `block_body_avx2` is compiled for.
+                    return unsafe { self.block_body_avx2::<ENERGY>(b, u, f) };
+                }
+                self.block_body::<ENERGY, true>(b, u, f)
+            }
+        }
+    }
+
+    /// [`Self::block_body`] batched, compiled for AVX2 (the lanes of a batch in one 256-bit register).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn block_body_avx2<const ENERGY: bool>(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
+        self.block_body::<ENERGY, true>(b, u, f)
+    }
+
+    /// One block's forces into `f` (its node range), element by element in order; with `BATCH`, runs of
+    /// [`BATCH_LANES`] consecutive elements of one box shape go through the box kernel together
+    /// ([`crate::element::box_batch`]).
+    #[inline(always)]
+    fn block_body<const ENERGY: bool, const BATCH: bool>(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
         f.iter_mut().for_each(|x| *x = [0.0; 3]);
         let base = b.nodes.start;
         let mut energy = InternalEnergy::default();
-        for e in b.elements.clone() {
+        let mut e = b.elements.start;
+        while e < b.elements.end {
+            let shape = &self.shapes[self.shape_of[e] as usize];
+            let batch = BATCH_LANES;
+            if BATCH
+                && e + batch <= b.elements.end
+                && self.shape_of[e..e + batch].iter().all(|&s| s == self.shape_of[e])
+                && let Some(box_shape) = shape.box_shape()
+            {
+                let nodes: &[[u32; 8]; BATCH_LANES] = self.connectivity[e..e + batch].try_into().expect("a batch of elements");
+                let lines = row_lines(nodes);
+                let w = match lines {
+                    Some(lines) => gather_row(u, lines),
+                    None => gather_any(u, nodes),
+                };
+                let (r, [strain, hourglass]) = box_forces::<BATCH_LANES, ENERGY>(&box_shape, w);
+                if ENERGY {
+                    for l in 0..batch {
+                        energy.strain += strain[l];
+                        energy.hourglass += hourglass[l];
+                    }
+                }
+                match lines {
+                    Some(lines) => scatter_row(f, base, lines, &r),
+                    None => scatter_any(f, base, nodes, &r),
+                }
+                e += batch;
+                continue;
+            }
             let nodes = &self.connectivity[e];
             let ue = nodes.map(|n| u[n as usize]);
-            let shape = &self.shapes[self.shape_of[e] as usize];
             let r = if ENERGY {
                 let (r, w) = shape.forces_and_energy(&ue);
                 energy.strain += w.strain;
@@ -195,6 +271,7 @@ impl Solid {
                 t[1] += r[i][1];
                 t[2] += r[i][2];
             }
+            e += 1;
         }
         energy
     }

@@ -42,6 +42,16 @@ const PER_ELEMENT: &[(&str, &str, &str)] = &[
         "≤ 20 ns per element-cycle on one core; ≤ 300 B per element",
     ),
     (
+        "track/hex8_forces_block_1e5",
+        "the element loop of the same block alone (forces of a strained field, no node update), 1 thread",
+        "(no target; the element kernel's share)",
+    ),
+    (
+        "track/hex8_element_cycle_block_1e5_scalar",
+        "the block's explicit steps with the one-element-at-a-time kernel (`Kernel::Scalar`, baseline instructions) instead of the AVX2 batches",
+        "(no target; what the batching gains)",
+    ),
+    (
         "track/paper_class_step_1_threads",
         "10 explicit steps of the paper-class slab track (≈ 0.1 m, 124.7 m): concrete, rails, fasteners, grooves, contacts, friction, dampers",
         "(per element-cycle, all of the track's work included)",

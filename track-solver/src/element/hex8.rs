@@ -25,6 +25,8 @@
 use crate::error::TrackError;
 use crate::material::Elastic;
 
+use super::box_kernel::{BoxShape, SLOT};
+use seq_macro::seq;
 use super::reference::{adjugate, determinant, incompatible_mode_stiffness, jacobian, shape_derivatives};
 
 /// Natural coordinates of the nodes.
@@ -230,14 +232,14 @@ impl Hex8 {
 
     /// Nodal forces (physical plus hourglass) for nodal displacements `u`, without the split kept for the energy
     /// account: the kernel of the explicit steps between checks.
-    #[inline]
+    #[inline(always)]
     pub fn forces(&self, u: &[[f64; 3]; 8]) -> [[f64; 3]; 8] {
         self.forces_with::<false>(u).0
     }
 
     /// [`Self::forces`] and the energies stored by them: strain ½V·σ:∇u and hourglass ½q·K_q·q [J] — the same
     /// account as [`Self::internal_forces`] (½ f·u of each part) at the lean kernel's cost.
-    #[inline]
+    #[inline(always)]
     pub fn forces_and_energy(&self, u: &[[f64; 3]; 8]) -> ([[f64; 3]; 8], InternalEnergy) {
         let (f, [strain, hourglass]) = self.forces_with::<true>(u);
         (f, InternalEnergy { strain, hourglass })
@@ -246,8 +248,8 @@ impl Hex8 {
     /// The lean kernel; with `ENERGY` it also returns (strain, hourglass) energy.
     #[inline(always)]
     fn forces_with<const ENERGY: bool>(&self, u: &[[f64; 3]; 8]) -> ([[f64; 3]; 8], [f64; 2]) {
-        if let Some(c) = self.box_scale {
-            return self.box_forces::<ENERGY>(u, c);
+        if let Some(shape) = self.box_shape() {
+            return self.box_forces::<ENERGY>(u, &shape);
         }
         let mut grad = [[0.0; 3]; 3];
         for n in 0..8 {
@@ -291,84 +293,29 @@ impl Hex8 {
         (force, energy)
     }
 
-    /// [`Self::forces`] of a box in the Walsh basis (see [`Hex8::box_scale`]).
+    /// The box kernel's shape data, if this is a box ([`Hex8::box_scale`]).
     #[inline(always)]
-    fn box_forces<const ENERGY: bool>(&self, u: &[[f64; 3]; 8], c: [f64; 3]) -> ([[f64; 3]; 8], [f64; 2]) {
-        // Walsh coefficient a[m] = Σ_n W_m(n)·u_n with W_m the product of the natural coordinates in the mask m
-        // (bit 0 ξ, bit 1 η, bit 2 ζ); node n sits at slot SLOT[n].
-        const SLOT: [usize; 8] = [0, 1, 3, 2, 4, 5, 7, 6];
-        const MODE: [usize; 4] = [6, 5, 3, 7];
-        // Analysis a[m] = Σ_n Π_{b∈m} s_b(n)·u_n with s_b = +1 where bit b of the slot is set, −1 where not.
-        #[inline(always)]
-        fn analysis(a: &mut [f64; 8]) {
-            for bit in [1, 2, 4] {
-                for j in 0..8 {
-                    if j & bit == 0 {
-                        let (x, y) = (a[j], a[j | bit]);
-                        a[j] = x + y;
-                        a[j | bit] = y - x;
-                    }
-                }
-            }
-        }
-        // Synthesis f_n = Σ_m Π_{b∈m} s_b(n)·a[m] (the transpose of the analysis).
-        #[inline(always)]
-        fn synthesis(a: &mut [f64; 8]) {
-            for bit in [1, 2, 4] {
-                for j in 0..8 {
-                    if j & bit == 0 {
-                        let (x, y) = (a[j], a[j | bit]);
-                        a[j] = x - y;
-                        a[j | bit] = x + y;
-                    }
-                }
-            }
-        }
-        let mut w = [[0.0; 8]; 3];
-        for i in 0..3 {
-            for n in 0..8 {
-                w[i][SLOT[n]] = u[n][i];
-            }
-            analysis(&mut w[i]);
-        }
-        let mut grad = [[0.0; 3]; 3];
-        for i in 0..3 {
-            grad[i] = [c[0] * w[i][1], c[1] * w[i][2], c[2] * w[i][4]];
-        }
-        let trace = grad[0][0] + grad[1][1] + grad[2][2];
-        let (l, m) = (self.lambda * self.volume, self.mu * self.volume);
-        let (sxy, syz, szx) = (m * (grad[0][1] + grad[1][0]), m * (grad[1][2] + grad[2][1]), m * (grad[0][2] + grad[2][0]));
-        let s = [
-            [l * trace + 2.0 * m * grad[0][0], sxy, szx],
-            [sxy, l * trace + 2.0 * m * grad[1][1], syz],
-            [szx, syz, l * trace + 2.0 * m * grad[2][2]],
-        ];
-        let mut q = [0.0; 12];
-        for i in 0..3 {
-            for a in 0..4 {
-                q[4 * i + a] = 0.125 * w[i][MODE[a]];
-            }
-        }
-        let mut k = [0.0; 12];
-        for (&(r, col), v) in BOX_PATTERN.iter().zip(&self.box_hourglass) {
-            k[r as usize] += v * q[col as usize];
-        }
-        let energy = if ENERGY { energies(&s, &grad, &q, &k) } else { [0.0; 2] };
-        let mut force = [[0.0; 3]; 8];
-        for i in 0..3 {
-            let mut a = [0.0; 8];
-            a[1] = s[i][0] * c[0];
-            a[2] = s[i][1] * c[1];
-            a[4] = s[i][2] * c[2];
-            for m in 0..4 {
-                a[MODE[m]] = 0.125 * k[4 * i + m];
-            }
-            synthesis(&mut a);
-            for n in 0..8 {
-                force[n][i] = a[SLOT[n]];
-            }
-        }
-        (force, energy)
+    pub(crate) fn box_shape(&self) -> Option<BoxShape<'_>> {
+        self.box_scale.map(|scale| BoxShape { scale, lambda_volume: self.lambda * self.volume, mu_volume: self.mu * self.volume, hourglass: &self.box_hourglass })
+    }
+
+    /// [`Self::forces`] of a box: the one-lane case of [`super::box_kernel::box_forces`].
+    #[inline(always)]
+    fn box_forces<const ENERGY: bool>(&self, u: &[[f64; 3]; 8], shape: &BoxShape<'_>) -> ([[f64; 3]; 8], [f64; 2]) {
+        let mut w = [[[0.0; 1]; 8]; 3];
+        seq!(N in 0..8 {
+            seq!(I in 0..3 {
+                w[I][SLOT[N]] = [u[N][I]];
+            });
+        });
+        let (r, [[strain], [hourglass]]) = super::box_kernel::box_forces::<1, ENERGY>(shape, w);
+        let mut f = [[0.0; 3]; 8];
+        seq!(N in 0..8 {
+            seq!(I in 0..3 {
+                f[N][I] = r[I][SLOT[N]][0];
+            });
+        });
+        (f, [strain, hourglass])
     }
 
     /// Internal forces for nodal displacements `u`.

@@ -1,4 +1,6 @@
 //! Finite elements of the track model.
 
+pub mod box_batch;
+pub mod box_kernel;
 pub mod hex8;
 pub mod reference;

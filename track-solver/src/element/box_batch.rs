@@ -1,0 +1,105 @@
+//! Moving a batch of [`BATCH_LANES`] box elements' nodal values between the node arrays (x, y, z per node) and the
+//! box kernel's lanes (`[direction][slot][lane]`, [`super::box_kernel`]).
+//!
+//! Two ways:
+//! - any four elements: each lane vector built from four nodes' values, and the forces added back lane by lane, so
+//!   every node receives its contributions in element order;
+//! - four consecutive elements along x of a structured layer ([`row_lines`]): their 32 nodes are four lines of five
+//!   consecutive nodes (one line per (y, z) edge), so each line's values are loaded as 12 consecutive numbers and
+//!   transposed (x x x x, y y y y, z z z z), and on the way back the two elements meeting at a node are added first,
+//!   then the node is updated with one contiguous read–modify–write per line. A node then receives (left + right)
+//!   instead of left, then right: the sum differs from element order in its rounding only, and is the same for any
+//!   number of threads and any instruction set.
+
+// seq! writes index arithmetic such as 2 * 0 + 1 out literally.
+#![allow(clippy::identity_op, clippy::erasing_op)]
+
+/// Elements per batch: one 256-bit register of f64.
+pub const BATCH_LANES: usize = 4;
+
+use super::box_kernel::{BoxValues, Lanes, SLOT};
+use seq_macro::seq;
+
+/// The four lines of a row batch: the first node of each (y, z) edge, in slot pairs (0, 1), (2, 3), (4, 5), (6, 7) —
+/// slot 2m at the element's low-x end, 2m + 1 at its high-x end.
+pub(crate) type Lines = [usize; 4];
+
+/// The element nodes at slots 0, 2, 4, 6 (low-x end of each edge line).
+const LOW_NODE: [usize; 4] = [0, 3, 4, 7];
+/// The element nodes at slots 1, 3, 5, 7 (high-x end).
+const HIGH_NODE: [usize; 4] = [1, 2, 5, 6];
+
+/// If the four elements are consecutive along x of a structured layer (lane l's node N is lane 0's plus l, and each
+/// edge's high-x node follows its low-x node), the first node of each of their four edge lines.
+#[inline(always)]
+pub(crate) fn row_lines(nodes: &[[u32; 8]; BATCH_LANES]) -> Option<Lines> {
+    let first = &nodes[0];
+    let along = (0..4).all(|m| first[HIGH_NODE[m]] == first[LOW_NODE[m]] + 1);
+    let consecutive = (1..BATCH_LANES).all(|l| (0..8).all(|n| nodes[l][n] == first[n] + l as u32));
+    (along && consecutive).then(|| LOW_NODE.map(|n| first[n] as usize))
+}
+
+/// Four consecutive nodes' (x, y, z) as lanes: `[x; 4], [y; 4], [z; 4]`.
+#[inline(always)]
+fn transpose_in(p: &[[f64; 3]]) -> [Lanes<BATCH_LANES>; 3] {
+    [[p[0][0], p[1][0], p[2][0], p[3][0]], [p[0][1], p[1][1], p[2][1], p[3][1]], [p[0][2], p[1][2], p[2][2], p[3][2]]]
+}
+
+/// The lanes of a row batch gathered line by line (see the module doc).
+#[inline(always)]
+pub(crate) fn gather_row(u: &[[f64; 3]], lines: Lines) -> BoxValues<BATCH_LANES> {
+    let mut w = [[[0.0; BATCH_LANES]; 8]; 3];
+    seq!(M in 0..4 {
+        let line = &u[lines[M]..lines[M] + BATCH_LANES + 1];
+        let low = transpose_in(&line[..BATCH_LANES]);
+        let high = transpose_in(&line[1..]);
+        seq!(I in 0..3 {
+            w[I][2 * M] = low[I];
+            w[I][2 * M + 1] = high[I];
+        });
+    });
+    w
+}
+
+/// The forces of a row batch added to `f` (node `n` at `f[n − base]`) line by line: at each inner node the two
+/// elements meeting there are summed first (low-x element's share + high-x element's share), then added to the node.
+#[inline(always)]
+pub(crate) fn scatter_row(f: &mut [[f64; 3]], base: usize, lines: Lines, r: &BoxValues<BATCH_LANES>) {
+    seq!(M in 0..4 {
+        let line = &mut f[lines[M] - base..lines[M] - base + BATCH_LANES + 1];
+        seq!(I in 0..3 {
+            let (low, high) = (r[I][2 * M], r[I][2 * M + 1]);
+            line[0][I] += low[0];
+            line[1][I] += low[1] + high[0];
+            line[2][I] += low[2] + high[1];
+            line[3][I] += low[3] + high[2];
+            line[4][I] += high[3];
+        });
+    });
+}
+
+/// The lanes of any four elements (`nodes[l]` the nodes of lane l).
+#[inline(always)]
+pub(crate) fn gather_any(u: &[[f64; 3]], nodes: &[[u32; 8]; BATCH_LANES]) -> BoxValues<BATCH_LANES> {
+    let mut w = [[[0.0; BATCH_LANES]; 8]; 3];
+    seq!(N in 0..8 {
+        let p: [[f64; 3]; BATCH_LANES] = std::array::from_fn(|l| u[nodes[l][N] as usize]);
+        seq!(I in 0..3 {
+            w[I][SLOT[N]] = std::array::from_fn(|l| p[l][I]);
+        });
+    });
+    w
+}
+
+/// The forces of any four elements added to `f` lane by lane (element order).
+#[inline(always)]
+pub(crate) fn scatter_any(f: &mut [[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES], r: &BoxValues<BATCH_LANES>) {
+    for (l, element) in nodes.iter().enumerate() {
+        seq!(N in 0..8 {
+            let t = &mut f[element[N] as usize - base];
+            seq!(I in 0..3 {
+                t[I] += r[I][SLOT[N]][l];
+            });
+        });
+    }
+}

@@ -38,6 +38,13 @@ pub trait Structure {
     fn add_damping_forces(&self, _u: &[f64], _v: &[f64], _f: &mut [f64]) -> f64 {
         0.0
     }
+    /// Dashpots from single degrees of freedom to the ground, (degree of freedom, c [N·s/m or N·m·s/rad]) (default
+    /// none). The integrator applies them time-centred, F = c·(u̇_{n−½} + u̇_{n+½})/2, solved for u̇_{n+½} on their
+    /// degree of freedom, so they are stable for any c (an absorbing boundary's dashpot on a light node exceeds
+    /// the explicit limit c·Δt/m < 2 that [`Self::add_damping_forces`] is bound by).
+    fn grounded_dashpots(&self) -> Vec<(usize, f64)> {
+        Vec::new()
+    }
     /// Number of history variables (friction states) the structure keeps in an [`ExplicitState`] (default 0).
     fn history_len(&self) -> usize {
         0
@@ -59,6 +66,17 @@ pub trait Structure {
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
         self.internal_forces(u, f);
     }
+}
+
+/// What the grounded dashpots change in a step's account.
+#[derive(Debug, Clone, Copy, Default)]
+struct GroundedCorrection {
+    /// Energy they dissipate, h·c·ū̇² (from ½m(u̇_{n+½}² − u̇_{n−½}²) = h·F·ū̇) [J].
+    dissipated: f64,
+    /// The change of F_ext·u̇_{n+½} on their degrees of freedom [W].
+    work: f64,
+    /// The change of the kinetic energy ½m·u̇_{n−½}·u̇_{n+½} [J].
+    kinetic: f64,
 }
 
 /// Energy of history-dependent forces [J].
@@ -292,6 +310,15 @@ impl ExplicitState {
         if self.acceleration.len() != n {
             self.acceleration = vec![0.0; n];
         }
+        let dashpots = structure.grounded_dashpots();
+        if let Some(&(d, c)) = dashpots.iter().find(|&&(d, c)| d >= n || !(c.is_finite() && c >= 0.0)) {
+            return Err(TrackError::InvalidParameter {
+                name: "grounded dashpot (degree of freedom, coefficient)",
+                value: if d >= n { d as f64 } else { c },
+                range: "a degree of freedom of the structure and a finite coefficient ≥ 0",
+            });
+        }
+        let mut before = vec![(0.0, 0.0); dashpots.len()]; // (u̇_{n−½}, F_ext) of each dashpot's degree of freedom
         let interval = checks.check_interval.max(1);
         for taken in 0..steps {
             let t = self.time();
@@ -318,6 +345,9 @@ impl ExplicitState {
             let (dt, half) = (self.dt, if first { 0.5 * self.dt } else { self.dt });
             // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
             let shift = if first { 0.0 } else { dt };
+            for (b, &(d, _)) in before.iter_mut().zip(&dashpots) {
+                *b = (self.velocity[d], f_ext[d]);
+            }
             // Per chunk: F_n·Δu_n, F_n·Δu_{n+1} and the kinetic energy.
             let update = |((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>| {
                 let (mut behind, mut ahead, mut kinetic) = (0.0, 0.0, 0.0);
@@ -350,7 +380,10 @@ impl ExplicitState {
                 let forces = f_ext.chunks_mut(CHUNK).zip(f_int.chunks(CHUNK)).zip(inverse.chunks(CHUNK));
                 state.zip(forces).map(|(a, b)| update(a, b)).collect()
             };
-            let (behind, ahead, kinetic) = sums.iter().fold((0.0, 0.0, 0.0), |s, c| (s.0 + c.0, s.1 + c.1, s.2 + c.2));
+            let (behind, mut ahead, mut kinetic) = sums.iter().fold((0.0, 0.0, 0.0), |s, c| (s.0 + c.0, s.1 + c.1, s.2 + c.2));
+            let grounded = self.grounded_dashpot_correction(&dashpots, &before, &inverse, half, account && !first);
+            ahead += dt * grounded.work;
+            kinetic += grounded.kinetic;
             // Trapezoid ½(F_{n−1} + F_n)·Δu_n = (the pending ½F_{n−1}·Δu_n) + ½F_n·Δu_n; ½F_n·Δu_{n+1} is pending.
             let work = self.pending_work + 0.5 * behind;
             self.pending_work = 0.5 * ahead;
@@ -361,7 +394,7 @@ impl ExplicitState {
                 hourglass: stored.hourglass,
                 contact: stored.contact,
                 external_work: self.energy.external_work + work,
-                dissipated: self.energy.dissipated + shift * damping_power + friction.dissipated,
+                dissipated: self.energy.dissipated + shift * damping_power + friction.dissipated + grounded.dissipated,
             };
             let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
             self.step += 1;
@@ -370,6 +403,33 @@ impl ExplicitState {
             }
         }
         Ok(())
+    }
+
+    /// The time-centred grounded dashpots: the update has taken u̇* = u̇_{n−½} + h·a without them; with
+    /// m(u̇_{n+½} − u̇_{n−½}) = h·(F − c·ū̇), ū̇ = (u̇_{n−½} + u̇_{n+½})/2, the velocity is
+    /// u̇_{n+½} = (u̇* − β·u̇_{n−½})/(1 + β), β = h·c/(2m), and the displacement moves by Δt times the change.
+    /// `before` holds each degree of freedom's (u̇_{n−½}, F_ext).
+    fn grounded_dashpot_correction(&mut self, dashpots: &[(usize, f64)], before: &[(f64, f64)], inverse: &[f64], h: f64, kinetic: bool) -> GroundedCorrection {
+        let mut out = GroundedCorrection::default();
+        for (&(d, c), &(old, external)) in dashpots.iter().zip(before) {
+            let w = inverse[d];
+            if w == 0.0 || c == 0.0 {
+                continue;
+            }
+            let beta = 0.5 * h * c * w;
+            let free = self.velocity[d];
+            let new = (free - beta * old) / (1.0 + beta);
+            self.velocity[d] = new;
+            self.displacement[d] += self.dt * (new - free);
+            self.acceleration[d] = (new - old) / h;
+            let mean = 0.5 * (old + new);
+            out.dissipated += h * c * mean * mean;
+            out.work += external * (new - free);
+            if kinetic {
+                out.kinetic += 0.5 / w * old * (new - free);
+            }
+        }
+        out
     }
 
     fn check(&self, initial: f64, checks: Checks) -> Result<(), TrackError> {

@@ -271,9 +271,9 @@ impl Rail {
     /// torsion √(GK·ρJ_p) are exact for every frequency; bending is dispersive, and the dashpots
     /// c_w = (EI)^¼(ρA)^¾·ω^½ on the displacement and c_θ = (EI)^¾(ρA)^¼·ω^−½ on the rotation absorb a propagating
     /// wave of angular frequency ω exactly (from V = −EI·w‴ and M = EI·w″ of a wave running out of the end), and
-    /// others partly. The explicit scheme damps with the lagging velocity, stable only while c·Δt/m < 2: the
-    /// rotational c_θ on the end node's rotary inertia exceeds that on the track's step (≈ 3.5 for CHN60 at 500 Hz),
-    /// so the track uses the first four (axial, both translations, torsion) and leaves c_θ out.
+    /// others partly. The rotational c_θ on the end node's rotary inertia exceeds the explicit damping limit
+    /// c·Δt/m < 2 on the track's step (≈ 3.5 for CHN60 at 500 Hz), so all six act as grounded dashpots that the
+    /// integrator applies time-centred ([`crate::integrator::Structure::grounded_dashpots`]).
     pub fn end_dashpots(&self, frequency: f64) -> [f64; 6] {
         let s = &self.section;
         let rho_a = s.mass_per_length();
@@ -317,8 +317,8 @@ mod tests {
     use crate::integrator::{Checks, ExplicitState, StoredEnergy, Structure};
     use crate::statics::LinearSystem;
 
-    /// A free rail with optional end dashpots at `frequency`.
-    struct FreeRail(Rail, Option<f64>);
+    /// A free rail with optional end dashpots at a frequency [Hz] on its first `motions` degrees of freedom.
+    struct FreeRail(Rail, Option<(f64, usize)>);
 
     impl Structure for FreeRail {
         fn dofs(&self) -> usize {
@@ -334,31 +334,24 @@ mod tests {
             f.iter_mut().for_each(|x| *x = 0.0);
             StoredEnergy { strain: self.0.add_internal_forces(u, f), ..Default::default() }
         }
-        fn add_damping_forces(&self, _u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
-            let mut power = 0.0;
-            if let Some(frequency) = self.1 {
-                let c = self.0.end_dashpots(frequency);
-                for node in [0, self.0.nodes() - 1] {
-                    for k in 0..4 {
-                        let d = c[k] * v[RAIL_DOFS * node + k];
-                        f[RAIL_DOFS * node + k] += d;
-                        power += d * v[RAIL_DOFS * node + k];
-                    }
-                }
-            }
-            power
+        fn grounded_dashpots(&self) -> Vec<(usize, f64)> {
+            let Some((frequency, motions)) = self.1 else { return Vec::new() };
+            let c = self.0.end_dashpots(frequency);
+            [0, self.0.nodes() - 1].iter().flat_map(|node| (0..motions).map(move |k| (RAIL_DOFS * node + k, c[k]))).collect()
         }
     }
 
-    /// End dashpots let waves leave: a 500 Hz vertical force burst (Ricker wavelet) at the middle of a free 40 m
-    /// rail, then the energy left in the rail once its bending waves have run past both ends — with the axial,
-    /// translational and torsional dashpots (no rotational ones, see [`Rail::end_dashpots`]) at most 12% of what is
-    /// left without them (measured 9.5%); an axial burst leaves at most 1%.
+    /// End dashpots let waves leave: a 500 Hz force burst (Ricker wavelet) at the middle of a free 40 m rail, then
+    /// the energy left in the rail once its waves have run past both ends, against the rail with free ends. Vertical:
+    /// with all six dashpots at most 2% is left (measured 0.58%), less than with the four translational and torsional
+    /// ones alone (measured 9.9%: the rotation carries part of a bending wave's energy flux); lateral at most 3%
+    /// (measured 1.02%, 32.8% with four); axial at most 1% (measured 0.00%). The time-centred dashpots close the energy account: kinetic + strain +
+    /// dissipated − external work within 1e-3 of the work put in.
     #[test]
     fn end_dashpots_absorb_outgoing_waves() {
         let rail = Rail::new((0..=254).map(|i| 0.1575 * i as f64).collect(), 0.75, 0.0, RailSection::chn60()).unwrap();
         let middle = 0.5 * 254.0 * 0.1575;
-        let left = |dashpots: Option<f64>, direction: usize| {
+        let left = |dashpots: Option<(f64, usize)>, direction: usize| {
             let structure = FreeRail(rail.clone(), dashpots);
             let n = structure.dofs();
             let dt = 0.9 * crate::integrator::stable_step(&structure);
@@ -378,12 +371,18 @@ mod tests {
                     })
                     .unwrap();
             }
-            state.energy.kinetic + state.energy.strain
+            let e = state.energy;
+            assert!(e.balance().abs() <= 1e-3 * e.external_work.abs(), "energy account {e:?}");
+            e.kinetic + e.strain
         };
-        for (direction, limit) in [(2, 0.12), (0, 0.01)] {
-            let (open, absorbed) = (left(None, direction), left(Some(500.0), direction));
-            println!("direction {direction}: energy left {absorbed:e} J with dashpots, {open:e} J without");
-            assert!(absorbed <= limit * open, "direction {direction}: {absorbed} vs {open}");
+        for (direction, limit) in [(2, 0.02), (1, 0.03), (0, 0.01)] {
+            let open = left(None, direction);
+            let (four, six) = (left(Some((500.0, 4)), direction), left(Some((500.0, 6)), direction));
+            println!("direction {direction}: energy left {:.2}% with six dashpots, {:.2}% with four", 100.0 * six / open, 100.0 * four / open);
+            assert!(six <= limit * open, "direction {direction}: {six} vs {open}");
+            if direction > 0 {
+                assert!(six < four, "the rotational dashpots absorb: {six} vs {four}");
+            }
         }
     }
 

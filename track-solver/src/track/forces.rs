@@ -13,8 +13,10 @@
 //!   |f_t| > μ·f_n it is scaled back to the cone. The dissipation of a step is the work of the mean force over it
 //!   less the change of the stored energy |f_t|²/(2k_t A) — slip work, and the energy released when a falling normal
 //!   force shrinks the cone. An open contact carries no tangential force. History per contact: (f_t,x, f_t,y, s_x, s_y).
-//! - Rail ends: dashpots on the axial, lateral, vertical and torsional motion of each rail's end nodes
-//!   ([`crate::rail::Rail::end_dashpots`]), so rail waves leave the model.
+//! - Rail ends: dashpots on all six motions of each rail's end nodes (axial, lateral, vertical, torsion and both
+//!   bending rotations; [`crate::rail::Rail::end_dashpots`]), so rail waves leave the model; time-centred by the
+//!   integrator ([`crate::integrator::Structure::grounded_dashpots`]), as the rotational ones exceed the explicit
+//!   damping limit.
 //! - Optional relaxation damping: mass-proportional α·m·u̇ and, on closed interface springs, dashpots 2ζ·√(k·m_r)
 //!   (m_r the pair's reduced mass; on the subgrade relative to the ground's rate).
 
@@ -195,21 +197,22 @@ impl Structure for SlabTrack {
         }
     }
 
-    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
-        let mut power = 0.0;
+    fn grounded_dashpots(&self) -> Vec<(usize, f64)> {
+        let mut out = Vec::new();
         if let Some(frequency) = self.parameters.rail_end_dashpots {
             for (r, rail) in self.rails.iter().enumerate() {
                 let c = rail.end_dashpots(frequency);
                 for node in [0, rail.nodes() - 1] {
                     let d = self.rail_offset(r) + RAIL_DOFS * node;
-                    for k in 0..4 {
-                        let force = c[k] * v[d + k];
-                        f[d + k] += force;
-                        power += force * v[d + k];
-                    }
+                    out.extend(c.iter().enumerate().map(|(k, &c)| (d + k, c)));
                 }
             }
         }
+        out
+    }
+
+    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
+        let mut power = 0.0;
         let c = self.fastener_damping();
         for link in &self.fasteners {
             let (rn, sn) = (self.rail_offset(link.rail) + RAIL_DOFS * link.rail_node, 3 * link.slab_node);

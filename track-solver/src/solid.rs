@@ -45,7 +45,8 @@ pub struct Solid {
     /// Compute the blocks in parallel on the current rayon pool (false: one thread). Each block is summed in the
     /// same order either way, so the forces are bitwise identical for any number of threads.
     pub parallel: bool,
-    /// How the element loop runs (default [`Kernel::Native`]); every choice gives bitwise the same forces.
+    /// How the element loop runs (default [`Kernel::Native`]); the choices differ in speed and, `Scalar` against the
+    /// batched two, in the rounding of sums at shared nodes.
     pub kernel: Kernel,
     element_step: f64,
 }

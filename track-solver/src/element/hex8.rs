@@ -535,6 +535,40 @@ mod tests {
         }
     }
 
+    /// What the "hourglass" energy of the assumed-strain element is: on a box the one-point element with its
+    /// stabilisation stores exactly the energy ½uᵀK_ref u of the fully integrated incompatible-mode element
+    /// (1e-12 relative, for random displacements, four proportions, ν = 0…0.45) — the constant-strain and the
+    /// hourglass modes are orthogonal in K_ref over a box — so none of the energy the account books as hourglass is
+    /// artificial: it is the element's bending energy. Every element of the slab track is a box (tested in
+    /// `tests/slab_track.rs`), so the 2% criterion for spurious hourglass energy holds there with 0%. On a distorted element
+    /// the two differ (printed).
+    #[test]
+    fn assumed_strain_energy_is_the_reference_element_energy_on_boxes() {
+        let u: [[f64; 3]; 8] = std::array::from_fn(|i| [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]);
+        let reference_energy = |x: &[[f64; 3]; 8], material: &Elastic| {
+            let k = incompatible_mode_stiffness(x, material).unwrap();
+            let f = super::super::reference::apply(&k, &u);
+            0.5 * (0..8).map(|n| (0..3).map(|c| f[n][c] * u[n][c]).sum::<f64>()).sum::<f64>()
+        };
+        for nu in [0.0, 0.2, 0.45] {
+            let material = Elastic::new(3.25e10, nu, 2500.0).unwrap();
+            for size in [[0.15, 0.2, 0.05], [0.1575, 0.1, 0.105], [1.0, 0.01, 0.3], [0.05, 2.0, 0.05]] {
+                let x = XI.map(|n| [size[0] * (n[0] + 1.0), size[1] * (n[1] + 1.0), size[2] * (n[2] + 1.0)]);
+                let h = Hex8::new(0, &x, &material, Stabilisation::AssumedStrain).unwrap();
+                let (_, e) = h.forces_and_energy(&u);
+                let exact = reference_energy(&x, &material);
+                assert!(e.hourglass > 1e-3 * e.strain, "the field has hourglass content: {e:?}");
+                assert!((e.strain + e.hourglass - exact).abs() <= 1e-12 * exact, "box {size:?}, ν = {nu}: {e:?} vs {exact}");
+            }
+        }
+        let (patch_x, elements) = patch();
+        let material = Elastic::new(3.25e10, 0.2, 2500.0).unwrap();
+        let xe = elements[0].map(|n| patch_x[n]);
+        let (_, e) = Hex8::new(0, &xe, &material, Stabilisation::AssumedStrain).unwrap().forces_and_energy(&u);
+        let exact = reference_energy(&xe, &material);
+        println!("distorted element: one-point + stabilisation {:.6e} J, reference {exact:.6e} J ({:+.2}%)", e.strain + e.hourglass, 100.0 * (e.strain + e.hourglass - exact) / exact);
+    }
+
     /// The lean kernel's energies equal ½ f·u of the physical and of the hourglass part of the general forces, to
     /// 1e-12 relative, on a box and on a distorted element, for both stabilisations.
     #[test]

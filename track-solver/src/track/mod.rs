@@ -15,6 +15,7 @@ pub mod model;
 pub mod params;
 pub mod preload;
 pub mod probes;
+mod low_rank;
 pub mod statics;
 pub mod variants;
 

@@ -27,6 +27,7 @@ use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
 
 use super::forces::ContactMode;
+use super::low_rank::{LowRankUpdate, SpringChange};
 use super::model::SlabTrack;
 use crate::error::TrackError;
 use crate::integrator::Structure;
@@ -173,28 +174,56 @@ impl StaticSolver {
         Ok(())
     }
 
+    /// Contact `c`'s springs (normal, tangential x, y) in status `closed`: (a, b, k) with b = None to ground.
+    fn contact_springs(t: &SlabTrack, c: usize, closed: bool) -> [(usize, Option<usize>, f64); 3] {
+        let (iso, sub) = (&t.parameters.isolation, &t.parameters.subgrade);
+        let ni = t.isolation.len();
+        let (area, kn, kt, upper, lower) = if c < ni {
+            let q = &t.isolation[c];
+            (q.area, iso.normal_stiffness, iso.tangential_stiffness, q.upper, Some(q.lower))
+        } else {
+            let s = &t.support[c - ni];
+            (s.area, sub.stiffness, sub.tangential_stiffness, s.node, None)
+        };
+        let scale = if closed { 1.0 } else { 1e-6 };
+        let k = [if closed { kn * area } else { 0.0 }, kt * area * scale, kt * area * scale];
+        std::array::from_fn(|j| {
+            let component = [2, 0, 1][j];
+            (3 * upper + component, lower.map(|l| 3 * l + component), k[j])
+        })
+    }
+
     /// The stiffness values with the contacts `closed` (isolation pairs, then support nodes): a closed contact adds
     /// its normal and stick springs, an open one 1e-6 of the stick spring only (so K stays definite).
     fn values(&self, t: &SlabTrack, closed: &[bool]) -> Vec<f64> {
-        let (iso, sub) = (&t.parameters.isolation, &t.parameters.subgrade);
-        let ni = t.isolation.len();
         let mut values = self.base.clone();
         for (c, &is_closed) in closed.iter().enumerate() {
-            let (area, kn, kt, pair) = if c < ni {
-                (t.isolation[c].area, iso.normal_stiffness, iso.tangential_stiffness, true)
-            } else {
-                (t.support[c - ni].area, sub.stiffness, sub.tangential_stiffness, false)
-            };
-            let scale = if is_closed { 1.0 } else { 1e-6 };
-            for k in [if is_closed { kn * area } else { 0.0 }, kt * area * scale, kt * area * scale] {
+            for (_, lower, k) in Self::contact_springs(t, c, is_closed) {
                 values.push(k);
-                if pair {
+                if lower.is_some() {
                     values.push(k);
                     values.push(-k);
                 }
             }
         }
         values
+    }
+
+    /// The spring changes from status `from` to status `to`, if at most [`LOW_RANK_CONTACTS`] contacts differ.
+    fn status_change(t: &SlabTrack, from: &[bool], to: &[bool]) -> Option<Vec<SpringChange>> {
+        let changed: Vec<usize> = (0..to.len()).filter(|&c| from[c] != to[c]).collect();
+        if changed.len() > LOW_RANK_CONTACTS {
+            return None;
+        }
+        Some(
+            changed
+                .iter()
+                .flat_map(|&c| {
+                    let (old, new) = (Self::contact_springs(t, c, from[c]), Self::contact_springs(t, c, to[c]));
+                    (0..3).map(move |j| SpringChange { a: new[j].0, b: new[j].1, change: new[j].2 - old[j].2 })
+                })
+                .collect(),
+        )
     }
 
     /// Factorise the stiffness `values` (in the pattern's order).
@@ -240,11 +269,21 @@ impl StaticSolver {
         let started = std::time::Instant::now();
         let mut force = vec![0.0; n];
         let mut residual_ratio = f64::INFINITY;
+        // The factorised stiffness and the status it was factorised for; a pass whose status differs from it in a
+        // few contacts solves through a low-rank update instead of refactorising.
+        let mut factored: Option<(Llt<usize, f64>, Vec<bool>)> = None;
         for outer in 1..=MAX_STATUS_CHANGES {
             // Outer: the normal contact status. Inner: equilibrium with that status frozen (bilateral springs),
             // friction by return mapping, accelerated fixed point on the factorised stiffness.
-            let llt = self.factorise(&self.values(t, &closed), &closed)?;
-            factorisations += 1;
+            let update = match &factored {
+                Some((llt, at)) => Self::status_change(t, at, &closed).and_then(|springs| LowRankUpdate::new(llt, n, &springs)),
+                None => None,
+            };
+            if update.is_none() {
+                factored = Some((self.factorise(&self.values(t, &closed), &closed)?, closed.clone()));
+                factorisations += 1;
+            }
+            let Some((llt, _)) = &factored else { unreachable!("factorised above") };
             let factorised = started.elapsed();
             let mut anderson = Anderson::new(ANDERSON_DEPTH);
             let mut history = from.history.clone();
@@ -275,9 +314,14 @@ impl StaticSolver {
                         break;
                     }
                 }
-                let rhs = faer::Mat::<f64>::from_fn(n, 1, |i, _| r[i]);
-                let du = llt.solve(&rhs);
-                anderson.step(&mut u, (0..n).map(|i| du[(i, 0)]).collect());
+                let du = match &update {
+                    Some(update) => update.solve(llt, &r),
+                    None => {
+                        let du = llt.solve(&faer::Mat::<f64>::from_fn(n, 1, |i, _| r[i]));
+                        (0..n).map(|i| du[(i, 0)]).collect()
+                    }
+                };
+                anderson.step(&mut u, du);
             }
             let now = status_of(&u, &closed);
             let changed = now.iter().zip(&closed).filter(|(a, b)| a != b).count();
@@ -288,13 +332,14 @@ impl StaticSolver {
                     .collect();
                 let over = |e: f64| gaps.iter().filter(|g| **g > e).count();
                 eprintln!(
-                    "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed (|gap| > 1e-9/1e-8/1e-7/1e-6 m: {}/{}/{}/{}; isolation {}), {:?} (factorised at {factorised:?})",
+                    "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed (|gap| > 1e-9/1e-8/1e-7/1e-6 m: {}/{}/{}/{}; isolation {}), {:?} ({} at {factorised:?})",
                     over(1e-9),
                     over(1e-8),
                     over(1e-7),
                     over(1e-6),
                     (0..ni).filter(|&c| now[c] != closed[c]).count(),
-                    started.elapsed()
+                    started.elapsed(),
+                    update.as_ref().map_or("factorised".to_string(), |u| format!("low-rank update of rank {}", u.rank())),
                 );
             }
             if changed == 0 && converged {
@@ -326,6 +371,10 @@ const MANY_CHANGES: usize = 1000;
 /// …and on any change once the out-of-balance force is below this fraction of the largest load (a few contacts'
 /// status judged from an unbalanced state would flip back and forth: measured on the paper-class mesh).
 const EARLY_RESIDUAL: f64 = 1e-3;
+
+/// Most contacts whose status may differ from the factorised one before the stiffness is refactorised; below it a
+/// pass solves through a low-rank update ([`super::low_rank`]) of rank ≤ 3 × this.
+const LOW_RANK_CONTACTS: usize = 32;
 
 /// Depth of the Anderson acceleration.
 const ANDERSON_DEPTH: usize = 6;

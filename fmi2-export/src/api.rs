@@ -629,10 +629,10 @@ pub unsafe fn do_step<M: CoSimulation>(c: fmi2Component, t: fmi2Real, h: fmi2Rea
                     inst.time
                 ));
             }
-            if let Some(stop) = inst.experiment.stop_time {
-                if t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0) {
-                    return reject(format!("the step to {} s would pass stopTime = {stop} s", t + h));
-                }
+            if let Some(stop) = inst.experiment.stop_time
+                && t + h > stop + TIME_TOLERANCE * stop.abs().max(1.0)
+            {
+                return reject(format!("the step to {} s would pass stopTime = {stop} s", t + h));
             }
             inst.model.do_step(t, h)?;
             inst.time = t + h;

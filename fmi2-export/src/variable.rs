@@ -265,15 +265,15 @@ pub fn check_table(table: &[Variable]) -> Vec<String> {
                 if crate::unit::lookup(unit).is_none() {
                     problems.push(format!("{}: unit {unit:?} is not defined", v.name));
                 }
-                if let (Some(s), Some(lo)) = (start, min) {
-                    if s < lo {
-                        problems.push(format!("{}: start {s} below min {lo}", v.name));
-                    }
+                if let (Some(s), Some(lo)) = (start, min)
+                    && s < lo
+                {
+                    problems.push(format!("{}: start {s} below min {lo}", v.name));
                 }
-                if let (Some(s), Some(hi)) = (start, max) {
-                    if s > hi {
-                        problems.push(format!("{}: start {s} above max {hi}", v.name));
-                    }
+                if let (Some(s), Some(hi)) = (start, max)
+                    && s > hi
+                {
+                    problems.push(format!("{}: start {s} above max {hi}", v.name));
                 }
                 start.is_some()
             }

@@ -177,9 +177,7 @@ fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
         }
     }
     // Table 1 prints the car-body pitch and yaw inertia as 2.70e5 kg·m²; railway-data.md §2 asks what that reading does.
-    let mut printed = VehicleParams::default();
-    printed.carbody_iyy = 2.70e5;
-    printed.carbody_izz = 2.70e5;
+    let printed = VehicleParams { carbody_iyy: 2.70e5, carbody_izz: 2.70e5, ..Default::default() };
     let printed_vehicle = Vehicle::new(printed).unwrap();
     let (printed_eq, _) = static_equilibrium(&printed_vehicle).unwrap();
     let mut printed_lin = linearise(&printed_vehicle, &printed_eq);

@@ -55,9 +55,12 @@ struct Case {
     shift_plates: usize,
 }
 
+/// A run's record rows, the model length [m] and the wall-clock time [s].
+type Record = (Vec<[f64; 3]>, f64, f64);
+
 /// One run: the record (time, rail 0 vertical displacement change at the two observation points [m]), the model
 /// length and the wall-clock time.
-fn run(plates: usize, absorbing: bool, window: f64, case: &Case, shift: usize) -> Result<(Vec<[f64; 3]>, f64, f64), Box<dyn std::error::Error>> {
+fn run(plates: usize, absorbing: bool, window: f64, case: &Case, shift: usize) -> Result<Record, Box<dyn std::error::Error>> {
     let wall = Instant::now();
     let mut p = TrackParameters::default();
     let plate_length = p.slab_period() * p.slabs_per_plate as f64;

@@ -1,5 +1,6 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
+#![allow(clippy::needless_range_loop)] // index loops mirror the index notation of the equations of motion
 
 pub mod characteristic;
 pub mod dof;

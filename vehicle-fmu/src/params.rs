@@ -260,8 +260,7 @@ mod tests {
 
     #[test]
     fn a_negative_mass_is_rejected_by_name() {
-        let mut p = VehicleParams::default();
-        p.carbody_mass = -1.0;
+        let mut p = VehicleParams { carbody_mass: -1.0, ..Default::default() };
         let e = p.validate().unwrap_err().to_string();
         assert!(e.contains("carbody.mass") && e.contains("-1"), "{e}");
         p.carbody_mass = f64::NAN;

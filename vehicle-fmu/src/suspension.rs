@@ -82,8 +82,8 @@ fn linear_damper(c: f64) -> DamperLaw {
     if c > 0.0 { DamperLaw::Linear { c } } else { DamperLaw::None }
 }
 
-/// A connector whose two ends sit at the given absolute (vehicle-frame) points.
-fn connector(name: String, upper: Body, lower: Body, at_upper: [f64; 3], at_lower: [f64; 3], pos: &[[f64; 3]; 7],
+/// A connector between the bodies `upper` and `lower`, each end given as (body, absolute vehicle-frame point).
+fn connector(name: String, (upper, at_upper): (Body, [f64; 3]), (lower, at_lower): (Body, [f64; 3]), pos: &[[f64; 3]; 7],
     spring: [SpringLaw; 3], damper: [DamperLaw; 3]) -> Connector {
     let rel = |b: Body, a: [f64; 3]| {
         let c = pos[b.index()];
@@ -105,10 +105,8 @@ impl Suspension {
                 let at = [x, s * p.primary_half_spacing, p.wheel_radius];
                 connectors.push(connector(
                     format!("primary.{}.{side}", ws.name()),
-                    bogie,
-                    ws,
-                    at,
-                    at,
+                    (bogie, at),
+                    (ws, at),
                     &pos,
                     [linear_spring(p.primary_kx), linear_spring(p.primary_ky), linear_spring(p.primary_kz)],
                     [linear_damper(p.primary_cx), linear_damper(p.primary_cy), linear_damper(p.primary_cz)],
@@ -125,10 +123,8 @@ impl Suspension {
                 let y = s * p.secondary_half_spacing;
                 connectors.push(connector(
                     format!("air_spring.{}.{side}", bogie.name()),
-                    Body::CarBody,
-                    bogie,
-                    [x, y, top],
-                    [x, y, bottom],
+                    (Body::CarBody, [x, y, top]),
+                    (bogie, [x, y, bottom]),
                     &pos,
                     [linear_spring(p.secondary_kx), linear_spring(p.secondary_ky), linear_spring(p.secondary_kz)],
                     [DamperLaw::None, linear_damper(p.secondary_cy), DamperLaw::None],
@@ -136,10 +132,8 @@ impl Suspension {
                 let y = s * p.vertical_damper_half_spacing;
                 connectors.push(connector(
                     format!("vertical_damper.{}.{side}", bogie.name()),
-                    Body::CarBody,
-                    bogie,
-                    [x, y, top],
-                    [x, y, bottom],
+                    (Body::CarBody, [x, y, top]),
+                    (bogie, [x, y, bottom]),
                     &pos,
                     [SpringLaw::None, SpringLaw::None, SpringLaw::None],
                     [DamperLaw::None, DamperLaw::None, linear_damper(p.secondary_cz)],
@@ -147,10 +141,8 @@ impl Suspension {
                 let y = s * p.yaw_damper_half_spacing;
                 connectors.push(connector(
                     format!("yaw_damper.{}.{side}", bogie.name()),
-                    Body::CarBody,
-                    bogie,
-                    [x, y, bottom],
-                    [x, y, bottom],
+                    (Body::CarBody, [x, y, bottom]),
+                    (bogie, [x, y, bottom]),
                     &pos,
                     [SpringLaw::None, SpringLaw::None, SpringLaw::None],
                     [yaw_law(), DamperLaw::None, DamperLaw::None],
@@ -159,10 +151,8 @@ impl Suspension {
             if p.lateral_stop_stiffness > 0.0 {
                 connectors.push(connector(
                     format!("lateral_stop.{}", bogie.name()),
-                    Body::CarBody,
-                    bogie,
-                    [x, 0.0, p.secondary_bottom_height],
-                    [x, 0.0, p.secondary_bottom_height],
+                    (Body::CarBody, [x, 0.0, p.secondary_bottom_height]),
+                    (bogie, [x, 0.0, p.secondary_bottom_height]),
                     &pos,
                     [
                         SpringLaw::None,
@@ -438,8 +428,7 @@ mod tests {
     /// pseudo-random sample), including the bump stops beyond their clearance.
     #[test]
     fn compiled_elements_match_the_connector_forces() {
-        let mut p = VehicleParams::default();
-        p.yaw_damper_curve = 1;
+        let p = VehicleParams { yaw_damper_curve: 1, ..Default::default() };
         let s = Suspension::new(&p);
         let c = s.compile();
         let mut seed = 12345_u64;

@@ -109,15 +109,15 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
         if id.ends_with("1_threads") {
             single = Some(median_ns);
         }
-        if id.starts_with("track/paper_class") {
-            if let Some(simulated) = read_number(&dir.join("step.txt")) {
-                let minutes = 1.4 / simulated * median_ns * 1e-9 / 60.0;
-                runs.push(format!(
-                    "- `{id}`: {:.3e} s simulated per iteration → the paper-class 1.4 s run (settling and running) at this \
+        if id.starts_with("track/paper_class")
+            && let Some(simulated) = read_number(&dir.join("step.txt"))
+        {
+            let minutes = 1.4 / simulated * median_ns * 1e-9 / 60.0;
+            runs.push(format!(
+                "- `{id}`: {:.3e} s simulated per iteration → the paper-class 1.4 s run (settling and running) at this \
 rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the measured step, contacts as in the bench)",
-                    simulated
-                ));
-            }
+                simulated
+            ));
         }
         if let (true, Some(one)) = (id.ends_with("2_threads"), single) {
             let _ = writeln!(per_element, "\nTwo-thread speed-up on the paper-class track: {:.2}×.", one / median_ns);
@@ -125,7 +125,7 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
     }
     out.push_str(&per_element);
     if !runs.is_empty() {
-        out.push_str("\n");
+        out.push('\n');
         out.push_str(&runs.join("\n"));
         out.push('\n');
     }

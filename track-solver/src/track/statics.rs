@@ -21,7 +21,7 @@
 //! The sparsity pattern holds every contact's entries whether active or not, so the symbolic Cholesky factorisation
 //! (faer) and the order of the values are computed once; a status change only refills the values and refactors —
 //! or, when at most `LOW_RANK_CONTACTS` contacts differ from the factorised status, keeps the factor and solves
-//! through a Woodbury update of rank ≤ 3 per changed contact ([`super::low_rank`]; measured on the paper-class
+//! through a Woodbury update of rank ≤ 3 per changed contact (`track/low_rank.rs`; measured on the paper-class
 //! 10 m / 10 mm preload: rank-18 and rank-63 updates built in 2.6 and 6.4 s, against 14–37 s per factorisation in
 //! the same run).
 

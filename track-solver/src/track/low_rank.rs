@@ -75,6 +75,8 @@ impl LowRankUpdate {
             let s = &self.springs[j];
             out[s.a] - s.b.map_or(0.0, |b| out[b])
         });
+        // S was checked non-singular when built; should its LU still fail, K₀⁻¹r is returned: the caller's
+        // fixed-point iteration then runs on the old factor alone, slower but still converging where K₀ is stiffer.
         let Some(w) = self.capacitance.solve(&projected) else { return out };
         for j in 0..m {
             let column = self.z.col(j);

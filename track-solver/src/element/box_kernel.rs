@@ -63,47 +63,27 @@ fn scale<const L: usize>(s: f64, a: Lanes<L>) -> Lanes<L> {
     std::array::from_fn(|l| s * a[l])
 }
 
-/// The butterfly pairs of the three stages (bit 1, 2, 4 of the slot), spelt out so that every index is a constant
-/// and the values stay in registers (a loop over the stages kept them on the stack, with store-forwarding stalls).
-macro_rules! butterflies {
-    ($a:ident, $pair:ident) => {
-        $pair($a, 0, 1);
-        $pair($a, 2, 3);
-        $pair($a, 4, 5);
-        $pair($a, 6, 7);
-        $pair($a, 0, 2);
-        $pair($a, 1, 3);
-        $pair($a, 4, 6);
-        $pair($a, 5, 7);
-        $pair($a, 0, 4);
-        $pair($a, 1, 5);
-        $pair($a, 2, 6);
-        $pair($a, 3, 7);
-    };
-}
+/// The butterfly pairs of the three stages (bit 1, 2, 4 of the slot).
+const PAIRS: [(usize, usize); 12] = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
 
-/// Analysis a[m] = Σ_n Π_{b∈m} s_b(n)·u_n with s_b = +1 where bit b of the slot is set, −1 where not.
+/// The Walsh–Hadamard transform in place, unrolled by `seq!` so that every index is a constant and the values stay in
+/// registers (a loop over the stages kept them on the stack, with store-forwarding stalls).
+/// - analysis (`SYNTHESIS = false`): a[m] = Σ_n Π_{b∈m} s_b(n)·u_n with s_b = +1 where bit b of the slot is set, −1
+///   where not — each pair (x, y) becomes (x + y, y − x);
+/// - synthesis: f_n = Σ_m Π_{b∈m} s_b(n)·a[m], its transpose — each pair becomes (x − y, x + y).
 #[inline(always)]
-fn analysis<const L: usize>(a: &mut [Lanes<L>; 8]) {
-    #[inline(always)]
-    fn pair<const L: usize>(a: &mut [Lanes<L>; 8], j: usize, k: usize) {
+fn walsh<const L: usize, const SYNTHESIS: bool>(a: &mut [Lanes<L>; 8]) {
+    seq!(P in 0..12 {
+        let (j, k) = PAIRS[P];
         let (x, y) = (a[j], a[k]);
-        a[j] = add(x, y);
-        a[k] = sub(y, x);
-    }
-    butterflies!(a, pair);
-}
-
-/// Synthesis f_n = Σ_m Π_{b∈m} s_b(n)·a[m] (the transpose of the analysis).
-#[inline(always)]
-fn synthesis<const L: usize>(a: &mut [Lanes<L>; 8]) {
-    #[inline(always)]
-    fn pair<const L: usize>(a: &mut [Lanes<L>; 8], j: usize, k: usize) {
-        let (x, y) = (a[j], a[k]);
-        a[j] = sub(x, y);
-        a[k] = add(x, y);
-    }
-    butterflies!(a, pair);
+        if SYNTHESIS {
+            a[j] = sub(x, y);
+            a[k] = add(x, y);
+        } else {
+            a[j] = add(x, y);
+            a[k] = sub(y, x);
+        }
+    });
 }
 
 /// Nodal forces of `L` boxes of one shape from their nodal displacements (both `[direction][slot][lane]`), and with
@@ -115,7 +95,7 @@ fn synthesis<const L: usize>(a: &mut [Lanes<L>; 8]) {
 pub(crate) fn box_forces<const L: usize, const ENERGY: bool>(shape: &BoxShape<'_>, mut w: BoxValues<L>) -> (BoxValues<L>, [Lanes<L>; 2]) {
     let c = shape.scale;
     seq!(I in 0..3 {
-        analysis(&mut w[I]);
+        walsh::<L, false>(&mut w[I]);
     });
     let grad: [[Lanes<L>; 3]; 3] = [
         [scale(c[0], w[0][1]), scale(c[1], w[0][2]), scale(c[2], w[0][4])],
@@ -163,7 +143,7 @@ pub(crate) fn box_forces<const L: usize, const ENERGY: bool>(shape: &BoxShape<'_
         seq!(A in 0..4 {
             force[I][MODE[A]] = scale(0.125, k[4 * I + A]);
         });
-        synthesis(&mut force[I]);
+        walsh::<L, true>(&mut force[I]);
     });
     (force, energy)
 }

@@ -3,11 +3,13 @@
 #![allow(clippy::needless_range_loop)] // index loops mirror the index notation of the element formulas
 
 pub mod beam;
+pub mod cholesky;
 pub mod element;
 pub mod error;
 pub mod integrator;
 pub mod material;
 pub mod mesh;
+pub mod ordering;
 pub mod rail;
 pub mod solid;
 pub mod statics;

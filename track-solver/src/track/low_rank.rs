@@ -13,8 +13,8 @@
 //! and the caller refactorises.
 
 use faer::Mat;
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::Llt;
+
+use crate::cholesky::Factor;
 
 /// A spring change: stiffness change δk [N/m] between degree of freedom `a` and `b` (None: to ground).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,7 +33,7 @@ pub(super) struct LowRankUpdate {
 
 impl LowRankUpdate {
     /// The update of `llt` (K₀, n degrees of freedom) by `springs` (zero changes ignored); `None` if S is singular.
-    pub fn new(llt: &Llt<usize, f64>, n: usize, springs: &[SpringChange]) -> Option<Self> {
+    pub fn new(llt: &Factor, n: usize, springs: &[SpringChange]) -> Option<Self> {
         let springs: Vec<SpringChange> = springs.iter().copied().filter(|s| s.change != 0.0).collect();
         let m = springs.len();
         let mut u = Mat::<f64>::zeros(n, m);
@@ -43,7 +43,7 @@ impl LowRankUpdate {
                 u[(b, j)] -= 1.0;
             }
         }
-        let z = llt.solve(&u);
+        let z = llt.solve(u.as_ref());
         let project = |z: &Mat<f64>, s: &SpringChange, j: usize| z[(s.a, j)] - s.b.map_or(0.0, |b| z[(b, j)]);
         let capacitance = nalgebra::DMatrix::<f64>::from_fn(m, m, |i, j| project(&z, &springs[i], j) + if i == j { 1.0 / springs[i].change } else { 0.0 });
         // Symmetrise: UᵀK₀⁻¹U is symmetric up to the solve's rounding.
@@ -63,10 +63,8 @@ impl LowRankUpdate {
     }
 
     /// K⁻¹·r.
-    pub fn solve(&self, llt: &Llt<usize, f64>, r: &[f64]) -> Vec<f64> {
-        let n = r.len();
-        let y = llt.solve(&Mat::<f64>::from_fn(n, 1, |i, _| r[i]));
-        let mut out: Vec<f64> = (0..n).map(|i| y[(i, 0)]).collect();
+    pub fn solve(&self, llt: &Factor, r: &[f64]) -> Vec<f64> {
+        let mut out = llt.solve_vector(r);
         let m = self.springs.len();
         if m == 0 {
             return out;
@@ -92,18 +90,17 @@ impl LowRankUpdate {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use faer::Side;
+    use crate::cholesky::{Ordering, SymbolicFactor};
     use faer::sparse::{SparseColMat, Triplet};
 
     /// A chain of n degrees of freedom: springs k_i between i and i + 1 and to ground at each end, plus `extra`.
-    fn chain(n: usize, extra: &[SpringChange]) -> Llt<usize, f64> {
+    fn chain(n: usize, extra: &[SpringChange]) -> Factor {
         let mut t = Vec::new();
         let mut spring = |a: usize, b: Option<usize>, k: f64| {
             t.push(Triplet::new(a, a, k));
             if let Some(b) = b {
                 t.push(Triplet::new(b, b, k));
-                t.push(Triplet::new(a, b, -k));
-                t.push(Triplet::new(b, a, -k));
+                t.push(Triplet::new(a.max(b), a.min(b), -k));
             }
         };
         spring(0, None, 5.0);
@@ -115,8 +112,7 @@ mod tests {
             spring(s.a, s.b, s.change);
         }
         let k = SparseColMat::try_new_from_triplets(n, n, &t).unwrap();
-        let symbolic = faer::sparse::linalg::solvers::SymbolicLlt::try_new(k.symbolic(), Side::Lower).unwrap();
-        Llt::try_new_with_symbolic(symbolic, k.as_ref(), Side::Lower).unwrap()
+        SymbolicFactor::new(k.symbolic(), &Ordering::MinimumDegree).unwrap().factorise(k.as_ref()).unwrap()
     }
 
     /// Stiffening and softening springs, to ground and between degrees of freedom: the updated solve equals a solve
@@ -136,10 +132,10 @@ mod tests {
         let fresh = chain(n, &changes);
         let r: Vec<f64> = (0..n).map(|i| ((i * 37 % 11) as f64 - 5.0) * 100.0).collect();
         let a = update.solve(&base, &r);
-        let b = fresh.solve(&Mat::<f64>::from_fn(n, 1, |i, _| r[i]));
-        let scale = (0..n).fold(0.0f64, |m, i| m.max(b[(i, 0)].abs()));
+        let b = fresh.solve_vector(&r);
+        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for i in 0..n {
-            assert!((a[i] - b[(i, 0)]).abs() <= 1e-10 * scale, "dof {i}: {} vs {}", a[i], b[(i, 0)]);
+            assert!((a[i] - b[i]).abs() <= 1e-10 * scale, "dof {i}: {} vs {}", a[i], b[i]);
         }
         let unsupported = [SpringChange { a: 0, b: None, change: -5.0 }, SpringChange { a: n - 1, b: None, change: -3.0 }];
         assert!(LowRankUpdate::new(&base, n, &unsupported).is_none(), "a free chain is singular");

@@ -25,14 +25,12 @@
 //! 10 m / 10 mm preload: rank-18 and rank-63 updates built in 2.6 and 6.4 s, against 14–37 s per factorisation in
 //! the same run).
 
-use faer::Side;
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::{Llt, SymbolicLlt};
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
 
 use super::forces::ContactMode;
 use super::low_rank::{LowRankUpdate, SpringChange};
 use super::model::SlabTrack;
+use crate::cholesky::{Factor, Ordering, SymbolicFactor};
 use crate::error::TrackError;
 use crate::integrator::Structure;
 use crate::rail::RAIL_DOFS;
@@ -63,7 +61,7 @@ pub struct StaticSolver {
     dofs: usize,
     symbolic: SymbolicSparseColMat<usize>,
     argsort: Argsort<usize>,
-    llt: SymbolicLlt<usize>,
+    llt: SymbolicFactor,
     /// Values of the constant part; the contacts' entries follow in the pattern (normal, tangential x, y; three
     /// entries each for a pair, one for a support node).
     base: Vec<f64>,
@@ -84,8 +82,15 @@ fn spring(indices: &mut Vec<Pair<usize, usize>>, values: &mut Vec<f64>, a: usize
 }
 
 impl StaticSolver {
-    /// Assemble the pattern and the constant part of the stiffness, and factorise the pattern symbolically.
+    /// Assemble the pattern and the constant part of the stiffness, and factorise the pattern symbolically in the
+    /// nested-dissection order of the track's node graph ([`crate::ordering`]).
     pub fn new(track: &SlabTrack) -> Result<Self, TrackError> {
+        Self::with_ordering(track, true)
+    }
+
+    /// [`Self::new`] with the order chosen: nested dissection, or (`nested_dissection` false) faer's approximate
+    /// minimum degree.
+    pub fn with_ordering(track: &SlabTrack, nested_dissection: bool) -> Result<Self, TrackError> {
         let n = track.dofs();
         let mut indices = Vec::new();
         let mut values = Vec::new();
@@ -157,8 +162,15 @@ impl StaticSolver {
         }
         let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &indices)
             .map_err(|e| TrackError::Solver { what: "assembling the stiffness pattern", why: format!("{e:?}") })?;
-        let llt = SymbolicLlt::try_new(symbolic.as_ref(), Side::Lower)
-            .map_err(|e| TrackError::Solver { what: "symbolic Cholesky factorisation", why: format!("{e:?}") })?;
+        let ordering = if nested_dissection {
+            let (ns, rail_nodes) = (3 * track.solid.nodes(), track.rails[0].nodes());
+            let node_of = |d: usize| if d < ns { d / 3 } else { ns / 3 + (d - ns) / RAIL_DOFS };
+            debug_assert_eq!(track.rails[1].nodes(), rail_nodes);
+            Ordering::Given(crate::ordering::nested_dissection(n, indices.iter().map(|p| (p.row, p.col)), node_of)?)
+        } else {
+            Ordering::MinimumDegree
+        };
+        let llt = SymbolicFactor::new(symbolic.as_ref(), &ordering)?;
         values.truncate(base_len);
         Ok(Self { dofs: n, symbolic, argsort, llt, base: values })
     }
@@ -230,14 +242,27 @@ impl StaticSolver {
         )
     }
 
-    /// Factorise the stiffness `values` (in the pattern's order).
-    fn factorise(&self, values: &[f64], closed: &[bool]) -> Result<Llt<usize, f64>, TrackError> {
+    /// Stored values of the Cholesky factor (its fill).
+    pub fn factor_len(&self) -> usize {
+        self.llt.factor_len()
+    }
+
+    /// The stiffness of `t` with the contacts `closed` (isolation pairs, then support nodes), factorised.
+    pub fn factorise_status(&self, t: &SlabTrack, closed: &[bool]) -> Result<Factor, TrackError> {
+        if closed.len() != t.isolation.len() + t.support.len() {
+            return Err(TrackError::InvalidParameter { name: "contact status length", value: closed.len() as f64, range: "the track's isolation pairs plus support nodes" });
+        }
+        self.factorise(&self.values(t, closed), closed, None)
+    }
+
+    /// Factorise the stiffness `values` (in the pattern's order), in the storage of `old` if given.
+    fn factorise(&self, values: &[f64], closed: &[bool], old: Option<Factor>) -> Result<Factor, TrackError> {
         let k = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, values)
             .map_err(|e| TrackError::Solver { what: "filling the stiffness matrix", why: format!("{e:?}") })?;
-        Llt::try_new_with_symbolic(self.llt.clone(), k.as_ref(), Side::Lower).map_err(|e| TrackError::Solver {
+        self.llt.refactorise(old, k.as_ref()).map_err(|e| TrackError::Solver {
             what: "numeric Cholesky factorisation",
             why: format!(
-                "{e:?} with {} of {} contacts closed: the track is not held (does every foundation plate rest on the subgrade?)",
+                "{e} with {} of {} contacts closed: the track is not held (does every foundation plate rest on the subgrade?)",
                 closed.iter().filter(|c| **c).count(),
                 closed.len()
             ),
@@ -275,7 +300,7 @@ impl StaticSolver {
         let mut residual_ratio = f64::INFINITY;
         // The factorised stiffness and the status it was factorised for; a pass whose status differs from it in a
         // few contacts solves through a low-rank update instead of refactorising.
-        let mut factored: Option<(Llt<usize, f64>, Vec<bool>)> = None;
+        let mut factored: Option<(Factor, Vec<bool>)> = None;
         for outer in 1..=MAX_STATUS_CHANGES {
             // Outer: the normal contact status. Inner: equilibrium with that status frozen (bilateral springs),
             // friction by return mapping, accelerated fixed point on the factorised stiffness.
@@ -284,7 +309,8 @@ impl StaticSolver {
                 None => None,
             };
             if update.is_none() {
-                factored = Some((self.factorise(&self.values(t, &closed), &closed)?, closed.clone()));
+                let old = factored.take().map(|(factor, _)| factor);
+                factored = Some((self.factorise(&self.values(t, &closed), &closed, old)?, closed.clone()));
                 factorisations += 1;
             }
             let Some((llt, _)) = &factored else { unreachable!("factorised above") };
@@ -320,10 +346,7 @@ impl StaticSolver {
                 }
                 let du = match &update {
                     Some(update) => update.solve(llt, &r),
-                    None => {
-                        let du = llt.solve(&faer::Mat::<f64>::from_fn(n, 1, |i, _| r[i]));
-                        (0..n).map(|i| du[(i, 0)]).collect()
-                    }
+                    None => llt.solve_vector(&r),
                 };
                 anderson.step(&mut u, du);
             }

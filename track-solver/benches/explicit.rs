@@ -44,7 +44,6 @@ fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements
             pool.install(|| {
                 state
                     .advance(structure, STEPS, checks, |_, f| {
-                        f.iter_mut().for_each(|x| *x = 0.0);
                         f[2] = -1.0; // f arrives zeroed
                     })
                     .unwrap()

@@ -75,7 +75,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let a_plan = plan(a_node);
     let a_pair = (0..track.isolation.len()).min_by(|&i, &j| near(track.isolation[i].upper, a_plan).total_cmp(&near(track.isolation[j].upper, a_plan))).unwrap_or(0);
     let a_support = (0..track.support.len()).min_by(|&i, &j| near(track.support[i].node, a_plan).total_cmp(&near(track.support[j].node, a_plan))).unwrap_or(0);
-    let gravity = track.gravity_loads();
     let t0 = state.time();
     let steps = (run_time / state.dt).ceil() as u64;
     let record_every = ((0.5e-3 / state.dt).round() as u64).max(1);
@@ -89,8 +88,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut taken = 0;
     while taken < steps {
         let k = record_every.min(steps - taken);
+        // Gravity is the preloaded state's steady load; the closure adds the wheel loads.
         let result = state.advance(&track, k, checks, |t, f| {
-            f.copy_from_slice(&gravity);
             let s = ((t - t0) / RAMP).clamp(0.0, 1.0);
             let weight = s * s * (3.0 - 2.0 * s);
             let lead = START + SPEED * (t - t0);

@@ -110,6 +110,59 @@ type StateChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a mut [f64]);
 /// damping) forces, and the inverse masses.
 type ForceChunk<'a> = ((&'a mut [f64], &'a [f64]), &'a [f64]);
 
+/// What one step's node update needs besides the vectors.
+#[derive(Clone, Copy)]
+struct Pass {
+    /// Velocity step: Δt, or ½Δt on the first step.
+    half: f64,
+    dt: f64,
+    /// Δu_n/u̇_{n−½}: Δt, zero before the first step.
+    shift: f64,
+    /// Whether the kinetic energy is evaluated.
+    account: bool,
+    first: bool,
+    /// Whether the accelerations are written.
+    last: bool,
+}
+
+impl Pass {
+    /// Update chunk `c` of the state; returns F_n·Δu_n, F_n·Δu_{n+1} and the kinetic energy of the chunk, F_n the
+    /// external forces plus the steady load (if any).
+    fn chunk(&self, state: StateChunk<'_>, forces: ForceChunk<'_>, steady: &[f64], c: usize) -> (f64, f64, f64) {
+        if steady.is_empty() {
+            self.update::<false>(state, forces, &[])
+        } else {
+            let (start, len) = (c * CHUNK, forces.0.0.len());
+            self.update::<true>(state, forces, &steady[start..start + len])
+        }
+    }
+
+    #[inline(always)]
+    fn update<const STEADY: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> (f64, f64, f64) {
+        let Self { half, dt, shift, account, first, last } = *self;
+        let (mut behind, mut ahead, mut kinetic) = (0.0, 0.0, 0.0);
+        for i in 0..u.len() {
+            let old = v[i];
+            let f = if STEADY { fe[i] + steady[i] } else { fe[i] };
+            let a = (f - fi[i]) * w[i];
+            let new = old + half * a;
+            behind += f * old;
+            ahead += f * new;
+            fe[i] = 0.0;
+            if account {
+                let m = if w[i] > 0.0 { 1.0 / w[i] } else { 0.0 };
+                kinetic += 0.5 * m * if first { old * old } else { old * new };
+            }
+            if last {
+                acc[i] = a;
+            }
+            v[i] = new;
+            u[i] += dt * new;
+        }
+        (behind * shift, ahead * dt, kinetic)
+    }
+}
+
 /// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
 /// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
 /// from above: it is scaled by 1 − 1e-3, and callers apply their own safety factor (0.9 in practice); the tests check
@@ -168,6 +221,10 @@ pub struct ExplicitState {
     /// Accelerations ü_{n−1} of the last step taken [m/s² or rad/s²] (allocated on the first step; written on the
     /// last step of each [`Self::advance`] call, which is where probes read them).
     pub acceleration: Vec<f64>,
+    /// Constant external forces [N or N·m] acting at every step besides those of the `external` closure of
+    /// [`Self::advance`] (empty: none; otherwise one per degree of freedom) — gravity, say, which the update then
+    /// reads in parallel instead of the closure copying it into the load vector every step.
+    pub steady_load: Vec<f64>,
     /// ½F_{n−1}·Δu_n: the half of the last trapezoid of the external work that the current step books (the
     /// trapezoid sum ½(F_{n−1}+F_n)·Δu_n, regrouped so no copy of F_{n−1} is kept).
     pending_work: f64,
@@ -261,6 +318,7 @@ impl ExplicitState {
         }
         Ok(Self {
             pending_work: 0.0,
+            steady_load: Vec::new(),
             displacement: u0,
             velocity: v0,
             step: 0,
@@ -279,7 +337,8 @@ impl ExplicitState {
         self.start_time + self.step as f64 * self.dt
     }
 
-    /// Take `steps` steps; `external(t, f)` adds the external forces at time t into f (zeroed before).
+    /// Take `steps` steps; `external(t, f)` adds the external forces at time t into f (zeroed before), to which the
+    /// steady load ([`Self::steady_load`]) is added.
     pub fn advance<S: Structure>(
         &mut self,
         structure: &S,
@@ -293,6 +352,13 @@ impl ExplicitState {
                 name: "state length",
                 value: self.displacement.len() as f64,
                 range: "the structure's number of degrees of freedom",
+            });
+        }
+        if !self.steady_load.is_empty() && self.steady_load.len() != n {
+            return Err(TrackError::InvalidParameter {
+                name: "steady load length",
+                value: self.steady_load.len() as f64,
+                range: "0 or the structure's number of degrees of freedom",
             });
         }
         // Inverse masses, zero on fixed degrees of freedom (whose velocity is held at zero); the kinetic energy uses
@@ -346,39 +412,19 @@ impl ExplicitState {
             // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
             let shift = if first { 0.0 } else { dt };
             for (b, &(d, _)) in before.iter_mut().zip(&dashpots) {
-                *b = (self.velocity[d], f_ext[d]);
+                *b = (self.velocity[d], f_ext[d] + self.steady_load.get(d).copied().unwrap_or(0.0));
             }
-            // Per chunk: F_n·Δu_n, F_n·Δu_{n+1} and the kinetic energy.
-            let update = |((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>| {
-                let (mut behind, mut ahead, mut kinetic) = (0.0, 0.0, 0.0);
-                for i in 0..u.len() {
-                    let old = v[i];
-                    let a = (fe[i] - fi[i]) * w[i];
-                    let new = old + half * a;
-                    behind += fe[i] * old;
-                    ahead += fe[i] * new;
-                    fe[i] = 0.0;
-                    if account {
-                        let m = if w[i] > 0.0 { 1.0 / w[i] } else { 0.0 };
-                        kinetic += 0.5 * m * if first { old * old } else { old * new };
-                    }
-                    if last {
-                        acc[i] = a;
-                    }
-                    v[i] = new;
-                    u[i] += dt * new;
-                }
-                (behind * shift, ahead * dt, kinetic)
-            };
+            let pass = Pass { half, dt, shift, account, first, last };
+            let steady = &self.steady_load;
             let sums: Vec<(f64, f64, f64)> = if structure.parallel() {
                 use rayon::prelude::*;
                 let state = self.displacement.par_chunks_mut(CHUNK).zip(self.velocity.par_chunks_mut(CHUNK)).zip(self.acceleration.par_chunks_mut(CHUNK));
                 let forces = f_ext.par_chunks_mut(CHUNK).zip(f_int.par_chunks(CHUNK)).zip(inverse.par_chunks(CHUNK));
-                state.zip(forces).map(|(a, b)| update(a, b)).collect()
+                state.zip(forces).enumerate().map(|(c, (a, b))| pass.chunk(a, b, steady, c)).collect()
             } else {
                 let state = self.displacement.chunks_mut(CHUNK).zip(self.velocity.chunks_mut(CHUNK)).zip(self.acceleration.chunks_mut(CHUNK));
                 let forces = f_ext.chunks_mut(CHUNK).zip(f_int.chunks(CHUNK)).zip(inverse.chunks(CHUNK));
-                state.zip(forces).map(|(a, b)| update(a, b)).collect()
+                state.zip(forces).enumerate().map(|(c, (a, b))| pass.chunk(a, b, steady, c)).collect()
             };
             let (behind, mut ahead, mut kinetic) = sums.iter().fold((0.0, 0.0, 0.0), |s, c| (s.0 + c.0, s.1 + c.1, s.2 + c.2));
             let grounded = self.grounded_dashpot_correction(&dashpots, &before, &inverse, half, account && !first);

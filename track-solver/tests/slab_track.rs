@@ -40,6 +40,22 @@ fn gravity_is_carried_by_the_subgrade() {
 
 }
 
+/// The static solver orders the coarse track by nested dissection of its node graph: the factor has fewer values
+/// than in faer's minimum-degree order (measured 11.5e6 against 13.1e6; the paper-class mesh 2.71e8 against 4.25e8,
+/// `cargo run --release -p track-solver --example factorisation`), and both orders give the same settlement.
+#[test]
+fn nested_dissection_fills_less_than_minimum_degree() {
+    let track = SlabTrack::new(&TrackParameters::default()).unwrap();
+    let (nd, amd) = (StaticSolver::new(&track).unwrap(), StaticSolver::with_ordering(&track, false).unwrap());
+    println!("factor values: nested dissection {}, minimum degree {}", nd.factor_len(), amd.factor_len());
+    assert!((nd.factor_len() as f64) < 0.95 * amd.factor_len() as f64, "{} vs {}", nd.factor_len(), amd.factor_len());
+    let closed = vec![true; track.isolation.len() + track.support.len()];
+    let load = track.gravity_loads();
+    let (a, b) = (nd.factorise_status(&track, &closed).unwrap().solve_vector(&load), amd.factorise_status(&track, &closed).unwrap().solve_vector(&load));
+    let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(a.iter().zip(&b).all(|(p, q)| (p - q).abs() <= 1e-9 * scale));
+}
+
 /// The paper's 10 m / 10 mm heave, crest under the quarter point of a plate (mid-slab), by the implicit method:
 /// the crest lifts the rail by nearly the amplitude, gaps open on the heave's flanks and nowhere far from it.
 #[test]
@@ -247,4 +263,31 @@ fn bad_track_input_is_refused_with_clear_messages() {
     let heave = wheel_rail::heave::CosineHeave::new(0.01, 30.0, 11.0).unwrap();
     let e = track_solver::track::preload::implicit(&mut track, &heave, 1, 1e-6).unwrap_err().to_string();
     assert!(e.contains("heave") && e.contains("inside the model"), "{e}");
+}
+
+/// Gravity as the integrator's steady load gives bitwise the same run as gravity copied into the load vector by the
+/// closure every step (rail-end dashpots, contacts and friction acting, the update in several parallel chunks); a
+/// steady load of the wrong length is refused with its length named.
+#[test]
+fn a_steady_load_is_the_same_as_a_load_copied_every_step() {
+    use track_solver::integrator::{Checks, ExplicitState};
+    let mut track = short_track(2);
+    track.solid.parallel = true;
+    let n = track.dofs();
+    assert!(n > 8192, "several update chunks of 8192: {n} degrees of freedom");
+    let dt = 0.9 * track_solver::integrator::stable_step(&track);
+    let gravity = track.gravity_loads();
+    let checks = Checks { check_interval: 50, blow_up_factor: 1e6 };
+    let mut copied = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
+    copied.advance(&track, 300, checks, |_, f| f.copy_from_slice(&gravity)).unwrap();
+    let mut steady = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
+    steady.steady_load = gravity.clone();
+    steady.advance(&track, 300, checks, |_, _| {}).unwrap();
+    assert!(copied.displacement.iter().zip(&steady.displacement).all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert!(copied.velocity.iter().zip(&steady.velocity).all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert_eq!(copied.energy, steady.energy);
+    assert!(copied.energy.external_work > 0.0);
+    steady.steady_load.truncate(10);
+    let e = steady.advance(&track, 1, checks, |_, _| {}).unwrap_err();
+    assert!(e.to_string().contains("steady load length = 10"), "{e}");
 }

@@ -139,7 +139,8 @@ fn convergence(track: &SlabTrack, state: &ExplicitState, loads: &[f64], scratch:
 }
 
 /// The explicit preload (see the module documentation). Leaves the heave on the track's surface and the damping
-/// settings as they were.
+/// settings as they were. The returned state carries gravity as its steady load
+/// ([`ExplicitState::steady_load`]), so a run continued from it adds only its own loads.
 pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &ExplicitControls) -> Result<(ExplicitState, ExplicitReport), TrackError> {
     check_heave(track, heave)?;
     let (alpha, zeta) = (track.mass_damping, track.contact_damping);
@@ -150,6 +151,7 @@ pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &Explic
     let dt = controls.safety * crate::integrator::stable_step(&*track);
     let loads = track.gravity_loads();
     let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt)?;
+    state.steady_load = loads.clone();
     let checks = Checks { check_interval: controls.check_interval, blow_up_factor: 1e6 };
     let mut scratch = vec![0.0; n];
     let target: Vec<f64> = track.support.iter().map(|s| heave.elevation(track.solid.coordinates[s.node][0])).collect();
@@ -178,9 +180,12 @@ pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &Explic
                 } else {
                     1.0
                 };
+                // Gravity is the steady load; while it is ramped the closure takes back the part not yet applied.
                 state.advance(&*track, controls.check_interval, checks, |_, f| {
-                    for (f, l) in f.iter_mut().zip(&loads) {
-                        *f = weight * l;
+                    if weight < 1.0 {
+                        for (f, l) in f.iter_mut().zip(&loads) {
+                            *f = (weight - 1.0) * l;
+                        }
                     }
                 })?;
                 let gravity_steps = if phase == 0 { (controls.gravity_ramp_time / dt).ceil() as u64 } else { 0 };

@@ -194,6 +194,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         hg_lo * 100.0,
         hg_hi * 100.0
     )?;
+    // After the last axle has passed Position A: how much the slab end still moves.
+    let passed = (track.solid.coordinates[a_node][0] + AXLES[3] - START) / SPEED + 0.05;
+    let after: Vec<f64> = rows.iter().filter(|r| r[0] > passed).map(|r| r[1]).collect();
+    if after.len() > 1 {
+        let (lo, hi) = after.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+        let preloaded = rows.first().map_or(f64::NAN, |r| r[1]);
+        let reading = if hi - lo > 1e-3 {
+            "the slab unit over the crest keeps rocking — the concrete has no material damping in this model and the penalty contacts are elastic (the paper reports a 4.38 mm upturn and slab accelerations of ≈ 30 m/s² in Model-B)"
+        } else {
+            "the track has settled to within 1 mm"
+        };
+        writeln!(
+            md,
+            "After the last axle has passed Position A (from t = {passed:.3} s on) the slab end moves between {:.3} and {:.3} mm (preloaded: {:.3} mm): {reading}.\n",
+            lo * 1e3,
+            hi * 1e3,
+            preloaded * 1e3
+        )?;
+    }
     if let Some(e) = &failure {
         writeln!(md, "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n")?;
     }

@@ -125,41 +125,131 @@ struct Pass {
     last: bool,
 }
 
+/// Lanes of the update's partial sums: element i of a chunk adds to lane i mod 4, the lanes are summed in a fixed
+/// order, so the sums do not depend on the thread count and the loop vectorises (one running sum would chain every
+/// addition on the one before).
+const LANES: usize = 4;
+
+/// The update's sums over a chunk, per lane: F_n·Δu_n/Δt, F_n·u̇_{n+½}, kinetic energy.
+type LaneSums = [[f64; LANES]; 3];
+
 impl Pass {
     /// Update chunk `c` of the state; returns F_n·Δu_n, F_n·Δu_{n+1} and the kinetic energy of the chunk, F_n the
     /// external forces plus the steady load (if any).
     fn chunk(&self, state: StateChunk<'_>, forces: ForceChunk<'_>, steady: &[f64], c: usize) -> (f64, f64, f64) {
-        if steady.is_empty() {
-            self.update::<false>(state, forces, &[])
+        let steady = if steady.is_empty() { steady } else { &steady[c * CHUNK..c * CHUNK + forces.0.0.len()] };
+        #[cfg(target_arch = "x86_64")]
+        let sums = if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, the only feature `update_avx2` is compiled for.
+            unsafe { self.update_avx2(state, forces, steady) }
         } else {
-            let (start, len) = (c * CHUNK, forces.0.0.len());
-            self.update::<true>(state, forces, &steady[start..start + len])
+            self.update_any(state, forces, steady)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let sums = self.update_any(state, forces, steady);
+        let total = |l: &[f64; LANES]| (l[0] + l[1]) + (l[2] + l[3]);
+        (total(&sums[0]) * self.shift, total(&sums[1]) * self.dt, total(&sums[2]))
+    }
+
+    /// [`Self::update_any`] compiled for AVX2 (four lanes in one register).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn update_avx2(&self, state: StateChunk<'_>, forces: ForceChunk<'_>, steady: &[f64]) -> LaneSums {
+        self.update_any(state, forces, steady)
+    }
+
+    /// The update with the step's options as constants, so each variant is a branch-free loop.
+    #[inline(always)]
+    fn update_any(&self, state: StateChunk<'_>, forces: ForceChunk<'_>, steady: &[f64]) -> LaneSums {
+        match (!steady.is_empty(), self.account, self.last) {
+            (false, false, false) => self.update::<false, false, false>(state, forces, steady),
+            (false, false, true) => self.update::<false, false, true>(state, forces, steady),
+            (false, true, false) => self.update::<false, true, false>(state, forces, steady),
+            (false, true, true) => self.update::<false, true, true>(state, forces, steady),
+            (true, false, false) => self.update::<true, false, false>(state, forces, steady),
+            (true, false, true) => self.update::<true, false, true>(state, forces, steady),
+            (true, true, false) => self.update::<true, true, false>(state, forces, steady),
+            (true, true, true) => self.update::<true, true, true>(state, forces, steady),
         }
     }
 
+    /// u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½}, the external forces zeroed once read —
+    /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
+    /// remainder as a shorter group.
     #[inline(always)]
-    fn update<const STEADY: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> (f64, f64, f64) {
-        let Self { half, dt, shift, account, first, last } = *self;
-        let (mut behind, mut ahead, mut kinetic) = (0.0, 0.0, 0.0);
-        for i in 0..u.len() {
-            let old = v[i];
-            let f = if STEADY { fe[i] + steady[i] } else { fe[i] };
-            let a = (f - fi[i]) * w[i];
-            let new = old + half * a;
-            behind += f * old;
-            ahead += f * new;
-            fe[i] = 0.0;
-            if account {
-                let m = if w[i] > 0.0 { 1.0 / w[i] } else { 0.0 };
-                kinetic += 0.5 * m * if first { old * old } else { old * new };
-            }
-            if last {
-                acc[i] = a;
-            }
-            v[i] = new;
-            u[i] += dt * new;
+    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> LaneSums {
+        let len = u.len();
+        let whole = len / LANES * LANES;
+        let mut sums: LaneSums = [[0.0; LANES]; 3];
+        let (u4, u_rest) = u.split_at_mut(whole);
+        let (v4, v_rest) = v[..len].split_at_mut(whole);
+        let (fe4, fe_rest) = fe[..len].split_at_mut(whole);
+        let (fi4, fi_rest) = fi[..len].split_at(whole);
+        let (w4, w_rest) = w[..len].split_at(whole);
+        let none: &[f64] = &[];
+        let (s4, s_rest) = if STEADY { steady[..len].split_at(whole) } else { (none, none) };
+        let (a4, a_rest) = if LAST { acc[..len].split_at_mut(whole) } else { (&mut [][..], &mut [][..]) };
+        let (u4, v4, fe4) = (u4.as_chunks_mut::<LANES>().0, v4.as_chunks_mut::<LANES>().0, fe4.as_chunks_mut::<LANES>().0);
+        let (fi4, w4, s4) = (fi4.as_chunks::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
+        let a4 = a4.as_chunks_mut::<LANES>().0;
+        for k in 0..u4.len() {
+            let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
+            let acc = if LAST { Some(&mut a4[k]) } else { None };
+            self.group::<STEADY, ACCOUNT, LAST>(&mut u4[k], &mut v4[k], &mut fe4[k], &fi4[k], &w4[k], steady, acc, &mut sums);
         }
-        (behind * shift, ahead * dt, kinetic)
+        // The remainder (fewer than four) padded to a group: the padding has no mass (w = 0) and no force.
+        let rest = len - whole;
+        if rest > 0 {
+            let pad = |x: &[f64]| -> [f64; LANES] { std::array::from_fn(|l| if l < rest { x[l] } else { 0.0 }) };
+            let (mut u, mut v, mut fe) = (pad(u_rest), pad(v_rest), pad(fe_rest));
+            let (fi, w) = (pad(fi_rest), pad(w_rest));
+            let steady = if STEADY { pad(s_rest) } else { [0.0; LANES] };
+            let mut a = [0.0; LANES];
+            self.group::<STEADY, ACCOUNT, LAST>(&mut u, &mut v, &mut fe, &fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
+            for l in 0..rest {
+                u_rest[l] = u[l];
+                v_rest[l] = v[l];
+                fe_rest[l] = fe[l];
+                if LAST {
+                    a_rest[l] = a[l];
+                }
+            }
+        }
+        sums
+    }
+
+    /// One group of [`LANES`] degrees of freedom, lane l adding to the sums' lane l.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the state and force lanes of one group, as the update splits them
+    fn group<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(
+        &self,
+        u: &mut [f64; LANES],
+        v: &mut [f64; LANES],
+        fe: &mut [f64; LANES],
+        fi: &[f64; LANES],
+        w: &[f64; LANES],
+        steady: &[f64; LANES],
+        acc: Option<&mut [f64; LANES]>,
+        sums: &mut LaneSums,
+    ) {
+        let f: [f64; LANES] = std::array::from_fn(|l| if STEADY { fe[l] + steady[l] } else { fe[l] });
+        let a: [f64; LANES] = std::array::from_fn(|l| (f[l] - fi[l]) * w[l]);
+        let old = *v;
+        let new: [f64; LANES] = std::array::from_fn(|l| old[l] + self.half * a[l]);
+        for l in 0..LANES {
+            sums[0][l] += f[l] * old[l];
+            sums[1][l] += f[l] * new[l];
+            if ACCOUNT {
+                let m = if w[l] > 0.0 { 1.0 / w[l] } else { 0.0 };
+                sums[2][l] += 0.5 * m * if self.first { old[l] * old[l] } else { old[l] * new[l] };
+            }
+            fe[l] = 0.0;
+            v[l] = new[l];
+            u[l] += self.dt * new[l];
+        }
+        if let Some(acc) = acc {
+            *acc = a;
+        }
     }
 }
 

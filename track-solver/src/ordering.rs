@@ -2,10 +2,9 @@
 //!
 //! The degrees of freedom of one node are kept together: the graph has a vertex per node and an edge wherever the
 //! matrix couples two nodes; METIS's multilevel nested dissection (`METIS_NodeND`, Karypis & Kumar, SIAM J. Sci.
-//! Comput. 20:359, 1998) orders the vertices, and each node's degrees of freedom follow in its place. On a long
-//! track made of separate slab units, the separators are the rails between units and cross-sections inside them,
-//! where approximate minimum degree (faer's default) leaves a band as wide as the cross-section: measured on the
-//! paper-class mesh in [`crate::track::statics`].
+//! Comput. 20:359, 1998) orders the vertices, and each node's degrees of freedom follow in its place. On the
+//! paper-class track the factor holds 0.64 of the values it holds in approximate minimum degree (faer's default)
+//! order; the figures are in [`crate::track::statics`].
 //!
 //! Convention (METIS's and faer's): `order[k]` is the original index of the k-th pivot.
 

@@ -61,12 +61,14 @@ impl SlabTrack {
     }
 
     /// Gap of isolation pair `i` [m].
+    #[inline]
     pub fn isolation_gap_of(&self, u: &[f64], i: usize) -> f64 {
         let q = &self.isolation[i];
         u[3 * q.upper + 2] - u[3 * q.lower + 2] + self.isolation_gap[i]
     }
 
     /// Gap of support node `i` above the subgrade surface [m].
+    #[inline]
     pub fn support_gap_of(&self, u: &[f64], i: usize) -> f64 {
         u[3 * self.support[i].node + 2] - self.surface[i]
     }
@@ -133,6 +135,7 @@ impl SlabTrack {
 
 /// Return mapping of one contact: `normal` the normal force (≤ 0: open), `s` the tangential relative displacement,
 /// `k` the tangential stiffness, `mu` the friction coefficient; updates `h` and returns (force, stored, dissipated).
+#[inline]
 pub(crate) fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64) -> ([f64; 2], f64, f64) {
     let old = [h[0], h[1]];
     let step = [s[0] - h[2], s[1] - h[3]];
@@ -144,11 +147,17 @@ pub(crate) fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64)
     } else {
         let size = (trial[0] * trial[0] + trial[1] * trial[1]).sqrt();
         let cap = mu * normal;
-        if size > cap { [trial[0] * cap / size, trial[1] * cap / size] } else { trial }
+        if size > cap {
+            let scale = cap / size;
+            [trial[0] * scale, trial[1] * scale]
+        } else {
+            trial
+        }
     };
     h[0] = force[0];
     h[1] = force[1];
-    let energy = |f: [f64; 2]| (f[0] * f[0] + f[1] * f[1]) / (2.0 * k);
+    let compliance = 0.5 / k;
+    let energy = |f: [f64; 2]| (f[0] * f[0] + f[1] * f[1]) * compliance;
     // Work of the mean force over the step less the change of the stored energy: the slip work, and the stored
     // energy released when a falling normal force shrinks the cone or the contact opens.
     let work = 0.5 * ((old[0] + force[0]) * step[0] + (old[1] + force[1]) * step[1]);

@@ -19,7 +19,11 @@
 //! solves so far, contacts changed by gap size, time).
 //!
 //! The sparsity pattern holds every contact's entries whether active or not, so the symbolic Cholesky factorisation
-//! (faer) and the order of the values are computed once; a status change only refills the values and refactors —
+//! (faer, in the nested-dissection order of the node graph, [`crate::ordering`]) and the order of the values are
+//! computed once — on the paper-class mesh the factor holds 2.71e8 values against 4.25e8 in faer's minimum-degree
+//! order, a factorisation took 24.9 s against 35.3 s and a solve 1.35 s against 2.01 s (`cargo run --release -p
+//! track-solver --example factorisation`; the 10 m / 10 mm implicit preload then took 1042 s against 1066 s the same day in
+//! minimum-degree order, its time being in the 39 status passes, most of which refactorise); a status change only refills the values and refactors —
 //! or, when at most `LOW_RANK_CONTACTS` contacts differ from the factorised status, keeps the factor and solves
 //! through a Woodbury update of rank ≤ 3 per changed contact (`track/low_rank.rs`; measured on the paper-class
 //! 10 m / 10 mm preload: rank-18 and rank-63 updates built in 2.6 and 6.4 s, against 14–37 s per factorisation in

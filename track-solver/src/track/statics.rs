@@ -167,9 +167,9 @@ impl StaticSolver {
         let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &indices)
             .map_err(|e| TrackError::Solver { what: "assembling the stiffness pattern", why: format!("{e:?}") })?;
         let ordering = if nested_dissection {
-            let (ns, rail_nodes) = (3 * track.solid.nodes(), track.rails[0].nodes());
+            // Concrete nodes first, then the rails' nodes in order (rail 1 follows rail 0).
+            let ns = 3 * track.solid.nodes();
             let node_of = |d: usize| if d < ns { d / 3 } else { ns / 3 + (d - ns) / RAIL_DOFS };
-            debug_assert_eq!(track.rails[1].nodes(), rail_nodes);
             Ordering::Given(crate::ordering::nested_dissection(n, indices.iter().map(|p| (p.row, p.col)), node_of)?)
         } else {
             Ordering::MinimumDegree

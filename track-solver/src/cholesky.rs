@@ -104,7 +104,11 @@ impl SymbolicFactor {
 impl Factor {
     /// Solve K·X = B for every column of `b`.
     pub fn solve(&self, b: MatRef<'_, f64>) -> Mat<f64> {
-        let par = faer::get_global_parallelism();
+        self.solve_in(b, faer::get_global_parallelism())
+    }
+
+    /// [`Self::solve`] with the parallelism `par` (sequential where the caller runs several solves in parallel).
+    pub fn solve_in(&self, b: MatRef<'_, f64>, par: faer::Par) -> Mat<f64> {
         let mut x = b.to_owned();
         let mut buffer = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(x.ncols(), par));
         LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(Conj::No, x.as_mut(), par, MemStack::new(&mut buffer));

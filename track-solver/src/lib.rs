@@ -13,6 +13,7 @@ pub mod ordering;
 pub mod rail;
 pub mod solid;
 pub mod statics;
+pub mod substructure;
 pub mod track;
 
 pub use error::TrackError;

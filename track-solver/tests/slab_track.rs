@@ -40,8 +40,9 @@ fn gravity_is_carried_by_the_subgrade() {
 
 }
 
-/// The static solver orders the coarse track by nested dissection of its node graph: the factor has fewer values
-/// than in faer's minimum-degree order (measured 11.5e6 against 13.1e6; the paper-class mesh 2.71e8 against 4.25e8,
+/// The static solver orders each plate unit of the coarse track by nested dissection of its node graph: the factors
+/// have fewer values than in faer's minimum-degree order (measured 11.2e6 against 12.5e6; the paper-class mesh 2.63e8
+/// against 4.30e8,
 /// `cargo run --release -p track-solver --example factorisation`), and both orders give the same settlement.
 #[test]
 fn nested_dissection_fills_less_than_minimum_degree() {
@@ -51,9 +52,38 @@ fn nested_dissection_fills_less_than_minimum_degree() {
     assert!((nd.factor_len() as f64) < 0.95 * amd.factor_len() as f64, "{} vs {}", nd.factor_len(), amd.factor_len());
     let closed = vec![true; track.isolation.len() + track.support.len()];
     let load = track.gravity_loads();
-    let (a, b) = (nd.factorise_status(&track, &closed).unwrap().solve_vector(&load), amd.factorise_status(&track, &closed).unwrap().solve_vector(&load));
+    let (a, b) = (nd.factorise_status(&track, &closed, None).unwrap().solve_vector(&load), amd.factorise_status(&track, &closed, None).unwrap().solve_vector(&load));
     let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(a.iter().zip(&b).all(|(p, q)| (p - q).abs() <= 1e-9 * scale));
+}
+
+/// The static solver splits the track into its plate units, which couple only through one rail node per rail
+/// between units (3 units: 2 cuts × 2 rails × 6 DOF = 24 interface unknowns). Opening contacts under the middle unit
+/// refactorises that unit alone, and its solve equals a fresh factorisation's to 1e-12.
+#[test]
+fn a_contact_change_refactorises_only_its_plate_unit() {
+    let track = short_track(3);
+    let solver = StaticSolver::new(&track).unwrap();
+    assert_eq!((solver.pattern().parts(), solver.pattern().interface_len()), (3, 24));
+    let closed = vec![true; track.isolation.len() + track.support.len()];
+    let first = solver.factorise_status(&track, &closed, None).unwrap();
+    assert_eq!(first.refactorised(), 3);
+    let (a, b) = track.layout.plates[1];
+    let ni = track.isolation.len();
+    let mut opened = closed.clone();
+    for (c, s) in track.support.iter().enumerate() {
+        let x = track.solid.coordinates[s.node][0];
+        if x > a + 0.3 * (b - a) && x < a + 0.6 * (b - a) {
+            opened[ni + c] = false;
+        }
+    }
+    let reused = solver.factorise_status(&track, &opened, Some(first)).unwrap();
+    assert_eq!(reused.refactorised(), 1, "only the middle unit's contacts changed");
+    let fresh = solver.factorise_status(&track, &opened, None).unwrap();
+    let load = track.gravity_loads();
+    let (u, v) = (reused.solve_vector(&load), fresh.solve_vector(&load));
+    let scale = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    assert!(u.iter().zip(&v).all(|(p, q)| (p - q).abs() <= 1e-12 * scale));
 }
 
 /// The paper's 10 m / 10 mm heave, crest under the quarter point of a plate (mid-slab), by the implicit method:

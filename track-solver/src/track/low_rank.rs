@@ -12,9 +12,36 @@
 //! (it is indefinite when contacts open); a singular S (a change that leaves part of the track unheld) is refused
 //! and the caller refactorises.
 
-use faer::Mat;
+use faer::{Mat, MatRef};
 
 use crate::cholesky::Factor;
+use crate::substructure::SubstructuredFactor;
+
+/// A factorised K₀ to solve with.
+pub(super) trait Solver {
+    /// K₀⁻¹·B.
+    fn solve_matrix(&self, b: MatRef<'_, f64>) -> Mat<f64>;
+    /// K₀⁻¹·b, where the solver may take loads ≤ `negligible` as zero ([`SubstructuredFactor::solve_skipping`]).
+    fn solve_vector(&self, b: &[f64], negligible: f64) -> Vec<f64>;
+}
+
+impl Solver for Factor {
+    fn solve_matrix(&self, b: MatRef<'_, f64>) -> Mat<f64> {
+        self.solve(b)
+    }
+    fn solve_vector(&self, b: &[f64], _negligible: f64) -> Vec<f64> {
+        Factor::solve_vector(self, b)
+    }
+}
+
+impl Solver for SubstructuredFactor {
+    fn solve_matrix(&self, b: MatRef<'_, f64>) -> Mat<f64> {
+        self.solve_skipping(b, 0.0)
+    }
+    fn solve_vector(&self, b: &[f64], negligible: f64) -> Vec<f64> {
+        self.solve_vector_skipping(b, negligible)
+    }
+}
 
 /// A spring change: stiffness change δk [N/m] between degree of freedom `a` and `b` (None: to ground).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,7 +60,7 @@ pub(super) struct LowRankUpdate {
 
 impl LowRankUpdate {
     /// The update of `llt` (K₀, n degrees of freedom) by `springs` (zero changes ignored); `None` if S is singular.
-    pub fn new(llt: &Factor, n: usize, springs: &[SpringChange]) -> Option<Self> {
+    pub fn new(llt: &impl Solver, n: usize, springs: &[SpringChange]) -> Option<Self> {
         let springs: Vec<SpringChange> = springs.iter().copied().filter(|s| s.change != 0.0).collect();
         let m = springs.len();
         let mut u = Mat::<f64>::zeros(n, m);
@@ -43,7 +70,7 @@ impl LowRankUpdate {
                 u[(b, j)] -= 1.0;
             }
         }
-        let z = llt.solve(u.as_ref());
+        let z = llt.solve_matrix(u.as_ref());
         let project = |z: &Mat<f64>, s: &SpringChange, j: usize| z[(s.a, j)] - s.b.map_or(0.0, |b| z[(b, j)]);
         let capacitance = nalgebra::DMatrix::<f64>::from_fn(m, m, |i, j| project(&z, &springs[i], j) + if i == j { 1.0 / springs[i].change } else { 0.0 });
         // Symmetrise: UᵀK₀⁻¹U is symmetric up to the solve's rounding.
@@ -62,9 +89,9 @@ impl LowRankUpdate {
         self.springs.len()
     }
 
-    /// K⁻¹·r.
-    pub fn solve(&self, llt: &Factor, r: &[f64]) -> Vec<f64> {
-        let mut out = llt.solve_vector(r);
+    /// K⁻¹·r (`negligible` as [`Solver::solve_vector`] takes it).
+    pub fn solve(&self, llt: &impl Solver, r: &[f64], negligible: f64) -> Vec<f64> {
+        let mut out = llt.solve_vector(r, negligible);
         let m = self.springs.len();
         if m == 0 {
             return out;
@@ -131,7 +158,7 @@ mod tests {
         assert_eq!(update.rank(), 3);
         let fresh = chain(n, &changes);
         let r: Vec<f64> = (0..n).map(|i| ((i * 37 % 11) as f64 - 5.0) * 100.0).collect();
-        let a = update.solve(&base, &r);
+        let a = update.solve(&base, &r, 0.0);
         let b = fresh.solve_vector(&r);
         let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for i in 0..n {

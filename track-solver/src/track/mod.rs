@@ -17,6 +17,7 @@ pub mod preload;
 pub mod probes;
 mod low_rank;
 pub mod statics;
+mod units;
 pub mod variants;
 
 pub use model::SlabTrack;

@@ -18,24 +18,25 @@
 //! With the environment variable `TRACK_STATICS_TRACE` set, each status pass prints one line to stderr (out-of-balance,
 //! solves so far, contacts changed by gap size, time).
 //!
-//! The sparsity pattern holds every contact's entries whether active or not, so the symbolic Cholesky factorisation
-//! (faer, in the nested-dissection order of the node graph, [`crate::ordering`]) and the order of the values are
-//! computed once — on the paper-class mesh the factor holds 2.71e8 values against 4.25e8 in faer's minimum-degree
-//! order, a factorisation took 24.9 s against 35.3 s and a solve 1.35 s against 2.01 s (`cargo run --release -p
-//! track-solver --example factorisation`; the 10 m / 10 mm implicit preload then took 1042 s against 1066 s the same day in
-//! minimum-degree order, its time being in the 39 status passes, most of which refactorise); a status change only refills the values and refactors —
-//! or, when at most `LOW_RANK_CONTACTS` contacts differ from the factorised status, keeps the factor and solves
-//! through a Woodbury update of rank ≤ 3 per changed contact (`track/low_rank.rs`; measured on the paper-class
-//! 10 m / 10 mm preload: rank-18 and rank-63 updates built in 2.6 and 6.4 s, against 14–37 s per factorisation in
-//! the same run).
+//! The sparsity pattern holds every contact's entries whether active or not, so the symbolic factorisation and the
+//! order of the values are computed once. The stiffness is substructured by plate unit ([`crate::substructure`],
+//! `track/units.rs`): each unit (plate, slabs, their contacts and the rail between two cuts) has its own sparse
+//! Cholesky factor in the nested-dissection order of its node graph, and the units meet only at one rail node per rail
+//! between them (120 interface unknowns on the 124.7 m track, a dense Schur complement). A status change refactorises
+//! only the units whose contacts changed, the factorisation is kept from one load step to the next, and a solve skips
+//! the units whose out-of-balance force is negligible — on the paper-class mesh one unit refactorises in 1.7 s against
+//! 22.9 s for all eleven, a solve takes 0.63 s, and 0.07 s with one unit loaded (`cargo run --release -p track-solver
+//! --example factorisation`, measured while another build ran). When at most `LOW_RANK_CONTACTS` contacts differ from
+//! the factorised status, the factor is kept and the solves go through a Woodbury update of rank ≤ 3 per changed
+//! contact (`track/low_rank.rs`).
 
-use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
+use faer::sparse::Pair;
 
 use super::forces::ContactMode;
 use super::low_rank::{LowRankUpdate, SpringChange};
 use super::model::SlabTrack;
-use crate::cholesky::{Factor, Ordering, SymbolicFactor};
 use crate::error::TrackError;
+use crate::substructure::{SubstructuredFactor, SubstructuredPattern};
 use crate::integrator::Structure;
 use crate::rail::RAIL_DOFS;
 
@@ -63,12 +64,13 @@ impl Equilibrium {
 /// The assembled pattern of the track's stiffness with the positions of the contact entries.
 pub struct StaticSolver {
     dofs: usize,
-    symbolic: SymbolicSparseColMat<usize>,
-    argsort: Argsort<usize>,
-    llt: SymbolicFactor,
+    pattern: SubstructuredPattern,
     /// Values of the constant part; the contacts' entries follow in the pattern (normal, tangential x, y; three
     /// entries each for a pair, one for a support node).
     base: Vec<f64>,
+    /// The last factorisation and the contact status it was made for, kept between load steps: the next step
+    /// refactorises only the units whose contacts changed (or updates it by low rank).
+    last: std::sync::Mutex<Option<(SubstructuredFactor, Vec<bool>)>>,
 }
 
 /// Lower-triangle entries of a spring k between degrees of freedom a and b (b = None: to ground).
@@ -164,19 +166,12 @@ impl StaticSolver {
                 spring(&mut indices, &mut values, 3 * s.node + c, None, 0.0);
             }
         }
-        let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &indices)
-            .map_err(|e| TrackError::Solver { what: "assembling the stiffness pattern", why: format!("{e:?}") })?;
-        let ordering = if nested_dissection {
-            // Concrete nodes first, then the rails' nodes in order (rail 1 follows rail 0).
-            let ns = 3 * track.solid.nodes();
-            let node_of = |d: usize| if d < ns { d / 3 } else { ns / 3 + (d - ns) / RAIL_DOFS };
-            Ordering::Given(crate::ordering::nested_dissection(n, indices.iter().map(|p| (p.row, p.col)), node_of)?)
-        } else {
-            Ordering::MinimumDegree
-        };
-        let llt = SymbolicFactor::new(symbolic.as_ref(), &ordering)?;
+        // Concrete nodes first, then the rails' nodes in order (rail 1 follows rail 0).
+        let ns = 3 * track.solid.nodes();
+        let node_of = |d: usize| if d < ns { d / 3 } else { ns / 3 + (d - ns) / RAIL_DOFS };
+        let pattern = SubstructuredPattern::new(n, &indices, &super::units::plate_units(track)?, node_of, nested_dissection)?;
         values.truncate(base_len);
-        Ok(Self { dofs: n, symbolic, argsort, llt, base: values })
+        Ok(Self { dofs: n, pattern, base: values, last: Default::default() })
     }
 
     fn check(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium) -> Result<(), TrackError> {
@@ -248,22 +243,26 @@ impl StaticSolver {
 
     /// Stored values of the Cholesky factor (its fill).
     pub fn factor_len(&self) -> usize {
-        self.llt.factor_len()
+        self.pattern.factor_len()
     }
 
-    /// The stiffness of `t` with the contacts `closed` (isolation pairs, then support nodes), factorised.
-    pub fn factorise_status(&self, t: &SlabTrack, closed: &[bool]) -> Result<Factor, TrackError> {
+    /// The substructured pattern (plate units and rail interface, [`crate::substructure`]).
+    pub fn pattern(&self) -> &SubstructuredPattern {
+        &self.pattern
+    }
+
+    /// The stiffness of `t` with the contacts `closed` (isolation pairs, then support nodes), factorised — in the
+    /// storage of `old` if given, refactorising only the plate units whose contacts differ from it.
+    pub fn factorise_status(&self, t: &SlabTrack, closed: &[bool], old: Option<SubstructuredFactor>) -> Result<SubstructuredFactor, TrackError> {
         if closed.len() != t.isolation.len() + t.support.len() {
             return Err(TrackError::InvalidParameter { name: "contact status length", value: closed.len() as f64, range: "the track's isolation pairs plus support nodes" });
         }
-        self.factorise(&self.values(t, closed), closed, None)
+        self.factorise(&self.values(t, closed), closed, old)
     }
 
     /// Factorise the stiffness `values` (in the pattern's order), in the storage of `old` if given.
-    fn factorise(&self, values: &[f64], closed: &[bool], old: Option<Factor>) -> Result<Factor, TrackError> {
-        let k = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, values)
-            .map_err(|e| TrackError::Solver { what: "filling the stiffness matrix", why: format!("{e:?}") })?;
-        self.llt.refactorise(old, k.as_ref()).map_err(|e| TrackError::Solver {
+    fn factorise(&self, values: &[f64], closed: &[bool], old: Option<SubstructuredFactor>) -> Result<SubstructuredFactor, TrackError> {
+        self.pattern.factorise(values, old).map_err(|e| TrackError::Solver {
             what: "numeric Cholesky factorisation",
             why: format!(
                 "{e} with {} of {} contacts closed: the track is not held (does every foundation plate rest on the subgrade?)",
@@ -304,7 +303,10 @@ impl StaticSolver {
         let mut residual_ratio = f64::INFINITY;
         // The factorised stiffness and the status it was factorised for; a pass whose status differs from it in a
         // few contacts solves through a low-rank update instead of refactorising.
-        let mut factored: Option<(Factor, Vec<bool>)> = None;
+        let mut factored: Option<(SubstructuredFactor, Vec<bool>)> = self.last.lock().map_or(None, |mut l| l.take());
+        // A part whose out-of-balance force is this far below the tolerance is not solved for: its correction is
+        // then only the response to the interface's (−Z_j·δu_Γ), which keeps it balanced where it is linear.
+        let negligible = NEGLIGIBLE * tolerance * load;
         for outer in 1..=MAX_STATUS_CHANGES {
             // Outer: the normal contact status. Inner: equilibrium with that status frozen (bilateral springs),
             // friction by return mapping, accelerated fixed point on the factorised stiffness.
@@ -349,8 +351,8 @@ impl StaticSolver {
                     }
                 }
                 let du = match &update {
-                    Some(update) => update.solve(llt, &r),
-                    None => llt.solve_vector(&r),
+                    Some(update) => update.solve(llt, &r, negligible),
+                    None => llt.solve_vector_skipping(&r, negligible),
                 };
                 anderson.step(&mut u, du);
             }
@@ -374,6 +376,9 @@ impl StaticSolver {
                 );
             }
             if changed == 0 && converged {
+                if let Ok(mut last) = self.last.lock() {
+                    *last = factored;
+                }
                 return Ok(Equilibrium { displacement: u, history, iterations, factorisations });
             }
             closed = now;
@@ -406,6 +411,9 @@ const EARLY_RESIDUAL: f64 = 1e-3;
 /// Most contacts whose status may differ from the factorised one before the stiffness is refactorised; below it a
 /// pass solves through a low-rank update ([`super::low_rank`]) of rank ≤ 3 × this.
 const LOW_RANK_CONTACTS: usize = 32;
+
+/// A part's out-of-balance force below this fraction of the tolerance (× the largest load) is not solved for.
+const NEGLIGIBLE: f64 = 1e-3;
 
 /// Depth of the Anderson acceleration.
 const ANDERSON_DEPTH: usize = 6;

@@ -201,7 +201,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let (lo, hi) = after.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
         let preloaded = rows.first().map_or(f64::NAN, |r| r[1]);
         let reading = if hi - lo > 1e-3 {
-            "the slab unit over the crest keeps rocking — the concrete has no material damping in this model and the penalty contacts are elastic (the paper reports a 4.38 mm upturn and slab accelerations of ≈ 30 m/s² in Model-B)"
+            "the slab unit over the crest keeps rocking with its contacts open, resisted only by the fasteners' dampers — the concrete has no material damping in this model; damping the closed contacts (ζ = 0.2, an experiment on the coarse mesh) left the rocking unchanged (the paper reports a 4.38 mm upturn and slab accelerations of ≈ 30 m/s² in Model-B)"
         } else {
             "the track has settled to within 1 mm"
         };

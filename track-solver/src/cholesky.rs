@@ -81,7 +81,11 @@ impl SymbolicFactor {
     /// paper-class track holds 2.7e8 values, and the first touch of fresh memory cost 16% of a factorisation's
     /// time (kernel page clearing; `perf record` of the `factorisation` example).
     pub fn refactorise(&self, old: Option<Factor>, matrix: SparseColMatRef<'_, usize, f64>) -> Result<Factor, String> {
-        let par = faer::get_global_parallelism();
+        self.refactorise_in(old, matrix, faer::get_global_parallelism())
+    }
+
+    /// [`Self::refactorise`] with the parallelism `par` (sequential where the caller factorises several in parallel).
+    pub fn refactorise_in(&self, old: Option<Factor>, matrix: SparseColMatRef<'_, usize, f64>, par: faer::Par) -> Result<Factor, String> {
         let len = self.inner.len_val();
         let mut values = match old {
             Some(f) if Arc::ptr_eq(&f.symbolic, &self.inner) => f.values,

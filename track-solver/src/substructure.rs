@@ -61,6 +61,8 @@ pub struct SubstructuredFactor {
     parts: Vec<PartFactor>,
     schur: nalgebra::Cholesky<f64, nalgebra::Dyn>,
     refactorised: usize,
+    /// Part solves done with this factorisation (one per part and call that had a load on it).
+    part_solves: Arc<std::sync::atomic::AtomicUsize>,
 }
 
 #[derive(Clone)]
@@ -183,35 +185,47 @@ impl SubstructuredPattern {
             Some(o) if Arc::ptr_eq(&o.pattern, &self.inner) => o.parts.into_iter().map(Some).collect(),
             _ => vec![None; p.parts.len()],
         };
-        let mut parts = Vec::with_capacity(p.parts.len());
-        let mut refactorised = 0;
-        for (j, (part, old)) in p.parts.iter().zip(old_parts.iter_mut()).enumerate() {
-            let own: Vec<f64> = part.entries.iter().map(|&e| values[e]).collect();
-            let coupling_values: Vec<f64> = part.coupling.iter().map(|&(_, _, e)| values[e]).collect();
-            let old = match old.take() {
-                Some(o) if o.values == own && o.coupling_values == coupling_values => {
-                    parts.push(o);
-                    continue;
+        // Each part's values; the changed parts are refactorised in parallel (each sequentially) when there are
+        // several, else with faer's own parallelism.
+        let inputs: Vec<(Vec<f64>, Vec<f64>, Option<PartFactor>)> = p
+            .parts
+            .iter()
+            .zip(old_parts.iter_mut())
+            .map(|(part, old)| (part.entries.iter().map(|&e| values[e]).collect(), part.coupling.iter().map(|&(_, _, e)| values[e]).collect(), old.take()))
+            .collect();
+        let unchanged = |(own, coupling, old): &(Vec<f64>, Vec<f64>, Option<PartFactor>)| old.as_ref().is_some_and(|o| o.values == *own && o.coupling_values == *coupling);
+        let (kept, changed): (Vec<_>, Vec<_>) = inputs.into_iter().enumerate().partition(|(_, i)| unchanged(i));
+        let refactorised = changed.len();
+        let par = if refactorised > 1 { Par::Seq } else { faer::get_global_parallelism() };
+        let fresh: Vec<(usize, PartFactor)> = changed
+            .into_par_iter()
+            .map(|(j, (own, coupling_values, old))| {
+                let part = &p.parts[j];
+                let k = SparseColMat::new_from_argsort(part.symbolic.clone(), &part.argsort, &own).map_err(|e| format!("part {j}: {e:?}"))?;
+                let factor = part.llt.refactorise_in(old.map(|o| o.factor), k.as_ref(), par).map_err(|e| format!("part {j} of {}: {e}", p.parts.len()))?;
+                let mut b = Mat::<f64>::zeros(part.dofs.len(), part.coupled.len());
+                for (&(r, i, _), v) in part.coupling.iter().zip(&coupling_values) {
+                    b[(r, i)] += v;
                 }
-                old => old,
-            };
-            refactorised += 1;
-            let k = SparseColMat::new_from_argsort(part.symbolic.clone(), &part.argsort, &own).map_err(|e| format!("part {j}: {e:?}"))?;
-            let factor = part.llt.refactorise(old.map(|o| o.factor), k.as_ref()).map_err(|e| format!("part {j} of {}: {e}", p.parts.len()))?;
-            let mut b = Mat::<f64>::zeros(part.dofs.len(), part.coupled.len());
-            for (&(r, i, _), v) in part.coupling.iter().zip(&coupling_values) {
-                b[(r, i)] += v;
-            }
-            let z = factor.solve(b.as_ref());
-            let c = part.coupled.len();
-            let mut contribution = nalgebra::DMatrix::<f64>::zeros(c, c);
-            for (&(r, i, _), v) in part.coupling.iter().zip(&coupling_values) {
-                for k in 0..c {
-                    contribution[(i, k)] += v * z[(r, k)];
+                let z = factor.solve_in(b.as_ref(), par);
+                let c = part.coupled.len();
+                let mut contribution = nalgebra::DMatrix::<f64>::zeros(c, c);
+                for (&(r, i, _), v) in part.coupling.iter().zip(&coupling_values) {
+                    for k in 0..c {
+                        contribution[(i, k)] += v * z[(r, k)];
+                    }
                 }
-            }
-            parts.push(PartFactor { values: own, coupling_values, factor, z, contribution });
+                Ok((j, PartFactor { values: own, coupling_values, factor, z, contribution }))
+            })
+            .collect::<Result<_, String>>()?;
+        let mut slots: Vec<Option<PartFactor>> = (0..p.parts.len()).map(|_| None).collect();
+        for (j, (_, _, old)) in kept {
+            slots[j] = old;
         }
+        for (j, f) in fresh {
+            slots[j] = Some(f);
+        }
+        let parts: Vec<PartFactor> = slots.into_iter().map(|f| f.expect("every part kept or refactorised")).collect();
         let m = p.interface.len();
         let mut s = nalgebra::DMatrix::<f64>::zeros(m, m);
         for &(r, c, e) in &p.interface_entries {
@@ -228,7 +242,7 @@ impl SubstructuredPattern {
             }
         }
         let schur = nalgebra::Cholesky::new(s).ok_or_else(|| format!("the interface's Schur complement ({m} unknowns) is not positive definite"))?;
-        Ok(SubstructuredFactor { pattern: self.inner.clone(), parts, schur, refactorised })
+        Ok(SubstructuredFactor { pattern: self.inner.clone(), parts, schur, refactorised, part_solves: Default::default() })
     }
 }
 
@@ -236,6 +250,11 @@ impl SubstructuredFactor {
     /// Parts refactorised by the factorisation that made this one (the others kept their factors).
     pub fn refactorised(&self) -> usize {
         self.refactorised
+    }
+
+    /// Part solves done with this factorisation so far (a diagnostic of the skipping).
+    pub fn part_solves(&self) -> usize {
+        self.part_solves.load(std::sync::atomic::Ordering::Relaxed)
     }
 
     /// Solve K·X = B for every column of `b`, taking a part's block of `b` as zero where its largest magnitude is
@@ -255,6 +274,7 @@ impl SubstructuredFactor {
                 if loaded.is_empty() {
                     return None;
                 }
+                self.part_solves.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
                 let bj = Mat::<f64>::from_fn(part.dofs.len(), loaded.len(), |r, c| b[(part.dofs[r], loaded[c])]);
                 let solved = f.factor.solve_in(bj.as_ref(), Par::Seq);
                 if loaded.len() == k {

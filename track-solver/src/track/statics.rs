@@ -23,12 +23,15 @@
 //! `track/units.rs`): each unit (plate, slabs, their contacts and the rail between two cuts) has its own sparse
 //! Cholesky factor in the nested-dissection order of its node graph, and the units meet only at one rail node per rail
 //! between them (120 interface unknowns on the 124.7 m track, a dense Schur complement). A status change refactorises
-//! only the units whose contacts changed, the factorisation is kept from one load step to the next, and a solve skips
-//! the units whose out-of-balance force is negligible — on the paper-class mesh one unit refactorises in 1.7 s against
-//! 22.9 s for all eleven, a solve takes 0.63 s, and 0.07 s with one unit loaded (`cargo run --release -p track-solver
-//! --example factorisation`, measured while another build ran). When at most `LOW_RANK_CONTACTS` contacts differ from
-//! the factorised status, the factor is kept and the solves go through a Woodbury update of rank ≤ 3 per changed
-//! contact (`track/low_rank.rs`).
+//! only the units whose contacts changed (several in parallel), the factorisation is kept from one load step to the
+//! next, and a solve skips the units whose out-of-balance force is negligible. On the paper-class mesh one unit
+//! refactorises in 1.7 s against 22.9 s for all eleven, a solve takes 0.63 s, and 0.07 s with one unit loaded
+//! (`cargo run --release -p track-solver --example factorisation`, measured while another build ran); the 10 m / 10 mm
+//! implicit preload took 109.5 s (1042 s with one global factor), most passes refactorising two units. The skip
+//! seldom applies to the equilibrium iterations — friction slips at the edges of every unit, so each carries an
+//! out-of-balance force above the threshold (traced) — but it does to the low-rank updates' columns. When at most
+//! `LOW_RANK_CONTACTS` contacts differ from the factorised status, the factor is kept and the solves go through a
+//! Woodbury update of rank ≤ 3 per changed contact (`track/low_rank.rs`).
 
 use faer::sparse::Pair;
 
@@ -307,17 +310,23 @@ impl StaticSolver {
         // A part whose out-of-balance force is this far below the tolerance is not solved for: its correction is
         // then only the response to the interface's (−Z_j·δu_Γ), which keeps it balanced where it is linear.
         let negligible = NEGLIGIBLE * tolerance * load;
+        // Where the time goes (for the trace): factorising, solving, evaluating forces.
+        let (mut in_factorising, mut in_solving, mut in_forces) = (std::time::Duration::ZERO, std::time::Duration::ZERO, std::time::Duration::ZERO);
         for outer in 1..=MAX_STATUS_CHANGES {
             // Outer: the normal contact status. Inner: equilibrium with that status frozen (bilateral springs),
             // friction by return mapping, accelerated fixed point on the factorised stiffness.
+            let clock = std::time::Instant::now();
             let update = match &factored {
                 Some((llt, at)) => Self::status_change(t, at, &closed).and_then(|springs| LowRankUpdate::new(llt, n, &springs)),
                 None => None,
             };
+            in_factorising += clock.elapsed();
             if update.is_none() {
+                let clock = std::time::Instant::now();
                 let old = factored.take().map(|(factor, _)| factor);
                 factored = Some((self.factorise(&self.values(t, &closed), &closed, old)?, closed.clone()));
                 factorisations += 1;
+                in_factorising += clock.elapsed();
             }
             let Some((llt, _)) = &factored else { unreachable!("factorised above") };
             let factorised = started.elapsed();
@@ -326,9 +335,11 @@ impl StaticSolver {
             let mut converged = false;
             for inner in 0..MAX_INNER {
                 iterations += 1;
+                let clock = std::time::Instant::now();
                 t.elastic_forces(&u, &mut force, ContactMode::Frozen(&closed));
                 history.copy_from_slice(&from.history);
                 t.friction_forces(&u, &mut history, &mut force, ContactMode::Frozen(&closed));
+                in_forces += clock.elapsed();
                 let r: Vec<f64> = f.iter().zip(&force).map(|(a, b)| a - b).collect();
                 residual_ratio = r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / load;
                 if !residual_ratio.is_finite() {
@@ -350,10 +361,12 @@ impl StaticSolver {
                         break;
                     }
                 }
+                let clock = std::time::Instant::now();
                 let du = match &update {
                     Some(update) => update.solve(llt, &r, negligible),
                     None => llt.solve_vector_skipping(&r, negligible),
                 };
+                in_solving += clock.elapsed();
                 anderson.step(&mut u, du);
             }
             let now = status_of(&u, &closed);
@@ -365,14 +378,15 @@ impl StaticSolver {
                     .collect();
                 let over = |e: f64| gaps.iter().filter(|g| **g > e).count();
                 eprintln!(
-                    "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed (|gap| > 1e-9/1e-8/1e-7/1e-6 m: {}/{}/{}/{}; isolation {}), {:?} ({} at {factorised:?})",
+                    "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed (|gap| > 1e-9/1e-8/1e-7/1e-6 m: {}/{}/{}/{}; isolation {}), {:?} ({} at {factorised:?}; {} unit solves; so far {in_factorising:?} factorising, {in_solving:?} solving, {in_forces:?} forces)",
                     over(1e-9),
                     over(1e-8),
                     over(1e-7),
                     over(1e-6),
                     (0..ni).filter(|&c| now[c] != closed[c]).count(),
                     started.elapsed(),
-                    update.as_ref().map_or("factorised".to_string(), |u| format!("low-rank update of rank {}", u.rank())),
+                    update.as_ref().map_or(format!("{} units refactorised", llt.refactorised()), |u| format!("low-rank update of rank {}", u.rank())),
+                    llt.part_solves(),
                 );
             }
             if changed == 0 && converged {
@@ -479,3 +493,4 @@ impl Anderson {
         }
     }
 }
+

@@ -7,8 +7,8 @@
 //! K⁻¹ = K₀⁻¹ − Z·S⁻¹·Zᵀ,  Z = K₀⁻¹U,  S = C⁻¹ + UᵀZ (m × m, symmetric; δk_j < 0 where a contact opens)
 //!
 //! turns every further solve into one solve with the old factor, m gathers and an n × m product. Building it costs a
-//! solve with m right-hand sides at once (blocked, far cheaper than m solves) — against a numeric factorisation of
-//! the whole track (≈ 13 s on the paper-class mesh) when only a few dozen contacts changed. S is factorised by LU
+//! solve with m right-hand sides at once (blocked; with the substructured factor each column is solved only in the
+//! plate unit it loads) — against refactorising every unit the changed contacts touch. S is factorised by LU
 //! (it is indefinite when contacts open); a singular S (a change that leaves part of the track unheld) is refused
 //! and the caller refactorises.
 

@@ -78,6 +78,12 @@ fn a_contact_change_refactorises_only_its_plate_unit() {
         }
     }
     let reused = solver.factorise_status(&track, &opened, Some(first)).unwrap();
+    // One plate unit: no interface, the Schur complement is empty.
+    let single = short_track(1);
+    let one = StaticSolver::new(&single).unwrap();
+    assert_eq!((one.pattern().parts(), one.pattern().interface_len()), (1, 0));
+    let settled = one.solve(&single, &single.gravity_loads(), &Equilibrium::at_rest(&single), 1e-9).unwrap();
+    assert!(settled.displacement.iter().all(|u| u.is_finite() && u.abs() < 1e-3));
     assert_eq!(reused.refactorised(), 1, "only the middle unit's contacts changed");
     let fresh = solver.factorise_status(&track, &opened, None).unwrap();
     let load = track.gravity_loads();

@@ -30,7 +30,8 @@
 //! next, and a solve skips the units whose out-of-balance force is negligible. On the paper-class mesh one unit
 //! refactorises in 1.7 s against 22.9 s for all eleven, a solve takes 0.63 s, and 0.07 s with one unit loaded
 //! (`cargo run --release -p track-solver --example factorisation`, measured while another build ran); the 10 m / 10 mm
-//! implicit preload took 109.5 s (1042 s with one global factor), most passes refactorising two units. The skip
+//! implicit preload took 93.7 s with the secant springs below (109.5 s without; 1042 s with one global factor), most
+//! passes refactorising two units. The skip
 //! seldom applies to the equilibrium iterations — friction slips at the edges of every unit, so each carries an
 //! out-of-balance force above the threshold (traced) — but it does to the low-rank updates' columns. When at most
 //! `LOW_RANK_CONTACTS` contacts differ from the factorised status, the factor is kept and the solves go through a

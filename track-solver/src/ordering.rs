@@ -44,6 +44,12 @@ pub fn nested_dissection(n: usize, entries: impl Iterator<Item = (usize, usize)>
     let mut iperm = vec![0i32; nodes];
     let mut options = [0i32; metis_sys::METIS_NOPTIONS as usize];
     let mut nvtxs = nodes as i32;
+    // METIS seeds its random number generator, a process-wide state, at each call: concurrent calls (the static
+    // solver orders its plate units in parallel) disturb each other's sequence and made the order — and the factor's
+    // size — differ from run to run (measured on the coarse track: 11.01e6, 10.80e6, 11.01e6 values). One call at a
+    // time keeps every order reproducible.
+    static METIS: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _one_at_a_time = METIS.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     // SAFETY: `options` has METIS_NOPTIONS entries, as METIS_SetDefaultOptions writes.
     unsafe { metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr()) };
     options[metis_sys::moptions_et_METIS_OPTION_NUMBERING as usize] = 0;

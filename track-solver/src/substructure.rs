@@ -185,8 +185,8 @@ impl SubstructuredPattern {
             Some(o) if Arc::ptr_eq(&o.pattern, &self.inner) => o.parts.into_iter().map(Some).collect(),
             _ => vec![None; p.parts.len()],
         };
-        // Each part's values; the changed parts are refactorised in parallel (each sequentially) when there are
-        // several, else with faer's own parallelism.
+        // Each part's values; the changed parts are refactorised in parallel, each sequentially (faer's own
+        // parallelism made one plate unit's factorisation slower: 2.10 s against 1.86 s, `factorisation` example).
         let inputs: Vec<(Vec<f64>, Vec<f64>, Option<PartFactor>)> = p
             .parts
             .iter()
@@ -196,7 +196,7 @@ impl SubstructuredPattern {
         let unchanged = |(own, coupling, old): &(Vec<f64>, Vec<f64>, Option<PartFactor>)| old.as_ref().is_some_and(|o| o.values == *own && o.coupling_values == *coupling);
         let (kept, changed): (Vec<_>, Vec<_>) = inputs.into_iter().enumerate().partition(|(_, i)| unchanged(i));
         let refactorised = changed.len();
-        let par = if refactorised > 1 { Par::Seq } else { faer::get_global_parallelism() };
+        let par = Par::Seq;
         let fresh: Vec<(usize, PartFactor)> = changed
             .into_par_iter()
             .map(|(j, (own, coupling_values, old))| {

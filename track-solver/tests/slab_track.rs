@@ -41,7 +41,7 @@ fn gravity_is_carried_by_the_subgrade() {
 }
 
 /// The static solver orders each plate unit of the coarse track by nested dissection of its node graph: the factors
-/// have fewer values than in faer's minimum-degree order (measured 11.2e6 against 12.5e6; the paper-class mesh 2.63e8
+/// have fewer values than in faer's minimum-degree order (measured 10.7e6 against 12.5e6; the paper-class mesh 2.65e8
 /// against 4.30e8,
 /// `cargo run --release -p track-solver --example factorisation`), and both orders give the same settlement.
 #[test]
@@ -77,6 +77,8 @@ fn a_contact_change_refactorises_only_its_plate_unit() {
             opened[ni + c] = false;
         }
     }
+    // The units are ordered in parallel, and the orders are reproducible (METIS's calls are serialised).
+    assert_eq!(StaticSolver::new(&track).unwrap().factor_len(), solver.factor_len());
     let reused = solver.factorise_status(&track, &opened, Some(first)).unwrap();
     // One plate unit: no interface, the Schur complement is empty.
     let single = short_track(1);

@@ -27,9 +27,10 @@
 //! Cholesky factor in the nested-dissection order of its node graph, and the units meet only at one rail node per rail
 //! between them (120 interface unknowns on the 124.7 m track, a dense Schur complement). A status change refactorises
 //! only the units whose contacts changed (several in parallel), the factorisation is kept from one load step to the
-//! next, and a solve skips the units whose out-of-balance force is negligible. On the paper-class mesh one unit
-//! refactorises in 1.7 s against 22.9 s for all eleven, a solve takes 0.63 s, and 0.07 s with one unit loaded
-//! (`cargo run --release -p track-solver --example factorisation`, measured while another build ran); the 10 m / 10 mm
+//! next, and a solve skips the units whose out-of-balance force is negligible. On the paper-class mesh (factors of 2.64e8
+//! values in all) one unit refactorises in 1.9 s and all eleven in 5.7 s (the global factor took 24–25 s), a solve
+//! takes 0.25 s (1.2–1.4 s), and 0.06 s with one unit loaded (`cargo run --release -p track-solver --example
+//! factorisation`); the 10 m / 10 mm
 //! implicit preload took 93.7 s with the secant springs below (109.5 s without; 1042 s with one global factor), most
 //! passes refactorising two units. The skip
 //! seldom applies to the equilibrium iterations — friction slips at the edges of every unit, so each carries an

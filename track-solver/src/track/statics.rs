@@ -31,7 +31,7 @@
 //! values in all) one unit refactorises in 1.9 s and all eleven in 5.7 s (the global factor took 24–25 s), a solve
 //! takes 0.25 s (1.2–1.4 s), and 0.06 s with one unit loaded (`cargo run --release -p track-solver --example
 //! factorisation`); the 10 m / 10 mm
-//! implicit preload took 93.7 s with the secant springs below (109.5 s without; 1042 s with one global factor), most
+//! implicit preload took 93.3 s with the secant springs below (109.5 s without; 1042 s with one global factor), most
 //! passes refactorising two units. The skip
 //! seldom applies to the equilibrium iterations — friction slips at the edges of every unit, so each carries an
 //! out-of-balance force above the threshold (traced) — but it does to the low-rank updates' columns. When at most

@@ -6,7 +6,13 @@
 //!
 //! The element loop runs block by block ([`Block`]); inside a block, runs of four consecutive box elements of one
 //! shape go through the box kernel together ([`crate::element::box_batch`]), compiled for AVX2 when the CPU has it
-//! (detected at run time, [`Kernel`]); other elements one at a time.
+//! (detected at run time, [`Kernel`]); other elements one at a time. Compiled for AVX2, a row batch's 15 numbers
+//! per edge line are moved in and out of the lanes with AVX2 shuffles ([`crate::element::row_avx2`]).
+//!
+//! In an explicit step the node update is fused into the element loop ([`Solid::add_forces_and_update`]): every
+//! [`CHECKPOINT_ELEMENTS`] elements, the nodes that no later element of the block touches are updated while their
+//! displacements and forces are still in cache, so the update no longer streams the displacement and force
+//! vectors a second time; the state is bitwise that of the separate update (`tests/fused_update.rs`).
 //!
 //! Lumped mass ρV/8 per element node (fem-verification-and-performance.md §1). Internal forces are assembled element
 //! by element; prescribed (fixed) degrees of freedom carry no acceleration. The element-by-element stable step is
@@ -19,7 +25,7 @@ use crate::element::box_batch::{gather_any, gather_row, row_lines, scatter_any, 
 use crate::element::box_kernel::box_forces;
 use crate::element::hex8::{Hex8, Stabilisation};
 use crate::error::TrackError;
-use crate::integrator::{StoredEnergy, Structure};
+use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices, UpdateSums};
 use crate::material::Elastic;
 use crate::mesh::Mesh;
 
@@ -65,6 +71,46 @@ pub enum Kernel {
     Native,
 }
 
+/// Where a block's element loop puts its forces.
+enum BlockTarget<'s, 'a> {
+    /// Into the block's forces `f`, from its displacements `u` (both indexed from the block's first node, `node`).
+    Forces { u: &'s [[f64; 3]], f: &'s mut [[f64; 3]], node: usize },
+    /// Into the internal forces of the not yet updated nodes `s` (from node `node` to the block's end), updating
+    /// them with `update` as they are completed.
+    Fused { s: UpdateSlices<'a>, node: usize, update: &'s NodeUpdate },
+}
+
+impl BlockTarget<'_, '_> {
+    /// The displacements and forces the element loop works on, and the node their first entry belongs to.
+    #[inline(always)]
+    fn views(&mut self) -> (&[[f64; 3]], &mut [[f64; 3]], usize) {
+        match self {
+            Self::Forces { u, f, node } => (u, f, *node),
+            Self::Fused { s, node, .. } => {
+                let (u, f) = s.displacements_and_forces();
+                (u.as_chunks::<3>().0, f.as_chunks_mut::<3>().0, *node)
+            }
+        }
+    }
+
+    /// Update the nodes below `below` (a fused target; nothing otherwise).
+    fn update_below(&mut self, below: usize) -> UpdateSums {
+        match self {
+            Self::Forces { .. } => UpdateSums::default(),
+            Self::Fused { s, node, update } => {
+                if below <= *node {
+                    return UpdateSums::default();
+                }
+                let whole = std::mem::replace(s, UpdateSlices::empty());
+                let (done, rest) = whole.split_at(3 * (below - *node));
+                *s = rest;
+                *node = below;
+                update.apply(done)
+            }
+        }
+    }
+}
+
 /// An independent part of the mesh.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Block {
@@ -72,7 +118,15 @@ pub struct Block {
     pub nodes: std::ops::Range<usize>,
     /// Element range.
     pub elements: std::ops::Range<usize>,
+    /// Where the fused update may run ([`Solid::add_forces_and_update`]): (element e, node n) — once the elements
+    /// before e are done, every node below n has all its element forces (n is the lowest node of the elements from
+    /// e on). One every [`CHECKPOINT_ELEMENTS`] elements.
+    pub complete: Vec<(usize, usize)>,
 }
+
+/// Elements between the fused update's checkpoints: the update then runs on a few hundred nodes at a time, whose
+/// displacements and forces the element loop touched shortly before (still in cache).
+pub const CHECKPOINT_ELEMENTS: usize = 256;
 
 /// Split elements into blocks: a boundary lies after element e where every node of elements ≤ e is below every node
 /// of elements > e.
@@ -93,7 +147,8 @@ fn blocks_of(connectivity: &[[u32; 8]]) -> Vec<Block> {
         lo = lo.min(low[e]);
         hi = hi.max(high[e]);
         if hi < suffix_min[e + 1] {
-            blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1 });
+            let complete = (start + CHECKPOINT_ELEMENTS..e + 1).step_by(CHECKPOINT_ELEMENTS).map(|c| (c, suffix_min[c])).collect();
+            blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1, complete });
             start = e + 1;
             lo = usize::MAX;
             hi = 0;
@@ -192,22 +247,54 @@ impl Solid {
             at = b.nodes.end;
         }
         rest.iter_mut().for_each(|x| *x = [0.0; 3]);
-        let run = |(b, f): &mut (&Block, &mut [[f64; 3]])| self.block_forces::<ENERGY>(b, u, f);
+        let run = |(b, f): &mut (&Block, &mut [[f64; 3]])| {
+            f.iter_mut().for_each(|x| *x = [0.0; 3]);
+            self.block_forces::<ENERGY>(b, BlockTarget::Forces { u: &u[b.nodes.clone()], f, node: b.nodes.start }).0
+        };
         let energies: Vec<InternalEnergy> = if self.parallel { parts.par_iter_mut().map(run).collect() } else { parts.iter_mut().map(run).collect() };
-        energies.iter().fold(InternalEnergy::default(), |s, e| InternalEnergy { strain: s.strain + e.strain, hourglass: s.hourglass + e.hourglass })
+        energies.iter().fold(InternalEnergy::default(), |s, e| s.then(*e))
     }
 
-    fn block_forces<const ENERGY: bool>(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
+    /// The element forces added to the internal forces of `s` (the solid's degrees of freedom, 3 per node, which
+    /// may already hold other forces), each node updated by `update` as soon as its element forces are complete
+    /// ([`Block::complete`]): nodes outside every block first, each block's after its elements (blocks in parallel if
+    /// [`Solid::parallel`]). Returns the stored energies (with `ENERGY`; zero otherwise) and the update's sums, added
+    /// in node order of the ranges.
+    pub fn add_forces_and_update<const ENERGY: bool>(&self, s: UpdateSlices<'_>, update: &NodeUpdate) -> (InternalEnergy, UpdateSums) {
+        use rayon::prelude::*;
+        let mut gaps = Vec::with_capacity(self.blocks.len() + 1);
+        let mut parts = Vec::with_capacity(self.blocks.len());
+        let mut rest = s;
+        let mut at = 0;
+        for b in &self.blocks {
+            let (gap, tail) = rest.split_at(3 * (b.nodes.start - at));
+            let (mine, tail) = tail.split_at(3 * (b.nodes.end - b.nodes.start));
+            gaps.push(gap);
+            parts.push((b, Some(mine)));
+            rest = tail;
+            at = b.nodes.end;
+        }
+        gaps.push(rest);
+        let gap_sums = UpdateSums::total(gaps.into_iter().map(|g| update.apply(g)));
+        let run = |(b, s): &mut (&Block, Option<UpdateSlices<'_>>)| match s.take() {
+            Some(s) => self.block_forces::<ENERGY>(b, BlockTarget::Fused { s, node: b.nodes.start, update }),
+            None => Default::default(),
+        };
+        let results: Vec<(InternalEnergy, UpdateSums)> = if self.parallel { parts.par_iter_mut().map(run).collect() } else { parts.iter_mut().map(run).collect() };
+        results.iter().fold((InternalEnergy::default(), gap_sums), |(e, s), (be, bs)| (e.then(*be), s.then(*bs)))
+    }
+
+    fn block_forces<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
         match self.kernel {
-            Kernel::Scalar => self.block_body::<ENERGY, false>(b, u, f),
-            Kernel::Batched => self.block_body::<ENERGY, true>(b, u, f),
+            Kernel::Scalar => self.block_body::<ENERGY, false, false>(b, target),
+            Kernel::Batched => self.block_body::<ENERGY, true, false>(b, target),
             Kernel::Native => {
                 #[cfg(target_arch = "x86_64")]
                 if std::is_x86_feature_detected!("avx2") {
                     // SAFETY: the CPU has AVX2, the only feature `block_body_avx2` is compiled for.
-                    return unsafe { self.block_body_avx2::<ENERGY>(b, u, f) };
+                    return unsafe { self.block_body_avx2::<ENERGY>(b, target) };
                 }
-                self.block_body::<ENERGY, true>(b, u, f)
+                self.block_body::<ENERGY, true, false>(b, target)
             }
         }
     }
@@ -215,66 +302,86 @@ impl Solid {
     /// [`Self::block_body`] batched, compiled for AVX2 (the lanes of a batch in one 256-bit register).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn block_body_avx2<const ENERGY: bool>(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
-        self.block_body::<ENERGY, true>(b, u, f)
+    fn block_body_avx2<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+        self.block_body::<ENERGY, true, true>(b, target)
     }
 
-    /// One block's forces into `f` (its node range), element by element in order; with `BATCH`, runs of
-    /// [`BATCH_LANES`] consecutive elements of one box shape go through the box kernel together
-    /// ([`crate::element::box_batch`]).
+    /// One block's element forces added to `target`, element by element in order (with `BATCH`, runs of
+    /// [`BATCH_LANES`] consecutive elements of one box shape through the box kernel together,
+    /// [`crate::element::box_batch`]); a fused target updates the nodes at each checkpoint the loop passes and the
+    /// rest of the block at the end. `AVX2` (set only where the CPU has it) moves the row batches' values with AVX2
+    /// shuffles ([`crate::element::row_avx2`]).
     #[inline(always)]
-    fn block_body<const ENERGY: bool, const BATCH: bool>(&self, b: &Block, u: &[[f64; 3]], f: &mut [[f64; 3]]) -> InternalEnergy {
-        f.iter_mut().for_each(|x| *x = [0.0; 3]);
-        let base = b.nodes.start;
+    fn block_body<const ENERGY: bool, const BATCH: bool, const AVX2: bool>(&self, b: &Block, mut target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
         let mut energy = InternalEnergy::default();
+        let mut sums = UpdateSums::default();
         let mut e = b.elements.start;
+        let mut next = 0;
         while e < b.elements.end {
-            let shape = &self.shapes[self.shape_of[e] as usize];
-            let batch = BATCH_LANES;
-            if BATCH
-                && e + batch <= b.elements.end
-                && self.shape_of[e..e + batch].iter().all(|&s| s == self.shape_of[e])
-                && let Some(box_shape) = shape.box_shape()
-            {
-                let nodes: &[[u32; 8]; BATCH_LANES] = self.connectivity[e..e + batch].try_into().expect("a batch of elements");
-                let lines = row_lines(nodes);
-                let w = match lines {
-                    Some(lines) => gather_row(u, lines),
-                    None => gather_any(u, nodes),
-                };
-                let (r, [strain, hourglass]) = box_forces::<BATCH_LANES, ENERGY>(&box_shape, w);
-                if ENERGY {
-                    for l in 0..batch {
-                        energy.strain += strain[l];
-                        energy.hourglass += hourglass[l];
-                    }
-                }
-                match lines {
-                    Some(lines) => scatter_row(f, base, lines, &r),
-                    None => scatter_any(f, base, nodes, &r),
-                }
-                e += batch;
-                continue;
+            let (u, f, base) = target.views();
+            e = self.element_step::<ENERGY, BATCH, AVX2>(e, b.elements.end, u, f, base, &mut energy);
+            while next < b.complete.len() && e >= b.complete[next].0 {
+                sums = sums.then(target.update_below(b.complete[next].1));
+                next += 1;
             }
-            let nodes = &self.connectivity[e];
-            let ue = nodes.map(|n| u[n as usize]);
-            let r = if ENERGY {
-                let (r, w) = shape.forces_and_energy(&ue);
-                energy.strain += w.strain;
-                energy.hourglass += w.hourglass;
-                r
-            } else {
-                shape.forces(&ue)
-            };
-            for (i, &n) in nodes.iter().enumerate() {
-                let t = &mut f[n as usize - base];
-                t[0] += r[i][0];
-                t[1] += r[i][1];
-                t[2] += r[i][2];
-            }
-            e += 1;
         }
-        energy
+        (energy, sums.then(target.update_below(b.nodes.end)))
+    }
+
+    /// The forces of the batch of [`BATCH_LANES`] elements from `e` (if `BATCH`, they are all left before `end` and
+    /// share a box shape) or else of element `e` alone, added to `f` (node n at `f[n − base]`, its displacement at
+    /// `u[n − base]`); returns the next element.
+    #[inline(always)]
+    fn element_step<const ENERGY: bool, const BATCH: bool, const AVX2: bool>(&self, e: usize, end: usize, u: &[[f64; 3]], f: &mut [[f64; 3]], base: usize, energy: &mut InternalEnergy) -> usize {
+        let shape = &self.shapes[self.shape_of[e] as usize];
+        let batch = BATCH_LANES;
+        if BATCH
+            && e + batch <= end
+            && self.shape_of[e..e + batch].iter().all(|&s| s == self.shape_of[e])
+            && let Some(box_shape) = shape.box_shape()
+        {
+            let nodes: &[[u32; 8]; BATCH_LANES] = self.connectivity[e..e + batch].try_into().expect("a batch of elements");
+            let lines = row_lines(nodes);
+            let w = match lines {
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: `AVX2` is set only by `block_body_avx2`, which runs only where the CPU has AVX2.
+                Some(lines) if AVX2 => unsafe { crate::element::row_avx2::gather_row(u, base, lines) },
+                Some(lines) => gather_row(u, base, lines),
+                None => gather_any(u, base, nodes),
+            };
+            let (r, [strain, hourglass]) = box_forces::<BATCH_LANES, ENERGY>(&box_shape, w);
+            if ENERGY {
+                for l in 0..batch {
+                    energy.strain += strain[l];
+                    energy.hourglass += hourglass[l];
+                }
+            }
+            match lines {
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: as for the gather above.
+                Some(lines) if AVX2 => unsafe { crate::element::row_avx2::scatter_row(f, base, lines, &r) },
+                Some(lines) => scatter_row(f, base, lines, &r),
+                None => scatter_any(f, base, nodes, &r),
+            }
+            return e + batch;
+        }
+        let nodes = &self.connectivity[e];
+        let ue = nodes.map(|n| u[n as usize - base]);
+        let r = if ENERGY {
+            let (r, w) = shape.forces_and_energy(&ue);
+            energy.strain += w.strain;
+            energy.hourglass += w.hourglass;
+            r
+        } else {
+            shape.forces(&ue)
+        };
+        for (i, &n) in nodes.iter().enumerate() {
+            let t = &mut f[n as usize - base];
+            t[0] += r[i][0];
+            t[1] += r[i][1];
+            t[2] += r[i][2];
+        }
+        e + 1
     }
 
     /// The exact stable step of the assembled, undamped model, 2/ω_max [s] ([`crate::integrator::stable_step`]).
@@ -290,6 +397,11 @@ impl Structure for Solid {
 
     fn masses(&self) -> Vec<f64> {
         self.mass.iter().flat_map(|m| [*m; 3]).collect()
+    }
+
+    fn inverse_masses(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.mass.iter().flat_map(|m| [1.0 / m; 3]));
     }
 
     fn fixed_dofs(&self) -> Vec<usize> {
@@ -311,6 +423,20 @@ impl Structure for Solid {
         let (u3, _) = u.as_chunks::<3>();
         let (f3, _) = f.as_chunks_mut::<3>();
         Solid::forces(self, u3, f3);
+    }
+
+    fn forces_and_update(&self, s: UpdateSlices<'_>, _history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
+        let (elastic, sums) = if account {
+            let (e, sums) = self.add_forces_and_update::<true>(s, update);
+            (Some(StoredEnergy { strain: e.strain, hourglass: e.hourglass, contact: 0.0 }), sums)
+        } else {
+            (None, self.add_forces_and_update::<false>(s, update).1)
+        };
+        StepForces { elastic, friction: HistoryEnergy::default(), damping_power: 0.0, sums }
+    }
+
+    fn accumulates_forces(&self) -> bool {
+        true
     }
 }
 

@@ -45,12 +45,12 @@ fn transpose_in(p: &[[f64; 3]]) -> [Lanes<BATCH_LANES>; 3] {
     [[p[0][0], p[1][0], p[2][0], p[3][0]], [p[0][1], p[1][1], p[2][1], p[3][1]], [p[0][2], p[1][2], p[2][2], p[3][2]]]
 }
 
-/// The lanes of a row batch gathered line by line (see the module doc).
+/// The lanes of a row batch gathered line by line (see the module doc), node `n` at `u[n − base]`.
 #[inline(always)]
-pub(crate) fn gather_row(u: &[[f64; 3]], lines: Lines) -> BoxValues<BATCH_LANES> {
+pub(crate) fn gather_row(u: &[[f64; 3]], base: usize, lines: Lines) -> BoxValues<BATCH_LANES> {
     let mut w = [[[0.0; BATCH_LANES]; 8]; 3];
     seq!(M in 0..4 {
-        let line = &u[lines[M]..lines[M] + BATCH_LANES + 1];
+        let line = &u[lines[M] - base..lines[M] - base + BATCH_LANES + 1];
         let low = transpose_in(&line[..BATCH_LANES]);
         let high = transpose_in(&line[1..]);
         seq!(I in 0..3 {
@@ -78,12 +78,12 @@ pub(crate) fn scatter_row(f: &mut [[f64; 3]], base: usize, lines: Lines, r: &Box
     });
 }
 
-/// The lanes of any four elements (`nodes[l]` the nodes of lane l).
+/// The lanes of any four elements (`nodes[l]` the nodes of lane l), node `n` at `u[n − base]`.
 #[inline(always)]
-pub(crate) fn gather_any(u: &[[f64; 3]], nodes: &[[u32; 8]; BATCH_LANES]) -> BoxValues<BATCH_LANES> {
+pub(crate) fn gather_any(u: &[[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES]) -> BoxValues<BATCH_LANES> {
     let mut w = [[[0.0; BATCH_LANES]; 8]; 3];
     seq!(N in 0..8 {
-        let p: [[f64; 3]; BATCH_LANES] = std::array::from_fn(|l| u[nodes[l][N] as usize]);
+        let p: [[f64; 3]; BATCH_LANES] = std::array::from_fn(|l| u[nodes[l][N] as usize - base]);
         seq!(I in 0..3 {
             w[I][SLOT[N]] = std::array::from_fn(|l| p[l][I]);
         });

@@ -105,6 +105,13 @@ pub struct InternalEnergy {
     pub hourglass: f64,
 }
 
+impl InternalEnergy {
+    /// The energies of two parts added (`self` first).
+    pub fn then(self, other: Self) -> Self {
+        Self { strain: self.strain + other.strain, hourglass: self.hourglass + other.hourglass }
+    }
+}
+
 /// The internal force of one element, split for energy accounting.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ElementForces {

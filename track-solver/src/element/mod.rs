@@ -1,6 +1,7 @@
 //! Finite elements of the track model.
 
 pub mod box_batch;
+pub(crate) mod row_avx2;
 pub mod box_kernel;
 pub mod hex8;
 pub mod reference;

@@ -21,7 +21,7 @@
 //!   (m_r the pair's reduced mass; on the subgrade relative to the ground's rate).
 
 use super::model::SlabTrack;
-use crate::integrator::{HistoryEnergy, StoredEnergy, Structure};
+use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices};
 use crate::rail::RAIL_DOFS;
 
 /// History variables per contact.
@@ -88,7 +88,15 @@ impl SlabTrack {
             self.solid.forces(u3, f3);
             Default::default()
         };
-        let mut energy = StoredEnergy { strain: concrete.strain, hourglass: concrete.hourglass, contact: 0.0 };
+        let rest = self.add_links_and_contacts(u, f, mode);
+        StoredEnergy { strain: concrete.strain + rest.strain, hourglass: concrete.hourglass, contact: rest.contact }
+    }
+
+    /// Add the forces of the rails, fasteners, cushions and the contacts' normal springs to `f`, and return their
+    /// stored energies.
+    fn add_links_and_contacts(&self, u: &[f64], f: &mut [f64], mode: ContactMode) -> StoredEnergy {
+        let ns = 3 * self.solid.nodes();
+        let mut energy = StoredEnergy::default();
         for r in 0..2 {
             let (off, len) = (self.rail_offset(r), RAIL_DOFS * self.rails[r].nodes());
             energy.strain += self.rails[r].add_internal_forces(&u[off..off + len], &mut f[off..off + len]);
@@ -173,6 +181,11 @@ impl Structure for SlabTrack {
         self.masses.clone()
     }
 
+    fn inverse_masses(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.masses.iter().map(|m| 1.0 / m));
+    }
+
     fn fixed_dofs(&self) -> Vec<usize> {
         Vec::new()
     }
@@ -187,6 +200,25 @@ impl Structure for SlabTrack {
 
     fn parallel(&self) -> bool {
         self.solid.parallel
+    }
+
+    /// The links', contacts', friction and damping forces first (they touch few concrete nodes), then the concrete
+    /// element loop with each concrete node updated as soon as its element forces are in
+    /// ([`crate::solid::Solid::add_forces_and_update`]), then the rails' degrees of freedom.
+    fn forces_and_update(&self, mut s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
+        let (u, v, f) = s.state_and_forces();
+        let links = self.add_links_and_contacts(u, f, ContactMode::Actual);
+        let friction = self.add_history_forces(u, history, f);
+        let damping_power = self.add_damping_forces(u, v, f);
+        let (solid, rails) = s.split_at(3 * self.solid.nodes());
+        let (concrete, sums) = if account { self.solid.add_forces_and_update::<true>(solid, update) } else { self.solid.add_forces_and_update::<false>(solid, update) };
+        let sums = sums.then(update.apply(rails));
+        let elastic = account.then_some(StoredEnergy { strain: concrete.strain + links.strain, hourglass: concrete.hourglass, contact: links.contact });
+        StepForces { elastic, friction, damping_power, sums }
+    }
+
+    fn accumulates_forces(&self) -> bool {
+        true
     }
 
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {

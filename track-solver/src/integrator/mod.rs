@@ -14,8 +14,17 @@
 //! reported with the time, the step and the degree of freedom where it is worst. Damping forces act with the
 //! velocity of the half step before (u̇_{n−½}), as usual in explicit codes; they join the internal forces and their
 //! work Δt·Σf_d·u̇_{n−½} is booked as dissipation.
+//!
+//! A step is one call of [`Structure::forces_and_update`] after the external forces: by default all forces, then
+//! the node update ([`NodeUpdate`]) in fixed chunks; the hex8 solid and the slab track instead update each node inside
+//! their element loop once its forces are complete. The inverse masses and force vectors are kept in the state from
+//! one call to the next.
 
 use crate::error::TrackError;
+
+mod update;
+pub use update::{NodeUpdate, UpdateSlices, UpdateSums};
+use update::{CHUNK, Pass};
 
 /// What the integrator advances: degrees of freedom with lumped masses, elastic internal forces and (optionally)
 /// damping forces. The physics lives in the implementors (hex8 solids, beams on foundations, …).
@@ -24,6 +33,13 @@ pub trait Structure {
     fn dofs(&self) -> usize;
     /// Lumped mass or rotational inertia of each degree of freedom [kg or kg·m²].
     fn masses(&self) -> Vec<f64>;
+    /// The inverse of each lumped mass into `out` (cleared first) [1/kg or 1/(kg·m²)]. Default: from
+    /// [`Self::masses`]; a structure that keeps its masses overrides it, so a call of [`ExplicitState::advance`]
+    /// allocates nothing of the structure's size.
+    fn inverse_masses(&self, out: &mut Vec<f64>) {
+        out.clear();
+        out.extend(self.masses().iter().map(|m| 1.0 / m));
+    }
     /// Degrees of freedom held at zero.
     fn fixed_dofs(&self) -> Vec<usize>;
     /// Elastic internal forces of displacements `u` into `f` (overwritten), and the stored energies.
@@ -66,6 +82,51 @@ pub trait Structure {
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
         self.internal_forces(u, f);
     }
+    /// One step's forces and node update: the internal forces of `s`'s displacements (the stored energies with
+    /// `account`), the history and the damping forces, then `update` applied once to every degree of freedom.
+    ///
+    /// The internal forces of `s` arrive zeroed (as does every later step's if the forces are accumulated and the
+    /// update made with zeroing; the default overwrites them). Default: [`Self::internal_forces`] or
+    /// [`Self::forces`], [`Self::add_history_forces`], [`Self::add_damping_forces`] over the whole vector, then the
+    /// update in fixed chunks (in parallel if [`Self::parallel`]). A structure may instead update each node as soon as
+    /// its forces are complete, while they are in cache ([`crate::solid::Solid`] and the slab track do): the state is
+    /// the same, the sums are added in the structure's fixed order of ranges.
+    fn forces_and_update(&self, s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
+        let elastic = if account {
+            Some(self.internal_forces(s.u, s.fi))
+        } else {
+            self.forces(s.u, s.fi);
+            None
+        };
+        let friction = self.add_history_forces(s.u, history, s.fi);
+        let damping_power = self.add_damping_forces(s.u, s.v, s.fi);
+        let chunks = s.chunks(CHUNK);
+        let sums: Vec<UpdateSums> = if self.parallel() {
+            use rayon::prelude::*;
+            chunks.into_par_iter().map(|c| update.apply(c)).collect()
+        } else {
+            chunks.into_iter().map(|c| update.apply(c)).collect()
+        };
+        StepForces { elastic, friction, damping_power, sums: UpdateSums::total(sums) }
+    }
+    /// Whether [`Self::forces_and_update`] accumulates into zeroed internal forces (so the update must leave them
+    /// zero for the next step) rather than overwriting them (default false).
+    fn accumulates_forces(&self) -> bool {
+        false
+    }
+}
+
+/// What [`Structure::forces_and_update`] reports of a step.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StepForces {
+    /// The stored energies of the internal forces, if the step was to account for them.
+    pub elastic: Option<StoredEnergy>,
+    /// The history forces' energies.
+    pub friction: HistoryEnergy,
+    /// The damping forces' power Σ f_d·u̇_{n−½} [W].
+    pub damping_power: f64,
+    /// The update's sums.
+    pub sums: UpdateSums,
 }
 
 /// What the grounded dashpots change in a step's account.
@@ -99,159 +160,6 @@ pub struct StoredEnergy {
     pub contact: f64,
 }
 
-/// Degrees of freedom per chunk of the parallel update.
-const CHUNK: usize = 8192;
-
-/// One chunk of the state the update writes: displacement, velocity, acceleration (written on the last step of a
-/// call only).
-type StateChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a mut [f64]);
-
-/// One chunk of what the update reads: external (zeroed once read, ready for the next step) and internal (with
-/// damping) forces, and the inverse masses.
-type ForceChunk<'a> = ((&'a mut [f64], &'a [f64]), &'a [f64]);
-
-/// What one step's node update needs besides the vectors.
-#[derive(Clone, Copy)]
-struct Pass {
-    /// Velocity step: Δt, or ½Δt on the first step.
-    half: f64,
-    dt: f64,
-    /// Δu_n/u̇_{n−½}: Δt, zero before the first step.
-    shift: f64,
-    /// Whether the kinetic energy is evaluated.
-    account: bool,
-    first: bool,
-    /// Whether the accelerations are written.
-    last: bool,
-}
-
-/// Lanes of the update's partial sums: element i of a chunk adds to lane i mod 4, the lanes are summed in a fixed
-/// order, so the sums do not depend on the thread count and the loop vectorises (one running sum would chain every
-/// addition on the one before).
-const LANES: usize = 4;
-
-/// The update's sums over a chunk, per lane: F_n·Δu_n/Δt, F_n·u̇_{n+½}, kinetic energy.
-type LaneSums = [[f64; LANES]; 3];
-
-impl Pass {
-    /// Update chunk `c` of the state; returns F_n·Δu_n, F_n·Δu_{n+1} and the kinetic energy of the chunk, F_n the
-    /// external forces plus the steady load (if any).
-    fn chunk(&self, state: StateChunk<'_>, forces: ForceChunk<'_>, steady: &[f64], c: usize) -> (f64, f64, f64) {
-        let steady = if steady.is_empty() { steady } else { &steady[c * CHUNK..c * CHUNK + forces.0.0.len()] };
-        #[cfg(target_arch = "x86_64")]
-        let sums = if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2, the only feature `update_avx2` is compiled for.
-            unsafe { self.update_avx2(state, forces, steady) }
-        } else {
-            self.update_any(state, forces, steady)
-        };
-        #[cfg(not(target_arch = "x86_64"))]
-        let sums = self.update_any(state, forces, steady);
-        let total = |l: &[f64; LANES]| (l[0] + l[1]) + (l[2] + l[3]);
-        (total(&sums[0]) * self.shift, total(&sums[1]) * self.dt, total(&sums[2]))
-    }
-
-    /// [`Self::update_any`] compiled for AVX2 (four lanes in one register).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    fn update_avx2(&self, state: StateChunk<'_>, forces: ForceChunk<'_>, steady: &[f64]) -> LaneSums {
-        self.update_any(state, forces, steady)
-    }
-
-    /// The update with the step's options as constants, so each variant is a branch-free loop.
-    #[inline(always)]
-    fn update_any(&self, state: StateChunk<'_>, forces: ForceChunk<'_>, steady: &[f64]) -> LaneSums {
-        match (!steady.is_empty(), self.account, self.last) {
-            (false, false, false) => self.update::<false, false, false>(state, forces, steady),
-            (false, false, true) => self.update::<false, false, true>(state, forces, steady),
-            (false, true, false) => self.update::<false, true, false>(state, forces, steady),
-            (false, true, true) => self.update::<false, true, true>(state, forces, steady),
-            (true, false, false) => self.update::<true, false, false>(state, forces, steady),
-            (true, false, true) => self.update::<true, false, true>(state, forces, steady),
-            (true, true, false) => self.update::<true, true, false>(state, forces, steady),
-            (true, true, true) => self.update::<true, true, true>(state, forces, steady),
-        }
-    }
-
-    /// u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½}, the external forces zeroed once read —
-    /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
-    /// remainder as a shorter group.
-    #[inline(always)]
-    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> LaneSums {
-        let len = u.len();
-        let whole = len / LANES * LANES;
-        let mut sums: LaneSums = [[0.0; LANES]; 3];
-        let (u4, u_rest) = u.split_at_mut(whole);
-        let (v4, v_rest) = v[..len].split_at_mut(whole);
-        let (fe4, fe_rest) = fe[..len].split_at_mut(whole);
-        let (fi4, fi_rest) = fi[..len].split_at(whole);
-        let (w4, w_rest) = w[..len].split_at(whole);
-        let none: &[f64] = &[];
-        let (s4, s_rest) = if STEADY { steady[..len].split_at(whole) } else { (none, none) };
-        let (a4, a_rest) = if LAST { acc[..len].split_at_mut(whole) } else { (&mut [][..], &mut [][..]) };
-        let (u4, v4, fe4) = (u4.as_chunks_mut::<LANES>().0, v4.as_chunks_mut::<LANES>().0, fe4.as_chunks_mut::<LANES>().0);
-        let (fi4, w4, s4) = (fi4.as_chunks::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
-        let a4 = a4.as_chunks_mut::<LANES>().0;
-        for k in 0..u4.len() {
-            let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
-            let acc = if LAST { Some(&mut a4[k]) } else { None };
-            self.group::<STEADY, ACCOUNT, LAST>(&mut u4[k], &mut v4[k], &mut fe4[k], &fi4[k], &w4[k], steady, acc, &mut sums);
-        }
-        // The remainder (fewer than four) padded to a group: the padding has no mass (w = 0) and no force.
-        let rest = len - whole;
-        if rest > 0 {
-            let pad = |x: &[f64]| -> [f64; LANES] { std::array::from_fn(|l| if l < rest { x[l] } else { 0.0 }) };
-            let (mut u, mut v, mut fe) = (pad(u_rest), pad(v_rest), pad(fe_rest));
-            let (fi, w) = (pad(fi_rest), pad(w_rest));
-            let steady = if STEADY { pad(s_rest) } else { [0.0; LANES] };
-            let mut a = [0.0; LANES];
-            self.group::<STEADY, ACCOUNT, LAST>(&mut u, &mut v, &mut fe, &fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
-            for l in 0..rest {
-                u_rest[l] = u[l];
-                v_rest[l] = v[l];
-                fe_rest[l] = fe[l];
-                if LAST {
-                    a_rest[l] = a[l];
-                }
-            }
-        }
-        sums
-    }
-
-    /// One group of [`LANES`] degrees of freedom, lane l adding to the sums' lane l.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)] // the state and force lanes of one group, as the update splits them
-    fn group<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(
-        &self,
-        u: &mut [f64; LANES],
-        v: &mut [f64; LANES],
-        fe: &mut [f64; LANES],
-        fi: &[f64; LANES],
-        w: &[f64; LANES],
-        steady: &[f64; LANES],
-        acc: Option<&mut [f64; LANES]>,
-        sums: &mut LaneSums,
-    ) {
-        let f: [f64; LANES] = std::array::from_fn(|l| if STEADY { fe[l] + steady[l] } else { fe[l] });
-        let a: [f64; LANES] = std::array::from_fn(|l| (f[l] - fi[l]) * w[l]);
-        let old = *v;
-        let new: [f64; LANES] = std::array::from_fn(|l| old[l] + self.half * a[l]);
-        for l in 0..LANES {
-            sums[0][l] += f[l] * old[l];
-            sums[1][l] += f[l] * new[l];
-            if ACCOUNT {
-                let m = if w[l] > 0.0 { 1.0 / w[l] } else { 0.0 };
-                sums[2][l] += 0.5 * m * if self.first { old[l] * old[l] } else { old[l] * new[l] };
-            }
-            fe[l] = 0.0;
-            v[l] = new[l];
-            u[l] += self.dt * new[l];
-        }
-        if let Some(acc) = acc {
-            *acc = a;
-        }
-    }
-}
 
 /// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
 /// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
@@ -320,6 +228,18 @@ pub struct ExplicitState {
     pending_work: f64,
     initial_energy: Option<f64>,
     elastic: StoredEnergy,
+    /// The inverse masses and the internal and external force vectors of the last call, kept so that a call does
+    /// not allocate (and page in) three vectors of the structure's size — measured on a 1e5-element block at 10
+    /// steps per call: ≈ 5 ns per element-cycle.
+    work: Workspace,
+}
+
+/// Vectors [`ExplicitState::advance`] reuses from call to call.
+#[derive(Debug, Clone, Default)]
+struct Workspace {
+    inverse: Vec<f64>,
+    internal: Vec<f64>,
+    external: Vec<f64>,
 }
 
 /// Energy account [J].
@@ -419,6 +339,7 @@ impl ExplicitState {
             acceleration: Vec::new(),
             initial_energy: None,
             elastic: StoredEnergy::default(),
+            work: Workspace::default(),
         })
     }
 
@@ -453,13 +374,29 @@ impl ExplicitState {
         }
         // Inverse masses, zero on fixed degrees of freedom (whose velocity is held at zero); the kinetic energy uses
         // their inverse, so no copy of the masses is kept.
-        let mut inverse: Vec<f64> = structure.masses().iter().map(|m| 1.0 / m).collect();
+        let mut work = std::mem::take(&mut self.work);
+        structure.inverse_masses(&mut work.inverse);
+        if work.inverse.len() != n {
+            return Err(TrackError::InvalidParameter { name: "number of masses", value: work.inverse.len() as f64, range: "the structure's number of degrees of freedom" });
+        }
         for d in structure.fixed_dofs() {
-            inverse[d] = 0.0;
+            work.inverse[d] = 0.0;
             self.velocity[d] = 0.0;
         }
-        let mut f_int = vec![0.0; n];
-        let mut f_ext = vec![0.0; n];
+        for v in [&mut work.internal, &mut work.external] {
+            v.clear();
+            v.resize(n, 0.0);
+        }
+        let result = self.steps(structure, steps, checks, &mut external, &mut work);
+        self.work = work;
+        result
+    }
+
+    /// [`Self::advance`] with the work vectors set up: inverse masses (zero on fixed degrees of freedom), zeroed
+    /// internal and external forces.
+    fn steps<S: Structure>(&mut self, structure: &S, steps: u64, checks: Checks, external: &mut impl FnMut(f64, &mut [f64]), work: &mut Workspace) -> Result<(), TrackError> {
+        let n = structure.dofs();
+        let (inverse, f_int, f_ext) = (&work.inverse, &mut work.internal, &mut work.external);
         if self.history.len() != structure.history_len() {
             self.history = vec![0.0; structure.history_len()];
         }
@@ -476,27 +413,16 @@ impl ExplicitState {
         }
         let mut before = vec![(0.0, 0.0); dashpots.len()]; // (u̇_{n−½}, F_ext) of each dashpot's degree of freedom
         let interval = checks.check_interval.max(1);
+        let accumulates = structure.accumulates_forces();
         for taken in 0..steps {
             let t = self.time();
             // Stored and kinetic energies are evaluated on the first step, on check steps and on the last step of
             // the call; in between they keep their last value (work and dissipation are accumulated every step).
             let last = taken + 1 == steps;
             let account = self.step == 0 || (self.step + 1).is_multiple_of(interval) || last;
-            let mut stored = if account {
-                let e = structure.internal_forces(&self.displacement, &mut f_int);
-                self.elastic = e;
-                e
-            } else {
-                structure.forces(&self.displacement, &mut f_int);
-                self.elastic
-            };
-            let friction = structure.add_history_forces(&self.displacement, &mut self.history, &mut f_int);
-            stored.contact += friction.stored;
-            // Damping forces join the internal ones (they are subtracted alike); their work over the step is the
-            // power at u̇_{n−½} times Δt.
-            let damping_power = structure.add_damping_forces(&self.displacement, &self.velocity, &mut f_int);
-            // f_ext is zero here: allocated so, and zeroed by the update that read it.
-            external(t, &mut f_ext);
+            // The external forces first: a structure that fuses the update into its force loop updates nodes
+            // before its loop ends. f_ext is zero here: allocated so, and zeroed by the update that read it.
+            external(t, f_ext);
             let first = self.step == 0;
             let (dt, half) = (self.dt, if first { 0.5 * self.dt } else { self.dt });
             // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
@@ -504,20 +430,31 @@ impl ExplicitState {
             for (b, &(d, _)) in before.iter_mut().zip(&dashpots) {
                 *b = (self.velocity[d], f_ext[d] + self.steady_load.get(d).copied().unwrap_or(0.0));
             }
-            let pass = Pass { half, dt, shift, account, first, last };
-            let steady = &self.steady_load;
-            let sums: Vec<(f64, f64, f64)> = if structure.parallel() {
-                use rayon::prelude::*;
-                let state = self.displacement.par_chunks_mut(CHUNK).zip(self.velocity.par_chunks_mut(CHUNK)).zip(self.acceleration.par_chunks_mut(CHUNK));
-                let forces = f_ext.par_chunks_mut(CHUNK).zip(f_int.par_chunks(CHUNK)).zip(inverse.par_chunks(CHUNK));
-                state.zip(forces).enumerate().map(|(c, (a, b))| pass.chunk(a, b, steady, c)).collect()
-            } else {
-                let state = self.displacement.chunks_mut(CHUNK).zip(self.velocity.chunks_mut(CHUNK)).zip(self.acceleration.chunks_mut(CHUNK));
-                let forces = f_ext.chunks_mut(CHUNK).zip(f_int.chunks(CHUNK)).zip(inverse.chunks(CHUNK));
-                state.zip(forces).enumerate().map(|(c, (a, b))| pass.chunk(a, b, steady, c)).collect()
+            let update = NodeUpdate { pass: Pass { half, dt, shift, account, first, last }, zero_internal: accumulates };
+            let slices = UpdateSlices {
+                u: &mut self.displacement,
+                v: &mut self.velocity,
+                acc: &mut self.acceleration,
+                fe: f_ext,
+                fi: f_int,
+                w: inverse,
+                steady: &self.steady_load,
             };
-            let (behind, mut ahead, mut kinetic) = sums.iter().fold((0.0, 0.0, 0.0), |s, c| (s.0 + c.0, s.1 + c.1, s.2 + c.2));
-            let grounded = self.grounded_dashpot_correction(&dashpots, &before, &inverse, half, account && !first);
+            let step = structure.forces_and_update(slices, &mut self.history, &update, account);
+            let mut stored = match step.elastic {
+                Some(e) => {
+                    self.elastic = e;
+                    e
+                }
+                None => self.elastic,
+            };
+            let friction = step.friction;
+            stored.contact += friction.stored;
+            // Damping forces join the internal ones (they are subtracted alike); their work over the step is the
+            // power at u̇_{n−½} times Δt.
+            let damping_power = step.damping_power;
+            let (behind, mut ahead, mut kinetic) = (step.sums.behind, step.sums.ahead, step.sums.kinetic);
+            let grounded = self.grounded_dashpot_correction(&dashpots, &before, inverse, half, account && !first);
             ahead += dt * grounded.work;
             kinetic += grounded.kinetic;
             // Trapezoid ½(F_{n−1} + F_n)·Δu_n = (the pending ½F_{n−1}·Δu_n) + ½F_n·Δu_n; ½F_n·Δu_{n+1} is pending.

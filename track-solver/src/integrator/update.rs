@@ -1,0 +1,277 @@
+//! The node update of a central-difference step, u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½},
+//! over any range of degrees of freedom ([`UpdateSlices`]), with the sums the energy account needs.
+//!
+//! A structure may run it itself inside its force loop ([`super::Structure::forces_and_update`]): a node whose forces
+//! are complete is updated while its displacement and force are still in cache, instead of in a separate pass over
+//! every vector after the force loop. The update of a degree of freedom does not depend on where the ranges are cut,
+//! so the state is the same either way; the sums are added range by range in a fixed order, so they do not depend on
+//! the number of threads.
+
+/// Degrees of freedom per chunk of the default (unfused) update.
+pub(super) const CHUNK: usize = 8192;
+
+/// The vectors of one step's node update over a range of degrees of freedom: displacement, velocity, acceleration
+/// (written on the last step of a call only), external forces (zeroed once read, ready for the next step), internal
+/// forces (the elastic, friction and damping forces: read, and zeroed with `zero_internal`), inverse masses and the
+/// steady load (empty if there is none).
+pub struct UpdateSlices<'a> {
+    pub(super) u: &'a mut [f64],
+    pub(super) v: &'a mut [f64],
+    pub(super) acc: &'a mut [f64],
+    pub(super) fe: &'a mut [f64],
+    pub(super) fi: &'a mut [f64],
+    pub(super) w: &'a [f64],
+    pub(super) steady: &'a [f64],
+}
+
+impl<'a> UpdateSlices<'a> {
+    /// No degrees of freedom.
+    pub fn empty() -> Self {
+        Self { u: &mut [], v: &mut [], acc: &mut [], fe: &mut [], fi: &mut [], w: &[], steady: &[] }
+    }
+
+    /// Number of degrees of freedom.
+    pub fn len(&self) -> usize {
+        self.u.len()
+    }
+
+    /// Whether the range is empty.
+    pub fn is_empty(&self) -> bool {
+        self.u.is_empty()
+    }
+
+    /// The first `k` degrees of freedom and the rest.
+    pub fn split_at(self, k: usize) -> (Self, Self) {
+        let (u0, u1) = self.u.split_at_mut(k);
+        let (v0, v1) = self.v.split_at_mut(k);
+        let (a0, a1) = self.acc.split_at_mut(k);
+        let (e0, e1) = self.fe.split_at_mut(k);
+        let (i0, i1) = self.fi.split_at_mut(k);
+        let (w0, w1) = self.w.split_at(k);
+        let (s0, s1) = if self.steady.is_empty() { (self.steady, self.steady) } else { self.steady.split_at(k) };
+        (Self { u: u0, v: v0, acc: a0, fe: e0, fi: i0, w: w0, steady: s0 }, Self { u: u1, v: v1, acc: a1, fe: e1, fi: i1, w: w1, steady: s1 })
+    }
+
+    /// The range cut into consecutive pieces of `size` (the last may be shorter).
+    pub fn chunks(self, size: usize) -> Vec<Self> {
+        let mut out = Vec::with_capacity(self.len().div_ceil(size.max(1)));
+        let mut rest = self;
+        while rest.len() > size {
+            let (head, tail) = rest.split_at(size);
+            out.push(head);
+            rest = tail;
+        }
+        if !rest.is_empty() {
+            out.push(rest);
+        }
+        out
+    }
+
+    /// The displacements u_n [m, rad] (the update has not yet run on this range).
+    pub fn displacements(&self) -> &[f64] {
+        self.u
+    }
+
+    /// The velocities u̇_{n−½} [m/s, rad/s].
+    pub fn velocities(&self) -> &[f64] {
+        self.v
+    }
+
+    /// The internal forces, to which the structure adds its forces [N, N·m].
+    pub fn internal_forces(&mut self) -> &mut [f64] {
+        self.fi
+    }
+
+    /// The displacements (read) and the internal forces (to add to) together.
+    pub fn displacements_and_forces(&mut self) -> (&[f64], &mut [f64]) {
+        (self.u, self.fi)
+    }
+
+    /// The displacements and velocities (read) and the internal forces (to add to) together.
+    pub fn state_and_forces(&mut self) -> (&[f64], &[f64], &mut [f64]) {
+        (self.u, self.v, self.fi)
+    }
+}
+
+/// The sums of an update over a range: F·Δu_n (work behind), F·Δu_{n+1} (work ahead) and the kinetic energy
+/// ½m·u̇_{n−½}·u̇_{n+½} [J], F the external forces plus the steady load.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct UpdateSums {
+    pub(super) behind: f64,
+    pub(super) ahead: f64,
+    pub(super) kinetic: f64,
+}
+
+impl UpdateSums {
+    /// The sums of two ranges (`self` first).
+    pub fn then(self, other: Self) -> Self {
+        Self { behind: self.behind + other.behind, ahead: self.ahead + other.ahead, kinetic: self.kinetic + other.kinetic }
+    }
+
+    /// Sums of consecutive ranges, added in their order.
+    pub fn total(parts: impl IntoIterator<Item = Self>) -> Self {
+        parts.into_iter().fold(Self::default(), Self::then)
+    }
+}
+
+/// One step's node update, handed to [`super::Structure::forces_and_update`]: [`Self::apply`] it once to every
+/// degree of freedom after all of its forces have been added.
+#[derive(Clone, Copy)]
+pub struct NodeUpdate {
+    pub(super) pass: Pass,
+    /// Whether the update zeroes the internal forces it read (the fused loops accumulate into zeroed forces).
+    pub(super) zero_internal: bool,
+}
+
+impl NodeUpdate {
+    /// Update the range `s` and return its sums; if the update was made to zero the internal forces, they are left zero.
+    pub fn apply(&self, mut s: UpdateSlices<'_>) -> UpdateSums {
+        #[cfg(target_arch = "x86_64")]
+        let sums = if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, the only feature `update_avx2` is compiled for.
+            unsafe { self.pass.update_avx2(&mut s) }
+        } else {
+            self.pass.update_any(&mut s)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let sums = self.pass.update_any(&mut s);
+        if self.zero_internal {
+            s.fi.fill(0.0);
+        }
+        let total = |l: &[f64; LANES]| (l[0] + l[1]) + (l[2] + l[3]);
+        UpdateSums { behind: total(&sums[0]) * self.pass.shift, ahead: total(&sums[1]) * self.pass.dt, kinetic: total(&sums[2]) }
+    }
+}
+
+/// One chunk of the state the update writes: displacement, velocity, acceleration.
+type StateChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a mut [f64]);
+
+/// One chunk of what the update reads: external and internal forces, inverse masses.
+type ForceChunk<'a> = ((&'a mut [f64], &'a [f64]), &'a [f64]);
+
+/// What one step's node update needs besides the vectors.
+#[derive(Clone, Copy)]
+pub(super) struct Pass {
+    /// Velocity step: Δt, or ½Δt on the first step.
+    pub(super) half: f64,
+    pub(super) dt: f64,
+    /// Δu_n/u̇_{n−½}: Δt, zero before the first step.
+    pub(super) shift: f64,
+    /// Whether the kinetic energy is evaluated.
+    pub(super) account: bool,
+    pub(super) first: bool,
+    /// Whether the accelerations are written.
+    pub(super) last: bool,
+}
+
+/// Lanes of the update's partial sums: element i of a chunk adds to lane i mod 4, the lanes are summed in a fixed
+/// order, so the sums do not depend on the thread count and the loop vectorises (one running sum would chain every
+/// addition on the one before).
+const LANES: usize = 4;
+
+/// The update's sums over a chunk, per lane: F_n·Δu_n/Δt, F_n·u̇_{n+½}, kinetic energy.
+type LaneSums = [[f64; LANES]; 3];
+
+impl Pass {
+    /// [`Self::update_any`] compiled for AVX2 (four lanes in one register).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn update_avx2(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
+        self.update_any(s)
+    }
+
+    /// The update with the step's options as constants, so each variant is a branch-free loop.
+    #[inline(always)]
+    fn update_any(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
+        let (state, forces, steady) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &*s.fi), s.w), s.steady);
+        match (!steady.is_empty(), self.account, self.last) {
+            (false, false, false) => self.update::<false, false, false>(state, forces, steady),
+            (false, false, true) => self.update::<false, false, true>(state, forces, steady),
+            (false, true, false) => self.update::<false, true, false>(state, forces, steady),
+            (false, true, true) => self.update::<false, true, true>(state, forces, steady),
+            (true, false, false) => self.update::<true, false, false>(state, forces, steady),
+            (true, false, true) => self.update::<true, false, true>(state, forces, steady),
+            (true, true, false) => self.update::<true, true, false>(state, forces, steady),
+            (true, true, true) => self.update::<true, true, true>(state, forces, steady),
+        }
+    }
+
+    /// u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½}, the external forces zeroed once read —
+    /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
+    /// remainder as a shorter group.
+    #[inline(always)]
+    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> LaneSums {
+        let len = u.len();
+        let whole = len / LANES * LANES;
+        let mut sums: LaneSums = [[0.0; LANES]; 3];
+        let (u4, u_rest) = u.split_at_mut(whole);
+        let (v4, v_rest) = v[..len].split_at_mut(whole);
+        let (fe4, fe_rest) = fe[..len].split_at_mut(whole);
+        let (fi4, fi_rest) = fi[..len].split_at(whole);
+        let (w4, w_rest) = w[..len].split_at(whole);
+        let none: &[f64] = &[];
+        let (s4, s_rest) = if STEADY { steady[..len].split_at(whole) } else { (none, none) };
+        let (a4, a_rest) = if LAST { acc[..len].split_at_mut(whole) } else { (&mut [][..], &mut [][..]) };
+        let (u4, v4, fe4) = (u4.as_chunks_mut::<LANES>().0, v4.as_chunks_mut::<LANES>().0, fe4.as_chunks_mut::<LANES>().0);
+        let (fi4, w4, s4) = (fi4.as_chunks::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
+        let a4 = a4.as_chunks_mut::<LANES>().0;
+        for k in 0..u4.len() {
+            let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
+            let acc = if LAST { Some(&mut a4[k]) } else { None };
+            self.group::<STEADY, ACCOUNT, LAST>(&mut u4[k], &mut v4[k], &mut fe4[k], &fi4[k], &w4[k], steady, acc, &mut sums);
+        }
+        // The remainder (fewer than four) padded to a group: the padding has no mass (w = 0) and no force.
+        let rest = len - whole;
+        if rest > 0 {
+            let pad = |x: &[f64]| -> [f64; LANES] { std::array::from_fn(|l| if l < rest { x[l] } else { 0.0 }) };
+            let (mut u, mut v, mut fe) = (pad(u_rest), pad(v_rest), pad(fe_rest));
+            let (fi, w) = (pad(fi_rest), pad(w_rest));
+            let steady = if STEADY { pad(s_rest) } else { [0.0; LANES] };
+            let mut a = [0.0; LANES];
+            self.group::<STEADY, ACCOUNT, LAST>(&mut u, &mut v, &mut fe, &fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
+            for l in 0..rest {
+                u_rest[l] = u[l];
+                v_rest[l] = v[l];
+                fe_rest[l] = fe[l];
+                if LAST {
+                    a_rest[l] = a[l];
+                }
+            }
+        }
+        sums
+    }
+
+    /// One group of [`LANES`] degrees of freedom, lane l adding to the sums' lane l.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)] // the state and force lanes of one group, as the update splits them
+    fn group<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(
+        &self,
+        u: &mut [f64; LANES],
+        v: &mut [f64; LANES],
+        fe: &mut [f64; LANES],
+        fi: &[f64; LANES],
+        w: &[f64; LANES],
+        steady: &[f64; LANES],
+        acc: Option<&mut [f64; LANES]>,
+        sums: &mut LaneSums,
+    ) {
+        let f: [f64; LANES] = std::array::from_fn(|l| if STEADY { fe[l] + steady[l] } else { fe[l] });
+        let a: [f64; LANES] = std::array::from_fn(|l| (f[l] - fi[l]) * w[l]);
+        let old = *v;
+        let new: [f64; LANES] = std::array::from_fn(|l| old[l] + self.half * a[l]);
+        for l in 0..LANES {
+            sums[0][l] += f[l] * old[l];
+            sums[1][l] += f[l] * new[l];
+            if ACCOUNT {
+                let m = if w[l] > 0.0 { 1.0 / w[l] } else { 0.0 };
+                sums[2][l] += 0.5 * m * if self.first { old[l] * old[l] } else { old[l] * new[l] };
+            }
+            fe[l] = 0.0;
+            v[l] = new[l];
+            u[l] += self.dt * new[l];
+        }
+        if let Some(acc) = acc {
+            *acc = a;
+        }
+    }
+}

@@ -258,8 +258,8 @@ impl Solid {
     /// The element forces added to the internal forces of `s` (the solid's degrees of freedom, 3 per node, which
     /// may already hold other forces), each node updated by `update` as soon as its element forces are complete
     /// ([`Block::complete`]): nodes outside every block first, each block's after its elements (blocks in parallel if
-    /// [`Solid::parallel`]). Returns the stored energies (with `ENERGY`; zero otherwise) and the update's sums, added
-    /// in node order of the ranges.
+    /// [`Solid::parallel`]). Returns the stored energies (with `ENERGY`; zero otherwise) and the update's sums (the
+    /// gaps' first, then the blocks' in order: the same for any number of threads).
     pub fn add_forces_and_update<const ENERGY: bool>(&self, s: UpdateSlices<'_>, update: &NodeUpdate) -> (InternalEnergy, UpdateSums) {
         use rayon::prelude::*;
         let mut gaps = Vec::with_capacity(self.blocks.len() + 1);

@@ -67,27 +67,13 @@ impl<'a> UpdateSlices<'a> {
         out
     }
 
-    /// The displacements u_n [m, rad] (the update has not yet run on this range).
-    pub fn displacements(&self) -> &[f64] {
-        self.u
-    }
-
-    /// The velocities u̇_{n−½} [m/s, rad/s].
-    pub fn velocities(&self) -> &[f64] {
-        self.v
-    }
-
-    /// The internal forces, to which the structure adds its forces [N, N·m].
-    pub fn internal_forces(&mut self) -> &mut [f64] {
-        self.fi
-    }
-
-    /// The displacements (read) and the internal forces (to add to) together.
+    /// The displacements u_n (read; the update has not yet run on this range) and the internal forces (to add to)
+    /// together [m, rad; N, N·m].
     pub fn displacements_and_forces(&mut self) -> (&[f64], &mut [f64]) {
         (self.u, self.fi)
     }
 
-    /// The displacements and velocities (read) and the internal forces (to add to) together.
+    /// The displacements u_n and velocities u̇_{n−½} (read) and the internal forces (to add to) together.
     pub fn state_and_forces(&mut self) -> (&[f64], &[f64], &mut [f64]) {
         (self.u, self.v, self.fi)
     }

@@ -196,18 +196,17 @@ impl SubstructuredPattern {
         let unchanged = |(own, coupling, old): &(Vec<f64>, Vec<f64>, Option<PartFactor>)| old.as_ref().is_some_and(|o| o.values == *own && o.coupling_values == *coupling);
         let (kept, changed): (Vec<_>, Vec<_>) = inputs.into_iter().enumerate().partition(|(_, i)| unchanged(i));
         let refactorised = changed.len();
-        let par = Par::Seq;
         let fresh: Vec<(usize, PartFactor)> = changed
             .into_par_iter()
             .map(|(j, (own, coupling_values, old))| {
                 let part = &p.parts[j];
                 let k = SparseColMat::new_from_argsort(part.symbolic.clone(), &part.argsort, &own).map_err(|e| format!("part {j}: {e:?}"))?;
-                let factor = part.llt.refactorise_in(old.map(|o| o.factor), k.as_ref(), par).map_err(|e| format!("part {j} of {}: {e}", p.parts.len()))?;
+                let factor = part.llt.refactorise_in(old.map(|o| o.factor), k.as_ref(), Par::Seq).map_err(|e| format!("part {j} of {}: {e}", p.parts.len()))?;
                 let mut b = Mat::<f64>::zeros(part.dofs.len(), part.coupled.len());
                 for (&(r, i, _), v) in part.coupling.iter().zip(&coupling_values) {
                     b[(r, i)] += v;
                 }
-                let z = factor.solve_in(b.as_ref(), par);
+                let z = factor.solve_in(b.as_ref(), Par::Seq);
                 let c = part.coupled.len();
                 let mut contribution = nalgebra::DMatrix::<f64>::zeros(c, c);
                 for (&(r, i, _), v) in part.coupling.iter().zip(&coupling_values) {

@@ -27,14 +27,13 @@
 //! Cholesky factor in the nested-dissection order of its node graph, and the units meet only at one rail node per rail
 //! between them (120 interface unknowns on the 124.7 m track, a dense Schur complement). A status change refactorises
 //! only the units whose contacts changed (several in parallel), the factorisation is kept from one load step to the
-//! next, and a solve skips the units whose out-of-balance force is negligible. On the paper-class mesh (factors of 2.64e8
-//! values in all) one unit refactorises in 1.9 s and all eleven in 5.7 s (the global factor took 24–25 s), a solve
-//! takes 0.25 s (1.2–1.4 s), and 0.06 s with one unit loaded (`cargo run --release -p track-solver --example
-//! factorisation`); the 10 m / 10 mm
-//! implicit preload took 93.3 s with the secant springs below (109.5 s without; 1042 s with one global factor), most
-//! passes refactorising two units. The skip
-//! seldom applies to the equilibrium iterations — friction slips at the edges of every unit, so each carries an
-//! out-of-balance force above the threshold (traced) — but it does to the low-rank updates' columns. When at most
+//! next, and a solve skips the units whose out-of-balance force is negligible. On the paper-class mesh (factors of
+//! 2.64e8 values in all) one unit refactorises in 1.9 s and all eleven in 5.7 s (the global factor took 24–25 s), a
+//! solve takes 0.25 s (1.2–1.4 s), and 0.06 s with one unit loaded (`cargo run --release -p track-solver --example
+//! factorisation`); the 10 m / 10 mm implicit preload took 93.3 s with the secant springs below (109.5 s without;
+//! 1042 s with one global factor), most passes refactorising two units. The skip seldom applies to the equilibrium
+//! iterations — friction slips at the edges of every unit, so each carries an out-of-balance force above the
+//! threshold (traced) — but it does to the low-rank updates' columns. When at most
 //! `LOW_RANK_CONTACTS` contacts differ from the factorised status, the factor is kept and the solves go through a
 //! Woodbury update of rank ≤ 3 per changed contact (`track/low_rank.rs`).
 
@@ -267,8 +266,7 @@ impl StaticSolver {
     /// it slips; at least `SECANT_FLOOR`), so K follows the slipping contacts without refactorising more units.
     fn secant_springs(&self, t: &SlabTrack, closed: &[bool], at: Option<&[bool]>, mut tangential: Vec<f64>, history: Option<&[f64]>, start: &[f64]) -> Vec<f64> {
         let Some(history) = history else { return tangential };
-        let units = self.unit_of_contact.iter().max().map_or(0, |m| m + 1);
-        let mut refactorised = vec![at.is_none(); units];
+        let mut refactorised = vec![at.is_none(); self.pattern.parts()];
         if let Some(at) = at {
             for c in 0..closed.len() {
                 if closed[c] != at[c] {

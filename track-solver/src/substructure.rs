@@ -126,44 +126,86 @@ impl SubstructuredPattern {
                 (None, None) => interface_entries.push((local[r], local[c], e)),
             }
         }
-        let parts: Vec<PartPattern> = dofs
+        // Each part's local pattern and node numbering; parts with the same pattern and numbering (the repeated
+        // plate units of a track) share one ordering and symbolic factorisation.
+        struct Local {
+            dofs: Vec<usize>,
+            indices: Vec<Pair<usize, usize>>,
+            symbolic: SymbolicSparseColMat<usize>,
+            argsort: Argsort<usize>,
+            nodes: Vec<usize>,
+        }
+        let locals: Vec<Local> = dofs
             .into_par_iter()
-            .zip(part_entries)
-            .zip(coupling)
-            .map(|((dofs, part_entries), coupling)| {
+            .zip(&part_entries)
+            .map(|(dofs, part_entries)| {
                 let m = dofs.len();
                 let indices: Vec<Pair<usize, usize>> = part_entries.iter().map(|&(r, c, _)| Pair { row: r, col: c }).collect();
                 let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(m, m, &indices)
                     .map_err(|e| TrackError::Solver { what: "assembling a part's pattern", why: format!("{e:?}") })?;
+                // The part's nodes renumbered from 0 up in the order of its (increasing) degrees of freedom.
+                let mut nodes: Vec<usize> = Vec::with_capacity(m);
+                let mut last: Option<(usize, usize)> = None;
+                for &d in &dofs {
+                    let id = match last {
+                        Some((global, local)) if global == node_of(d) => local,
+                        Some((_, local)) => local + 1,
+                        None => 0,
+                    };
+                    last = Some((node_of(d), id));
+                    nodes.push(id);
+                }
+                Ok(Local { dofs, indices, symbolic, argsort, nodes })
+            })
+            .collect::<Result<_, TrackError>>()?;
+        let same = |a: &Local, b: &Local| {
+            a.dofs.len() == b.dofs.len()
+                && a.symbolic.col_ptr() == b.symbolic.col_ptr()
+                && a.symbolic.row_idx() == b.symbolic.row_idx()
+                && a.nodes == b.nodes
+        };
+        let first_alike: Vec<usize> = (0..locals.len()).map(|j| (0..j).find(|&i| same(&locals[i], &locals[j])).unwrap_or(j)).collect();
+        let distinct: Vec<usize> = (0..locals.len()).filter(|&j| first_alike[j] == j).collect();
+        let analysed: Vec<SymbolicFactor> = distinct
+            .par_iter()
+            .map(|&j| {
+                let local = &locals[j];
                 let ordering = if nested_dissection {
-                    // The part's nodes renumbered from 0 up in the order of its (increasing) degrees of freedom.
-                    let mut node: Vec<(usize, usize)> = Vec::with_capacity(m);
-                    for &d in &dofs {
-                        let id = match node.last() {
-                            Some(&(last_global, last_local)) if last_global == node_of(d) => last_local,
-                            Some(&(_, last_local)) => last_local + 1,
-                            None => 0,
-                        };
-                        node.push((node_of(d), id));
-                    }
-                    Ordering::Given(crate::ordering::nested_dissection(m, indices.iter().map(|p| (p.row, p.col)), |k| node[k].1)?)
+                    let m = local.dofs.len();
+                    Ordering::Given(crate::ordering::nested_dissection(m, local.indices.iter().map(|p| (p.row, p.col)), |k| local.nodes[k])?)
                 } else {
                     Ordering::MinimumDegree
                 };
-                let llt = SymbolicFactor::new(symbolic.as_ref(), &ordering)?;
+                SymbolicFactor::new(local.symbolic.as_ref(), &ordering)
+            })
+            .collect::<Result<_, TrackError>>()?;
+        let parts: Vec<PartPattern> = locals
+            .into_iter()
+            .zip(part_entries)
+            .zip(coupling)
+            .enumerate()
+            .map(|(j, ((local, part_entries), coupling))| {
+                let llt = analysed[distinct.binary_search(&first_alike[j]).expect("every part's representative is analysed")].clone();
                 let mut coupled: Vec<usize> = coupling.iter().map(|&(_, i, _)| i).collect();
                 coupled.sort_unstable();
                 coupled.dedup();
                 let coupling = coupling.iter().map(|&(r, i, e)| (r, coupled.binary_search(&i).expect("collected above"), e)).collect();
-                Ok(PartPattern { dofs, symbolic, argsort, llt, entries: part_entries.iter().map(|&(_, _, e)| e).collect(), coupled, coupling })
+                let Local { dofs, symbolic, argsort, .. } = local;
+                PartPattern { dofs, symbolic, argsort, llt, entries: part_entries.iter().map(|&(_, _, e)| e).collect(), coupled, coupling }
             })
-            .collect::<Result<_, TrackError>>()?;
+            .collect();
         Ok(Self { inner: Arc::new(Pattern { n, parts, interface, interface_entries }) })
     }
 
     /// Number of parts.
     pub fn parts(&self) -> usize {
         self.inner.parts.len()
+    }
+
+    /// Number of distinct part patterns, each ordered and factorised symbolically once (parts alike share them).
+    pub fn distinct_parts(&self) -> usize {
+        let parts = &self.inner.parts;
+        (0..parts.len()).filter(|&j| (0..j).all(|i| !parts[i].llt.shares_analysis(&parts[j].llt))).count()
     }
 
     /// Number of interface unknowns.

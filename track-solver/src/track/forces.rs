@@ -73,6 +73,12 @@ impl SlabTrack {
         u[3 * self.support[i].node + 2] - self.surface[i]
     }
 
+    /// Which contacts are closed (gap ≤ 0) at displacements `u`: isolation pairs, then support nodes — the order of
+    /// the static solver's contact status ([`super::statics`]).
+    pub fn contact_status(&self, u: &[f64]) -> Vec<bool> {
+        (0..self.isolation.len()).map(|i| self.isolation_gap_of(u, i) <= 0.0).chain((0..self.support.len()).map(|i| self.support_gap_of(u, i) <= 0.0)).collect()
+    }
+
     /// Forces of everything but friction, with the contacts acting as `mode` says.
     pub(crate) fn elastic_forces(&self, u: &[f64], f: &mut [f64], mode: ContactMode) -> StoredEnergy {
         self.elastic_forces_with(u, f, mode, true)

@@ -6,13 +6,16 @@
 //! - [`layout`]: where the components sit and the grids;
 //! - [`model`]: the assembled model and its links;
 //! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping);
-//! - [`contacts`]: the interface passes, plate by plate in parallel.
+//! - [`contacts`]: the interface passes, plate by plate in parallel;
+//! - [`preload`]: the frost-heave preload, explicit and implicit ([`statics`]), with [`predictor`] for fine meshes;
+//! - [`variants`]: the paper's no-frost case and Models A, B, C from the preload.
 
 pub mod contacts;
 pub mod forces;
 pub mod layout;
 pub mod model;
 pub mod params;
+pub mod predictor;
 pub mod preload;
 pub mod probes;
 mod low_rank;

@@ -19,6 +19,7 @@
 use wheel_rail::heave::HeaveShape;
 
 use super::model::{Component, SlabTrack};
+use super::predictor::StatusPredictor;
 use super::statics::{Equilibrium, StaticSolver};
 use crate::error::TrackError;
 use crate::integrator::{Checks, ExplicitState, Structure};
@@ -96,13 +97,41 @@ pub fn check_heave(track: &SlabTrack, heave: &dyn HeaveShape) -> Result<(), Trac
 }
 
 /// The implicit preload: gravity, then the heave in `increments` equal steps, each converged to `tolerance`
-/// (largest out-of-balance force / largest load). Returns the gravity and the heaved equilibria; leaves the heave
-/// on the track's surface.
+/// (largest out-of-balance force / largest load), with the contact status predicted as
+/// [`StatusPredictor::for_track`] chooses. Returns the gravity and the heaved equilibria; leaves the heave on the
+/// track's surface.
 pub fn implicit(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: usize, tolerance: f64) -> Result<(Equilibrium, Equilibrium), TrackError> {
+    let predictor = StatusPredictor::for_track(track);
+    implicit_with(track, heave, increments, tolerance, predictor)
+}
+
+/// [`implicit`] with the heave increments' first contact status taken as `predictor` says ([`super::predictor`]).
+pub fn implicit_with(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: usize, tolerance: f64, predictor: StatusPredictor) -> Result<(Equilibrium, Equilibrium), TrackError> {
     check_heave(track, heave)?;
     if increments == 0 {
         return Err(TrackError::InvalidParameter { name: "heave increments", value: 0.0, range: "≥ 1" });
     }
+    let predicted = match predictor {
+        StatusPredictor::Previous => Vec::new(),
+        StatusPredictor::Coarse(mesh) => super::predictor::predicted_status(track, heave, increments, tolerance, &mesh)?,
+    };
+    let (settled, state, _) = heave_path(track, heave, increments, tolerance, &predicted)?;
+    Ok((settled, state))
+}
+
+/// The implicit load path: gravity on the flat subgrade, then the heave in `increments` equal steps. With
+/// `predicted` (the status at the end of gravity and of each increment, from a coarser mesh: [`super::predictor`]),
+/// increment k starts from the predicted status where the heave has changed the prediction (at increment k or
+/// before), and from the status of the previous equilibrium elsewhere. Returns the gravity and the heaved equilibria (the
+/// latter with the iterations and factorisations of all heave increments) and the contact status at the end of
+/// gravity and of each increment.
+pub(super) fn heave_path(
+    track: &mut SlabTrack,
+    heave: &dyn HeaveShape,
+    increments: usize,
+    tolerance: f64,
+    predicted: &[Vec<bool>],
+) -> Result<(Equilibrium, Equilibrium, Vec<Vec<bool>>), TrackError> {
     track.set_surface(|_| 0.0);
     let loads = track.gravity_loads();
     let target: Vec<f64> = track.support.iter().map(|s| heave.elevation(track.solid.coordinates[s.node][0])).collect();
@@ -110,18 +139,29 @@ pub fn implicit(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: usize
     let settled = solver.solve(track, &loads, &Equilibrium::at_rest(track), tolerance)?;
     let mut state = settled.clone();
     let (mut iterations, mut factorisations) = (0, 0);
+    let mut status = vec![track.contact_status(&settled.displacement)];
     for step in 1..=increments {
         let r = step as f64 / increments as f64;
         for (s, z) in track.surface.iter_mut().zip(&target) {
             *s = r * z;
         }
-        state = solver.solve(track, &loads, &state, tolerance)?;
+        let start = predicted.get(step).map(|after| {
+            let mut status = track.contact_status(&state.displacement);
+            for (c, s) in status.iter_mut().enumerate() {
+                if predicted[1..=step].iter().any(|p| p[c] != predicted[0][c]) {
+                    *s = after[c];
+                }
+            }
+            status
+        });
+        state = solver.solve_predicted(track, &loads, &state, tolerance, start.as_deref())?;
         iterations += state.iterations;
         factorisations += state.factorisations;
+        status.push(track.contact_status(&state.displacement));
     }
     state.iterations = iterations;
     state.factorisations = factorisations;
-    Ok((settled, state))
+    Ok((settled, state, status))
 }
 
 /// Kinetic/stored energy and residual/load of an explicit state.

@@ -323,12 +323,20 @@ impl StaticSolver {
     /// Solve one load step of `t` (the track the solver was built for): loads `f` on its current subgrade surface, from the equilibrium `from`; the
     /// largest out-of-balance force at the end is ≤ `tolerance` × the largest load.
     pub fn solve(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium, tolerance: f64) -> Result<Equilibrium, TrackError> {
+        self.solve_predicted(t, f, from, tolerance, None)
+    }
+
+    /// [`Self::solve`] with the first status pass taking the contact status `predicted` (isolation pairs, then support
+    /// nodes; true: closed) instead of the status of `from` — a guess from a coarser mesh
+    /// ([`super::predictor`]). The passes after it judge the status from the displacements as always, so a prediction
+    /// changes how many passes the step takes, not the equilibrium it converges to.
+    pub fn solve_predicted(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium, tolerance: f64, predicted: Option<&[bool]>) -> Result<Equilibrium, TrackError> {
         self.check(t, f, from)?;
+        if let Some(p) = predicted.filter(|p| p.len() != t.isolation.len() + t.support.len()) {
+            return Err(TrackError::InvalidParameter { name: "predicted contact status length", value: p.len() as f64, range: "the track's isolation pairs plus support nodes" });
+        }
         let n = self.dofs;
         let ni = t.isolation.len();
-        let closed_of = |u: &[f64]| -> Vec<bool> {
-            (0..ni).map(|c| t.isolation_gap_of(u, c) <= 0.0).chain((0..t.support.len()).map(|c| t.support_gap_of(u, c) <= 0.0)).collect()
-        };
         // A closed contact that pulls opens; an open one that penetrates closes — by more than `tolerance` × the
         // largest displacement, so contacts at the edge of the contact zone do not chatter on nanometres (measured
         // on the paper-class mesh: passes flipping 2–3 contacts with |gap| < 1e-9 m, 15 s each). The status error
@@ -344,7 +352,10 @@ impl StaticSolver {
         };
         let load = f.iter().fold(0.0f64, |m, v| m.max(v.abs())).max(f64::MIN_POSITIVE);
         let mut u = from.displacement.clone();
-        let mut closed = closed_of(&u);
+        let mut closed = match predicted {
+            Some(p) => p.to_vec(),
+            None => t.contact_status(&u),
+        };
         let (mut iterations, mut factorisations) = (0, 0);
         let started = std::time::Instant::now();
         let mut force = vec![0.0; n];

@@ -34,7 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let local: Vec<f64> = load.iter().zip(&x).map(|(f, x)| if *x > a && *x < b { *f } else { 0.0 }).collect();
     println!("{mesh} track: {} degrees of freedom, {} contacts", track.masses_len(), closed.len());
     println!(
-        "| order | parts (distinct patterns) | interface | factor values | symbolic [s] | numeric [s] | one unit refactorised [s] | solve [s] | solve, one unit loaded [s] |"
+        "| order | parts (distinct patterns) | interface | factor values | symbolic [s] | numeric [s] (units factorised) | one unit refactorised [s] | solve [s] | solve, one unit loaded [s] |"
     );
     println!("|---|---|---|---|---|---|---|---|---|");
     for (name, nd) in [("nested dissection (METIS)", true), ("approximate minimum degree (faer)", false)] {
@@ -44,6 +44,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let started = Instant::now();
         let factor = solver.factorise_status(&track, &closed, None)?;
         let numeric = started.elapsed().as_secs_f64();
+        let factorised = factor.factorised();
         let started = Instant::now();
         let u = factor.solve_vector(&load);
         let solve = started.elapsed().as_secs_f64();
@@ -55,11 +56,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let solve_local = started.elapsed().as_secs_f64();
         let sag = u.iter().fold(0.0f64, |m, v| m.min(*v));
         println!(
-            "| {name} | {} ({}) | {} | {} | {symbolic:.2} | {numeric:.2} | {one:.2} ({} part) | {solve:.3} | {solve_local:.3} | (lowest displacement {sag:.6e} m)",
+            "| {name} | {} ({}) | {} | {} | {symbolic:.2} | {numeric:.2} ({}) | {one:.2} ({} part) | {solve:.3} | {solve_local:.3} | (lowest displacement {sag:.6e} m)",
             solver.pattern().parts(),
             solver.pattern().distinct_parts(),
             solver.pattern().interface_len(),
             solver.factor_len(),
+            factorised,
             factor.refactorised()
         );
     }

@@ -111,6 +111,17 @@ impl SymbolicFactor {
 }
 
 impl Factor {
+    /// A copy of this factor, in the storage of `old` where it is a factor of the same analysis.
+    pub fn copy_into(&self, old: Option<Factor>) -> Factor {
+        match old {
+            Some(mut f) if Arc::ptr_eq(&f.symbolic, &self.symbolic) => {
+                f.values.copy_from_slice(&self.values);
+                f
+            }
+            _ => self.clone(),
+        }
+    }
+
     /// Solve K·X = B for every column of `b`.
     pub fn solve(&self, b: MatRef<'_, f64>) -> Mat<f64> {
         self.solve_in(b, faer::get_global_parallelism())

@@ -11,6 +11,10 @@
 //! graph); S is small and factorised dense. Two things make this worth its bookkeeping where one global factor
 //! would do the same arithmetic:
 //! - a refactorisation refactorises only the parts whose values changed (and their Z_j), the others keep theirs;
+//! - parts alike — the same local pattern, node numbering and coupling structure, as the repeated plate units of a
+//!   track — are ordered and analysed once, and where their values are also equal (to rounding, `ALIKE`) factorised
+//!   once: on the paper-class track 3 analyses for 11 units, and 3 factorisations instead of 11 with every contact
+//!   closed (`cargo run --release -p track-solver --example factorisation`);
 //! - a solve skips the factor of every part whose load is negligible (there u_j = −Z_j·u_Γ, a dense product).
 //!
 //! On the slab track the parts are the plate units, which couple only through the rails ([`crate::track::statics`]);
@@ -52,6 +56,9 @@ struct PartPattern {
     coupled: Vec<usize>,
     /// Coupling entries: (local row, index into `coupled`, input entry).
     coupling: Vec<(usize, usize, usize)>,
+    /// The first part with this part's analysis and coupling structure (itself if none before it): parts of one
+    /// class with equal values have equal factors, Z_j and contributions.
+    class: usize,
 }
 
 /// A numeric factorisation of a [`SubstructuredPattern`].
@@ -61,6 +68,8 @@ pub struct SubstructuredFactor {
     parts: Vec<PartFactor>,
     schur: nalgebra::Cholesky<f64, nalgebra::Dyn>,
     refactorised: usize,
+    /// Of those, the parts factorised (the others copied an equal part's factor).
+    factorised: usize,
     /// Part solves done with this factorisation (one per part and call that had a load on it).
     part_solves: Arc<std::sync::atomic::AtomicUsize>,
 }
@@ -76,6 +85,13 @@ struct PartFactor {
     /// K_Γj·Z_j (coupled × coupled).
     contribution: nalgebra::DMatrix<f64>,
 }
+
+/// A part's values, its coupling values and its factor from before (to refactorise in its storage).
+type PartInput = (Vec<f64>, Vec<f64>, Option<PartFactor>);
+
+/// Largest relative difference, entry by entry, between the values of two parts of the same pattern that share
+/// one factorisation ([`SubstructuredPattern::factorise`]): rounding level, below the factorisation's own error.
+const ALIKE: f64 = 1e-12;
 
 impl SubstructuredPattern {
     /// Analyse the `n` × `n` symmetric pattern given by its lower-triangle `entries` (row ≥ column; repeats are
@@ -191,9 +207,17 @@ impl SubstructuredPattern {
                 coupled.dedup();
                 let coupling = coupling.iter().map(|&(r, i, e)| (r, coupled.binary_search(&i).expect("collected above"), e)).collect();
                 let Local { dofs, symbolic, argsort, .. } = local;
-                PartPattern { dofs, symbolic, argsort, llt, entries: part_entries.iter().map(|&(_, _, e)| e).collect(), coupled, coupling }
+                PartPattern { dofs, symbolic, argsort, llt, entries: part_entries.iter().map(|&(_, _, e)| e).collect(), coupled, coupling, class: j }
             })
             .collect();
+        let mut parts = parts;
+        let structure = |q: &PartPattern| q.coupling.iter().map(|&(r, i, _)| (r, i)).collect::<Vec<_>>();
+        for j in 0..parts.len() {
+            let class = (0..j).find(|&i| {
+                parts[i].llt.shares_analysis(&parts[j].llt) && parts[i].coupled.len() == parts[j].coupled.len() && structure(&parts[i]) == structure(&parts[j])
+            });
+            parts[j].class = class.unwrap_or(j);
+        }
         Ok(Self { inner: Arc::new(Pattern { n, parts, interface, interface_entries }) })
     }
 
@@ -229,18 +253,31 @@ impl SubstructuredPattern {
         };
         // Each part's values; the changed parts are refactorised in parallel, each sequentially (faer's own
         // parallelism made one plate unit's factorisation slower: 2.10 s against 1.86 s, `factorisation` example).
-        let inputs: Vec<(Vec<f64>, Vec<f64>, Option<PartFactor>)> = p
+        let inputs: Vec<PartInput> = p
             .parts
             .iter()
             .zip(old_parts.iter_mut())
             .map(|(part, old)| (part.entries.iter().map(|&e| values[e]).collect(), part.coupling.iter().map(|&(_, _, e)| values[e]).collect(), old.take()))
             .collect();
-        let unchanged = |(own, coupling, old): &(Vec<f64>, Vec<f64>, Option<PartFactor>)| old.as_ref().is_some_and(|o| o.values == *own && o.coupling_values == *coupling);
+        let unchanged = |(own, coupling, old): &PartInput| old.as_ref().is_some_and(|o| o.values == *own && o.coupling_values == *coupling);
         let (kept, changed): (Vec<_>, Vec<_>) = inputs.into_iter().enumerate().partition(|(_, i)| unchanged(i));
         let refactorised = changed.len();
-        let fresh: Vec<(usize, PartFactor)> = changed
+        // A changed part equal to an earlier changed one — the same class (analysis and coupling structure), and
+        // values and coupling equal to
+        // `ALIKE` relative, entry by entry, as the repeated plate units are under the same contact status (they differ
+        // by the rounding of their translated coordinates: ≈ 3e-13 on the paper-class track) — copies its factor
+        // instead of factorising again.
+        let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= ALIKE * x.abs().max(y.abs()));
+        let alike = |a: &(usize, PartInput), b: &(usize, PartInput)| {
+            p.parts[a.0].class == p.parts[b.0].class && close(&a.1 .0, &b.1 .0) && close(&a.1 .1, &b.1 .1)
+        };
+        let changed_parts: Vec<usize> = changed.iter().map(|(j, _)| *j).collect();
+        let copy_of: Vec<Option<usize>> = (0..changed.len()).map(|k| (0..k).find(|&i| alike(&changed[i], &changed[k]))).collect();
+        let (originals, copies): (Vec<_>, Vec<_>) = changed.into_iter().zip(copy_of).partition(|(_, of)| of.is_none());
+        let factorised = originals.len();
+        let fresh: Vec<(usize, PartFactor)> = originals
             .into_par_iter()
-            .map(|(j, (own, coupling_values, old))| {
+            .map(|((j, (own, coupling_values, old)), _)| {
                 let part = &p.parts[j];
                 let k = SparseColMat::new_from_argsort(part.symbolic.clone(), &part.argsort, &own).map_err(|e| format!("part {j}: {e:?}"))?;
                 let factor = part.llt.refactorise_in(old.map(|o| o.factor), k.as_ref(), Par::Seq).map_err(|e| format!("part {j} of {}: {e}", p.parts.len()))?;
@@ -259,6 +296,18 @@ impl SubstructuredPattern {
                 Ok((j, PartFactor { values: own, coupling_values, factor, z, contribution }))
             })
             .collect::<Result<_, String>>()?;
+        // The copies, each into its own old storage where it has one (`copy_of` indexes the changed parts).
+        let original_parts: Vec<usize> = fresh.iter().map(|(j, _)| *j).collect();
+        let copied: Vec<(usize, PartFactor)> = copies
+            .into_par_iter()
+            .map(|((j, (own, coupling_values, old)), of)| {
+                let source_part = changed_parts[of.expect("partitioned as a copy")];
+                let source = &fresh[original_parts.binary_search(&source_part).expect("a copy's original is factorised")].1;
+                let factor = source.factor.copy_into(old.map(|o| o.factor));
+                (j, PartFactor { values: own, coupling_values, factor, z: source.z.clone(), contribution: source.contribution.clone() })
+            })
+            .collect();
+        let fresh: Vec<(usize, PartFactor)> = fresh.into_iter().chain(copied).collect();
         let mut slots: Vec<Option<PartFactor>> = (0..p.parts.len()).map(|_| None).collect();
         for (j, (_, _, old)) in kept {
             slots[j] = old;
@@ -283,7 +332,7 @@ impl SubstructuredPattern {
             }
         }
         let schur = nalgebra::Cholesky::new(s).ok_or_else(|| format!("the interface's Schur complement ({m} unknowns) is not positive definite"))?;
-        Ok(SubstructuredFactor { pattern: self.inner.clone(), parts, schur, refactorised, part_solves: Default::default() })
+        Ok(SubstructuredFactor { pattern: self.inner.clone(), parts, schur, refactorised, factorised, part_solves: Default::default() })
     }
 }
 
@@ -291,6 +340,12 @@ impl SubstructuredFactor {
     /// Parts refactorised by the factorisation that made this one (the others kept their factors).
     pub fn refactorised(&self) -> usize {
         self.refactorised
+    }
+
+    /// Parts numerically factorised by the factorisation that made this one: the refactorised ones less those that
+    /// copied the factor of an equal part.
+    pub fn factorised(&self) -> usize {
+        self.factorised
     }
 
     /// Part solves done with this factorisation so far (a diagnostic of the skipping).
@@ -468,6 +523,87 @@ mod tests {
             let column: Vec<f64> = x.col(c).iter().copied().collect();
             assert_close(&column, &global_solve(n, &e, &v, rhs), 1e-12);
         }
+    }
+
+    /// Columns of springs, `ny` nodes each, to ground and to their neighbours, all alike: interface columns at
+    /// `interfaces` (column numbers), the `nx` columns after each interface column up to the next one form a part.
+    fn alike_columns(nx: usize, ny: usize, interfaces: &[usize]) -> Partitioned {
+        let cols = interfaces.iter().max().map_or(0, |m| m + 1).max(nx + 1);
+        let n = cols * ny;
+        let id = |i: usize, j: usize| i * ny + j;
+        let (mut e, mut v) = (Vec::new(), Vec::new());
+        let mut spring = |a: usize, b: Option<usize>, k: f64| {
+            e.push(Pair { row: a, col: a });
+            v.push(k);
+            if let Some(b) = b {
+                e.push(Pair { row: b, col: b });
+                v.push(k);
+                e.push(Pair { row: a.max(b), col: a.min(b) });
+                v.push(-k);
+            }
+        };
+        for i in 0..cols {
+            for j in 0..ny {
+                spring(id(i, j), None, 0.1 + 0.01 * j as f64);
+                if i + 1 < cols {
+                    spring(id(i, j), Some(id(i + 1, j)), 3.0 + (j % 3) as f64);
+                }
+                if j + 1 < ny {
+                    spring(id(i, j), Some(id(i, j + 1)), 2.0);
+                }
+            }
+        }
+        let part = (0..n)
+            .map(|d| {
+                let i = d / ny;
+                if interfaces.contains(&i) {
+                    None
+                } else {
+                    Some(interfaces.iter().filter(|&&c| c < i).count().saturating_sub(usize::from(interfaces[0] == 0)))
+                }
+            })
+            .collect();
+        (n, e, v, part)
+    }
+
+    /// Two parts alike (same pattern, coupling structure and values) are factorised once and share the factor; the
+    /// solve equals a global factorisation's. Rounding-level differences (1e-14 relative) still share; a change in
+    /// one part refactorises it alone; parts coupled differently (one at both sides, one at one side) are never
+    /// shared.
+    #[test]
+    fn parts_alike_share_one_factorisation() {
+        let (n, e, mut v, part) = alike_columns(4, 5, &[0, 5, 10]);
+        let pattern = SubstructuredPattern::new(n, &e, &part, |d| d, true).unwrap();
+        assert_eq!((pattern.parts(), pattern.distinct_parts(), pattern.interface_len()), (2, 1, 15));
+        assert_eq!(pattern.inner.parts.iter().map(|q| q.class).collect::<Vec<_>>(), [0, 0]);
+        let b: Vec<f64> = (0..n).map(|i| ((i * 31 % 17) as f64 - 8.0) * 0.5).collect();
+        let f = pattern.factorise(&v, None).unwrap();
+        assert_eq!((f.refactorised(), f.factorised()), (2, 1));
+        assert_close(&f.solve_vector(&b), &global_solve(n, &e, &v, &b), 1e-12);
+        for (k, p) in e.iter().enumerate() {
+            if part[p.row] == Some(1) && part[p.col] == Some(1) {
+                v[k] *= 1.0 + 1e-14;
+            }
+        }
+        let f = pattern.factorise(&v, None).unwrap();
+        assert_eq!(f.factorised(), 1, "rounding-level differences share");
+        assert_close(&f.solve_vector(&b), &global_solve(n, &e, &v, &b), 1e-12);
+        for (k, p) in e.iter().enumerate() {
+            if p.row == p.col && part[p.row] == Some(1) {
+                v[k] *= 1.5;
+            }
+        }
+        let f = pattern.factorise(&v, Some(f)).unwrap();
+        assert_eq!((f.refactorised(), f.factorised()), (1, 1));
+        assert_close(&f.solve_vector(&b), &global_solve(n, &e, &v, &b), 1e-12);
+        let (n, e, v, part) = alike_columns(4, 5, &[4, 9]);
+        let pattern = SubstructuredPattern::new(n, &e, &part, |d| d, true).unwrap();
+        assert_eq!((pattern.parts(), pattern.distinct_parts(), pattern.interface_len()), (2, 1, 10));
+        assert_eq!(pattern.inner.parts.iter().map(|q| q.class).collect::<Vec<_>>(), [0, 1], "same analysis, other coupling");
+        let f = pattern.factorise(&v, None).unwrap();
+        assert_eq!(f.factorised(), 2, "one part coupled at both sides, the other at one");
+        let b: Vec<f64> = (0..n).map(|i| ((i * 31 % 17) as f64 - 8.0) * 0.5).collect();
+        assert_close(&f.solve_vector(&b), &global_solve(n, &e, &v, &b), 1e-12);
     }
 
     /// An entry between two parts, and a partition of the wrong length, are refused with the reason.

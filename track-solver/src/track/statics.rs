@@ -447,7 +447,7 @@ impl StaticSolver {
                     over(1e-6),
                     (0..ni).filter(|&c| now[c] != closed[c]).count(),
                     started.elapsed(),
-                    update.as_ref().map_or(format!("{} units refactorised", llt.refactorised()), |u| format!("low-rank update of rank {}", u.rank())),
+                    update.as_ref().map_or(format!("{} units refactorised ({} factorised)", llt.refactorised(), llt.factorised()), |u| format!("low-rank update of rank {}", u.rank())),
                     llt.part_solves(),
                 );
             }

@@ -62,9 +62,13 @@ pub(super) fn predicted_status(track: &SlabTrack, heave: &dyn HeaveShape, increm
         what: "contact-status prediction on a coarser mesh (StatusPredictor::Previous runs without it)",
         why: e.to_string(),
     };
+    let started = std::time::Instant::now();
     let mut coarse = SlabTrack::new(&parameters).map_err(why)?;
     let (_, _, status) = super::preload::heave_path(&mut coarse, heave, increments, tolerance, &[]).map_err(why)?;
     let nearest = nearest_contacts(&coarse, track);
+    if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
+        eprintln!("contact status predicted on the coarse mesh ({} contacts) in {:?}", coarse.isolation.len() + coarse.support.len(), started.elapsed());
+    }
     Ok(status.iter().map(|s| nearest.iter().map(|&c| s[c]).collect()).collect())
 }
 

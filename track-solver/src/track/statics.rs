@@ -229,7 +229,9 @@ impl StaticSolver {
     /// The stiffness values with the contacts `closed` (isolation pairs, then support nodes): a closed contact adds
     /// its normal and stick springs, an open one 1e-6 of the stick spring only (so K stays definite).
     fn values(&self, t: &SlabTrack, closed: &[bool], tangential: &[f64]) -> Vec<f64> {
-        let mut values = self.base.clone();
+        // Sized at once (at most nine entries per contact): growing it would copy the 3e8-byte constant part again.
+        let mut values = Vec::with_capacity(self.base.len() + 9 * closed.len());
+        values.extend_from_slice(&self.base);
         for (c, &is_closed) in closed.iter().enumerate() {
             for (_, lower, k) in Self::contact_springs(t, c, is_closed, tangential[c]) {
                 values.push(k);
@@ -363,8 +365,16 @@ impl StaticSolver {
         // The factorised stiffness and the status it was factorised for; a pass whose status differs from it in a
         // few contacts solves through a low-rank update instead of refactorising.
         let mut factored: Option<Factored> = self.last.lock().map_or(None, |mut l| l.take());
-        // The friction state at the end of the last pass, for the secant springs of slipping contacts.
+        // The friction state at the end of the last pass, for the secant springs of slipping contacts — not in a
+        // load step from rest (gravity): there every plate unit is refactorised at once (gravity opens a few
+        // contacts in each), and with the stick springs the repeated units stay equal and share their
+        // factorisations (`crate::substructure`). Measured on the paper-class 10 m / 10 mm preload: 3 instead of 11
+        // units factorised in the gravity step's second pass, for 15 instead of 14 iterations.
         let mut last_history: Option<Vec<f64>> = None;
+        let from_rest = from.displacement.iter().chain(&from.history).all(|v| *v == 0.0);
+        fn secant_history(from_rest: bool, h: &Option<Vec<f64>>) -> Option<&[f64]> {
+            if from_rest { None } else { h.as_deref() }
+        }
         // A part whose out-of-balance force is this far below the tolerance is not solved for: its correction is
         // then only the response to the interface's (−Z_j·δu_Γ), which keeps it balanced where it is linear.
         let negligible = NEGLIGIBLE * tolerance * load;
@@ -382,8 +392,8 @@ impl StaticSolver {
             if update.is_none() {
                 let clock = std::time::Instant::now();
                 let (old, tangential) = match factored.take() {
-                    Some((factor, at, tangential)) => (Some(factor), self.secant_springs(t, &closed, Some(&at), tangential, last_history.as_deref(), &from.history)),
-                    None => (None, self.secant_springs(t, &closed, None, vec![1.0; closed.len()], last_history.as_deref(), &from.history)),
+                    Some((factor, at, tangential)) => (Some(factor), self.secant_springs(t, &closed, Some(&at), tangential, secant_history(from_rest, &last_history), &from.history)),
+                    None => (None, self.secant_springs(t, &closed, None, vec![1.0; closed.len()], secant_history(from_rest, &last_history), &from.history)),
                 };
                 factored = Some((self.factorise(&self.values(t, &closed, &tangential), &closed, old)?, closed.clone(), tangential));
                 factorisations += 1;

@@ -52,24 +52,41 @@ impl StatusPredictor {
     }
 }
 
-/// The contact status of the same track meshed with `mesh` at the end of each load step of the implicit preload
-/// (gravity, then `increments` heave increments, as [`super::preload::implicit_with`] loads), each mapped to the
-/// contacts of `track` (nearest of the same kind).
-pub(super) fn predicted_status(track: &SlabTrack, heave: &dyn HeaveShape, increments: usize, tolerance: f64, mesh: &MeshDensity) -> Result<Vec<Vec<bool>>, TrackError> {
-    let mut parameters = track.parameters.clone();
-    parameters.mesh = *mesh;
-    let why = |e: TrackError| TrackError::Solver {
-        what: "contact-status prediction on a coarser mesh (StatusPredictor::Previous runs without it)",
-        why: e.to_string(),
-    };
-    let started = std::time::Instant::now();
-    let mut coarse = SlabTrack::new(&parameters).map_err(why)?;
-    let (_, _, status) = super::preload::heave_path(&mut coarse, heave, increments, tolerance, &[]).map_err(why)?;
-    let nearest = nearest_contacts(&coarse, track);
-    if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
-        eprintln!("contact status predicted on the coarse mesh ({} contacts) in {:?}", coarse.isolation.len() + coarse.support.len(), started.elapsed());
+/// The track remeshed for the prediction, with the heave's elevations at its support nodes.
+pub(super) struct CoarseTrack {
+    track: SlabTrack,
+    target: Vec<f64>,
+}
+
+impl CoarseTrack {
+    /// `track`'s parameters meshed with `mesh`, under `heave`.
+    pub(super) fn new(track: &SlabTrack, heave: &dyn HeaveShape, mesh: &MeshDensity) -> Result<Self, TrackError> {
+        let mut parameters = track.parameters.clone();
+        parameters.mesh = *mesh;
+        let coarse = SlabTrack::new(&parameters).map_err(why)?;
+        let target = super::preload::heave_elevations(&coarse, heave);
+        Ok(Self { track: coarse, target })
     }
-    Ok(status.iter().map(|s| nearest.iter().map(|&c| s[c]).collect()).collect())
+
+    /// The contact status of this track at the end of each load step of the implicit preload (gravity, then
+    /// `increments` heave increments, as [`super::preload::implicit_with`] loads), each mapped to the contacts of
+    /// `fine` (nearest of the same kind).
+    pub(super) fn predicted_status(mut self, fine: &SlabTrack, increments: usize, tolerance: f64) -> Result<Vec<Vec<bool>>, TrackError> {
+        let started = std::time::Instant::now();
+        let solver = super::statics::StaticSolver::new(&self.track).map_err(why)?;
+        let (_, _, status) = super::preload::heave_path(&mut self.track, &solver, &self.target, increments, tolerance, &[]).map_err(why)?;
+        let nearest = nearest_contacts(&self.track, fine);
+        if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
+            let contacts = self.track.isolation.len() + self.track.support.len();
+            eprintln!("contact status predicted on the coarse mesh ({contacts} contacts) in {:?}", started.elapsed());
+        }
+        Ok(status.iter().map(|s| nearest.iter().map(|&c| s[c]).collect()).collect())
+    }
+}
+
+/// A failure of the prediction, said as such.
+fn why(e: TrackError) -> TrackError {
+    TrackError::Solver { what: "contact-status prediction on a coarser mesh (StatusPredictor::Previous runs without it)", why: e.to_string() }
 }
 
 /// The nearer of two (squared distance, contact) candidates; the lower contact index on a tie.

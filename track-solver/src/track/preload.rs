@@ -111,15 +111,27 @@ pub fn implicit_with(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: 
     if increments == 0 {
         return Err(TrackError::InvalidParameter { name: "heave increments", value: 0.0, range: "≥ 1" });
     }
-    let predicted = match predictor {
-        StatusPredictor::Previous => Vec::new(),
-        StatusPredictor::Coarse(mesh) => super::predictor::predicted_status(track, heave, increments, tolerance, &mesh)?,
+    // The prediction (a coarse track's whole preload) and the fine solver's analysis are independent: run together.
+    let coarse = match predictor {
+        StatusPredictor::Previous => None,
+        StatusPredictor::Coarse(mesh) => Some(super::predictor::CoarseTrack::new(track, heave, &mesh)?),
     };
-    let (settled, state, _) = heave_path(track, heave, increments, tolerance, &predicted)?;
+    let (predicted, solver) = rayon::join(
+        || coarse.map_or(Ok(Vec::new()), |c| c.predicted_status(track, increments, tolerance)),
+        || StaticSolver::new(track),
+    );
+    let target = heave_elevations(track, heave);
+    let (settled, state, _) = heave_path(track, &solver?, &target, increments, tolerance, &predicted?)?;
     Ok((settled, state))
 }
 
-/// The implicit load path: gravity on the flat subgrade, then the heave in `increments` equal steps. With
+/// The heave's elevation at each support node of `track` [m].
+pub(super) fn heave_elevations(track: &SlabTrack, heave: &dyn HeaveShape) -> Vec<f64> {
+    track.support.iter().map(|s| heave.elevation(track.solid.coordinates[s.node][0])).collect()
+}
+
+/// The implicit load path of `track` with its `solver`: gravity on the flat subgrade, then the heave (elevations
+/// `target` at the support nodes) in `increments` equal steps. With
 /// `predicted` (the status at the end of gravity and of each increment, from a coarser mesh: [`super::predictor`]),
 /// increment k starts from the predicted status where the heave has changed the prediction (at increment k or
 /// before), and from the status of the previous equilibrium elsewhere. Returns the gravity and the heaved equilibria (the
@@ -127,22 +139,21 @@ pub fn implicit_with(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: 
 /// gravity and of each increment.
 pub(super) fn heave_path(
     track: &mut SlabTrack,
-    heave: &dyn HeaveShape,
+    solver: &StaticSolver,
+    target: &[f64],
     increments: usize,
     tolerance: f64,
     predicted: &[Vec<bool>],
 ) -> Result<(Equilibrium, Equilibrium, Vec<Vec<bool>>), TrackError> {
     track.set_surface(|_| 0.0);
     let loads = track.gravity_loads();
-    let target: Vec<f64> = track.support.iter().map(|s| heave.elevation(track.solid.coordinates[s.node][0])).collect();
-    let solver = StaticSolver::new(track)?;
     let settled = solver.solve(track, &loads, &Equilibrium::at_rest(track), tolerance)?;
     let mut state = settled.clone();
     let (mut iterations, mut factorisations) = (0, 0);
     let mut status = vec![track.contact_status(&settled.displacement)];
     for step in 1..=increments {
         let r = step as f64 / increments as f64;
-        for (s, z) in track.surface.iter_mut().zip(&target) {
+        for (s, z) in track.surface.iter_mut().zip(target) {
             *s = r * z;
         }
         let start = predicted.get(step).map(|after| {

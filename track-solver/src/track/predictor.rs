@@ -13,9 +13,11 @@
 //! reach). The fine iteration still judges every later pass from its own displacements, so the
 //! prediction changes how many passes a step takes, not the equilibrium it converges to.
 //!
-//! Measured on the paper-class 124.7 m track, 10 m / 10 mm heave in two increments (`cargo run --release -p
-//! track-solver --example preload_study -- paper 10 0.01`): 6 + 4 status passes instead of 22 + 15, 9 factorisations
-//! instead of 33, the same profiles to the printed digits; the coarse preload and the mapping took 4.8 s of it.
+//! Measured on the paper-class 124.7 m track, 10 m / 10 mm heave in two increments (`TRACK_STATICS_TRACE=1 cargo run
+//! --release -p track-solver --example preload_study -- paper 10 0.01`): 6 + 4 status passes instead of 22 + 15, 61
+//! equilibrium iterations instead of 160, 9 factorisations instead of 33; the implicit profiles moved by at most
+//! 3.4e-11 m (rail), 0.19 Pa (plate stress) and 6.4e-11 m (gap). The prediction took 3.9 s, run beside the fine
+//! solver's symbolic analysis ([`super::preload::implicit_with`]).
 
 use wheel_rail::heave::HeaveShape;
 

@@ -28,10 +28,14 @@
 //! between them (120 interface unknowns on the 124.7 m track, a dense Schur complement). A status change refactorises
 //! only the units whose contacts changed (several in parallel), the factorisation is kept from one load step to the
 //! next, and a solve skips the units whose out-of-balance force is negligible. On the paper-class mesh (factors of
-//! 2.64e8 values in all) one unit refactorises in 1.9 s and all eleven in 5.7 s (the global factor took 24–25 s), a
-//! solve takes 0.25 s (1.2–1.4 s), and 0.06 s with one unit loaded (`cargo run --release -p track-solver --example
-//! factorisation`); the 10 m / 10 mm implicit preload took 93.3 s with the secant springs below (109.5 s without;
-//! 1042 s with one global factor), most passes refactorising two units. The skip seldom applies to the equilibrium
+//! 2.64e8 values in all; the 11 units have 3 distinct patterns) one unit refactorises in 1.9 s and all eleven in
+//! 5.7 s — 3.7 s with every contact closed, where the repeated units share their factorisations (3 factorised; the
+//! global factor took 24–25 s) — a solve takes 0.25–0.35 s (1.2–1.4 s), and 0.06 s with one unit loaded (`cargo run
+//! --release -p track-solver --example factorisation`, on days of different machine speed). The 10 m / 10 mm
+//! implicit preload took 93.3 s with the secant springs below (109.5 s without; 1042 s with one global factor), most
+//! of the 22 + 15 status passes of its two heave increments refactorising two units; with the contact status
+//! predicted on the coarse mesh ([`super::predictor`]) it takes 6 + 4 passes and 46.9 s
+//! (`docs/preload/paper-10m-10mm.md`). The skip seldom applies to the equilibrium
 //! iterations — friction slips at the edges of every unit, so each carries an out-of-balance force above the
 //! threshold (traced) — but it does to the low-rank updates' columns. When at most
 //! `LOW_RANK_CONTACTS` contacts differ from the factorised status, the factor is kept and the solves go through a

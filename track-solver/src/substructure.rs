@@ -444,10 +444,10 @@ mod tests {
     /// Dimension, lower-triangle entries, their values, and the partition.
     type Partitioned = (usize, Vec<Pair<usize, usize>>, Vec<f64>, Vec<Option<usize>>);
 
-    /// Two 2-D grids of springs (parts) joined through a column of interface unknowns, plus springs to ground.
-    fn two_grids(nx: usize, ny: usize) -> Partitioned {
-        // Columns 0..nx (part 0), column nx (interface), columns nx+1..=2nx (part 1); node (i, j) = i·ny + j.
-        let cols = 2 * nx + 1;
+    /// Columns `cols` × `ny` of springs: to ground (`ground(i, j)` at node (i, j) = i·ny + j), along the track
+    /// (3 + j mod 3 between columns i and i + 1) and across (`across(i)` between rows j and j + 1); column i's
+    /// nodes belong to part `part_of_column(i)`.
+    fn spring_columns(cols: usize, ny: usize, ground: impl Fn(usize, usize) -> f64, across: impl Fn(usize) -> f64, part_of_column: impl Fn(usize) -> Option<usize>) -> Partitioned {
         let n = cols * ny;
         let id = |i: usize, j: usize| i * ny + j;
         let (mut e, mut v) = (Vec::new(), Vec::new());
@@ -463,17 +463,23 @@ mod tests {
         };
         for i in 0..cols {
             for j in 0..ny {
-                spring(id(i, j), None, 0.1 + 0.01 * ((i * 7 + j) % 5) as f64);
+                spring(id(i, j), None, ground(i, j));
                 if i + 1 < cols {
                     spring(id(i, j), Some(id(i + 1, j)), 3.0 + (j % 3) as f64);
                 }
                 if j + 1 < ny {
-                    spring(id(i, j), Some(id(i, j + 1)), 2.0 + (i % 4) as f64);
+                    spring(id(i, j), Some(id(i, j + 1)), across(i));
                 }
             }
         }
-        let part = (0..n).map(|d| match d / ny { i if i < nx => Some(0), i if i == nx => None, _ => Some(1) }).collect();
-        (n, e, v, part)
+        (n, e, v, (0..n).map(|d| part_of_column(d / ny)).collect())
+    }
+
+    /// Two 2-D grids of springs (parts) joined through a column of interface unknowns, plus springs to ground:
+    /// columns 0..nx (part 0), column nx (interface), columns nx+1..=2nx (part 1).
+    fn two_grids(nx: usize, ny: usize) -> Partitioned {
+        let part = |i: usize| match i { i if i < nx => Some(0), i if i == nx => None, _ => Some(1) };
+        spring_columns(2 * nx + 1, ny, |i, j| 0.1 + 0.01 * ((i * 7 + j) % 5) as f64, |i| 2.0 + (i % 4) as f64, part)
     }
 
     fn global_solve(n: usize, e: &[Pair<usize, usize>], v: &[f64], b: &[f64]) -> Vec<f64> {
@@ -525,45 +531,15 @@ mod tests {
         }
     }
 
-    /// Columns of springs, `ny` nodes each, to ground and to their neighbours, all alike: interface columns at
-    /// `interfaces` (column numbers), the `nx` columns after each interface column up to the next one form a part.
+    /// Columns of springs, `ny` nodes each, all columns alike: interface columns at `interfaces` (column numbers),
+    /// the columns between two of them (`nx` at least) form a part.
     fn alike_columns(nx: usize, ny: usize, interfaces: &[usize]) -> Partitioned {
         let cols = interfaces.iter().max().map_or(0, |m| m + 1).max(nx + 1);
-        let n = cols * ny;
-        let id = |i: usize, j: usize| i * ny + j;
-        let (mut e, mut v) = (Vec::new(), Vec::new());
-        let mut spring = |a: usize, b: Option<usize>, k: f64| {
-            e.push(Pair { row: a, col: a });
-            v.push(k);
-            if let Some(b) = b {
-                e.push(Pair { row: b, col: b });
-                v.push(k);
-                e.push(Pair { row: a.max(b), col: a.min(b) });
-                v.push(-k);
-            }
+        let part = |i: usize| {
+            let before = interfaces.iter().filter(|&&c| c < i).count();
+            (!interfaces.contains(&i)).then(|| before.saturating_sub(usize::from(interfaces[0] == 0)))
         };
-        for i in 0..cols {
-            for j in 0..ny {
-                spring(id(i, j), None, 0.1 + 0.01 * j as f64);
-                if i + 1 < cols {
-                    spring(id(i, j), Some(id(i + 1, j)), 3.0 + (j % 3) as f64);
-                }
-                if j + 1 < ny {
-                    spring(id(i, j), Some(id(i, j + 1)), 2.0);
-                }
-            }
-        }
-        let part = (0..n)
-            .map(|d| {
-                let i = d / ny;
-                if interfaces.contains(&i) {
-                    None
-                } else {
-                    Some(interfaces.iter().filter(|&&c| c < i).count().saturating_sub(usize::from(interfaces[0] == 0)))
-                }
-            })
-            .collect();
-        (n, e, v, part)
+        spring_columns(cols, ny, |_, j| 0.1 + 0.01 * j as f64, |_| 2.0, part)
     }
 
     /// Two parts alike (same pattern, coupling structure and values) are factorised once and share the factor; the

@@ -71,6 +71,8 @@ fn block(c: &mut Criterion) {
     c.benchmark_group("track").sample_size(10).bench_function("hex8_forces_block_1e5", |b| {
         b.iter(|| (0..STEPS).for_each(|_| solid.forces(&u, &mut f)))
     });
+    solid.kernel = Kernel::Avx2;
+    run(c, "track/hex8_element_cycle_block_1e5_avx2", &solid, elements, bytes, 1);
     solid.kernel = Kernel::Scalar;
     run(c, "track/hex8_element_cycle_block_1e5_scalar", &solid, elements, bytes, 1);
 }

@@ -5,9 +5,13 @@
 //! element (36 B) — the precomputed data (about 1.5 kB per shape) stays in cache.
 //!
 //! The element loop runs block by block ([`Block`]); inside a block, runs of four consecutive box elements of one
-//! shape go through the box kernel together ([`crate::element::box_batch`]), compiled for AVX2 when the CPU has it
-//! (detected at run time, [`Kernel`]); other elements one at a time. Compiled for AVX2, a row batch's 15 numbers
-//! per edge line are moved in and out of the lanes with AVX2 shuffles ([`crate::element::row_avx2`]).
+//! shape go through the box kernel together ([`crate::element::box_batch`]); other elements one at a time. Where the
+//! CPU has AVX2 (detected at run time, [`Kernel`]) the kernel runs on 256-bit registers, one batch per register
+//! ([`crate::element::row_avx2::Avx2`]), and a row batch's 15 numbers per edge line are moved in and out of them
+//! with AVX2 shuffles; where it also has AVX-512VL, the same code is compiled with its 32 vector registers. (Written
+//! on arrays of four, the kernel had been compiled into 128-bit operations whose halves the scatter then read back
+//! as one 256-bit load, a store-forwarding stall: the registers made the element loop ≈ 14% faster, AVX-512VL's
+//! registers another ≈ 8%.)
 //!
 //! In an explicit step the node update is fused into the element loop ([`Solid::add_forces_and_update`]): every
 //! [`CHECKPOINT_ELEMENTS`] elements, the nodes that no later element of the block touches are updated while their
@@ -21,8 +25,10 @@
 
 pub use crate::element::hex8::InternalEnergy;
 pub use crate::element::box_batch::BATCH_LANES;
-use crate::element::box_batch::{gather_any, gather_row, row_lines, scatter_any, scatter_row};
-use crate::element::box_kernel::box_forces;
+use crate::element::box_batch::{BatchOps, gather_any_in, row_lines, scatter_any_in};
+use crate::element::box_kernel::{BoxShape, Portable, box_forces};
+#[cfg(target_arch = "x86_64")]
+use crate::element::row_avx2::Avx2;
 use crate::element::hex8::{Hex8, Stabilisation};
 use crate::error::TrackError;
 use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices, UpdateSums};
@@ -57,8 +63,8 @@ pub struct Solid {
     element_step: f64,
 }
 
-/// The element loop's instruction choice. `Batched` and `Native` give bitwise the same forces and energies; `Scalar`
-/// differs from them in the rounding of the sums at nodes shared by the elements of a row batch (tested), so the
+/// The element loop's instruction choice. `Batched`, `Avx2` and `Native` give bitwise the same forces and energies;
+/// `Scalar` differs from them in the rounding of the sums at nodes shared by the elements of a row batch (tested), so the
 /// choice is about speed only.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Kernel {
@@ -66,7 +72,10 @@ pub enum Kernel {
     Scalar,
     /// Runs of [`BATCH_LANES`] boxes of one shape together, baseline instructions (SSE2 on x86-64).
     Batched,
-    /// Batched, compiled for AVX2 when the CPU has it (detected at run time), otherwise as `Batched`.
+    /// Batched in AVX2 instructions when the CPU has them (detected at run time), otherwise as `Batched`.
+    Avx2,
+    /// The fastest the CPU has (detected at run time): batched in AVX2 compiled with AVX-512VL's 32 vector
+    /// registers, else as `Avx2`.
     #[default]
     Native,
 }
@@ -290,19 +299,39 @@ impl Solid {
             Kernel::Batched => self.block_body::<ENERGY, true, false>(b, target),
             Kernel::Native => {
                 #[cfg(target_arch = "x86_64")]
-                if std::is_x86_feature_detected!("avx2") {
-                    // SAFETY: the CPU has AVX2, the only feature `block_body_avx2` is compiled for.
-                    return unsafe { self.block_body_avx2::<ENERGY>(b, target) };
+                if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl") && std::is_x86_feature_detected!("avx2") {
+                    // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL, the features `block_body_avx512` is compiled for.
+                    return unsafe { self.block_body_avx512::<ENERGY>(b, target) };
                 }
-                self.block_body::<ENERGY, true, false>(b, target)
+                self.block_forces_avx2::<ENERGY>(b, target)
             }
+            Kernel::Avx2 => self.block_forces_avx2::<ENERGY>(b, target),
         }
+    }
+
+    /// The block in AVX2 where the CPU has it, otherwise batched in baseline instructions.
+    fn block_forces_avx2<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2, the only feature `block_body_avx2` is compiled for.
+            return unsafe { self.block_body_avx2::<ENERGY>(b, target) };
+        }
+        self.block_body::<ENERGY, true, false>(b, target)
     }
 
     /// [`Self::block_body`] batched, compiled for AVX2 (the lanes of a batch in one 256-bit register).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn block_body_avx2<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+        self.block_body::<ENERGY, true, true>(b, target)
+    }
+
+    /// [`Self::block_body_avx2`] compiled with AVX-512VL as well: the same 256-bit operations (bitwise the same
+    /// results), but 32 vector registers instead of 16, so the kernel's 24 lane vectors of displacements and then
+    /// of forces spill less to the stack (measured: the element loop ≈ 8% faster).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,avx512f,avx512vl")]
+    fn block_body_avx512<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
         self.block_body::<ENERGY, true, true>(b, target)
     }
 
@@ -341,28 +370,14 @@ impl Solid {
             && let Some(box_shape) = shape.box_shape()
         {
             let nodes: &[[u32; 8]; BATCH_LANES] = self.connectivity[e..e + batch].try_into().expect("a batch of elements");
-            let lines = row_lines(nodes);
-            let w = match lines {
-                #[cfg(target_arch = "x86_64")]
+            #[cfg(target_arch = "x86_64")]
+            if AVX2 {
                 // SAFETY: `AVX2` is set only by `block_body_avx2`, which runs only where the CPU has AVX2.
-                Some(lines) if AVX2 => unsafe { crate::element::row_avx2::gather_row(u, base, lines) },
-                Some(lines) => gather_row(u, base, lines),
-                None => gather_any(u, base, nodes),
-            };
-            let (r, [strain, hourglass]) = box_forces::<BATCH_LANES, ENERGY>(&box_shape, w);
-            if ENERGY {
-                for l in 0..batch {
-                    energy.strain += strain[l];
-                    energy.hourglass += hourglass[l];
-                }
+                let o = unsafe { Avx2::new_unchecked() };
+                batch_forces::<_, ENERGY>(o, &box_shape, nodes, (u, f, base), energy);
+                return e + batch;
             }
-            match lines {
-                #[cfg(target_arch = "x86_64")]
-                // SAFETY: as for the gather above.
-                Some(lines) if AVX2 => unsafe { crate::element::row_avx2::scatter_row(f, base, lines, &r) },
-                Some(lines) => scatter_row(f, base, lines, &r),
-                None => scatter_any(f, base, nodes, &r),
-            }
+            batch_forces::<_, ENERGY>(Portable::<BATCH_LANES>, &box_shape, nodes, (u, f, base), energy);
             return e + batch;
         }
         let nodes = &self.connectivity[e];
@@ -387,6 +402,29 @@ impl Solid {
     /// The exact stable step of the assembled, undamped model, 2/ω_max [s] ([`crate::integrator::stable_step`]).
     pub fn stable_step(&self) -> f64 {
         crate::integrator::stable_step(self)
+    }
+}
+
+/// The forces of a batch of [`BATCH_LANES`] box elements of one shape (`nodes`) in the lane operations `o`, added to
+/// `f` (node n at `f[n − base]`, its displacement at `u[n − base]`): a row batch moved line by line, any other batch
+/// node by node; with `ENERGY` the batch's energies added to `energy` (the lanes summed pairwise first, so the
+/// account adds one number per batch and quantity).
+#[inline(always)]
+fn batch_forces<O: BatchOps, const ENERGY: bool>(o: O, shape: &BoxShape<'_>, nodes: &[[u32; 8]; BATCH_LANES], (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize), energy: &mut InternalEnergy) {
+    let lines = row_lines(nodes);
+    let w = match lines {
+        Some(lines) => o.gather_row(u, base, lines),
+        None => gather_any_in(o, u, base, nodes),
+    };
+    let (r, [strain, hourglass]) = box_forces::<O, ENERGY>(o, shape, w);
+    if ENERGY {
+        let (s, h) = (o.store_lanes(strain), o.store_lanes(hourglass));
+        energy.strain += (s[0] + s[1]) + (s[2] + s[3]);
+        energy.hourglass += (h[0] + h[1]) + (h[2] + h[3]);
+    }
+    match lines {
+        Some(lines) => o.scatter_row(f, base, lines, &r),
+        None => scatter_any_in(o, f, base, nodes, &r),
     }
 }
 

@@ -1,5 +1,6 @@
-//! The element loop's three instruction choices ([`Kernel`]) give the same forces: `Batched` and `Native` (AVX2 when
-//! the CPU has it) bitwise, `Scalar` to the rounding of the sums at nodes that two elements of a row batch share.
+//! The element loop's four instruction choices ([`Kernel`]) give the same forces: `Batched`, `Avx2` (AVX2 registers
+//! when the CPU has them) and `Native` (with AVX-512VL's registers when the CPU has them) bitwise, `Scalar` to the
+//! rounding of the sums at nodes that two elements of a row batch share.
 
 use track_solver::element::hex8::Stabilisation;
 use track_solver::material::Elastic;
@@ -33,13 +34,15 @@ fn forces(solid: &mut Solid, kernel: Kernel, u: &[[f64; 3]]) -> (Vec<[f64; 3]>, 
 }
 
 #[test]
-fn batched_and_native_kernels_are_bitwise_identical() {
+fn batched_avx2_and_native_kernels_are_bitwise_identical() {
     let (mut solid, u) = case();
     let (a, ea) = forces(&mut solid, Kernel::Batched, &u);
-    let (b, eb) = forces(&mut solid, Kernel::Native, &u);
     let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert_eq!(bits(&a), bits(&b));
-    assert_eq!((ea.strain.to_bits(), ea.hourglass.to_bits()), (eb.strain.to_bits(), eb.hourglass.to_bits()));
+    for kernel in [Kernel::Avx2, Kernel::Native] {
+        let (b, eb) = forces(&mut solid, kernel, &u);
+        assert_eq!(bits(&a), bits(&b), "{kernel:?}");
+        assert_eq!((ea.strain.to_bits(), ea.hourglass.to_bits()), (eb.strain.to_bits(), eb.hourglass.to_bits()), "{kernel:?}");
+    }
 }
 
 /// Tolerance: 1e-13 of the largest nodal force (a few roundings of sums of eight element contributions) and 1e-12

@@ -47,8 +47,13 @@ const PER_ELEMENT: &[(&str, &str, &str)] = &[
         "(no target; the element kernel's share)",
     ),
     (
+        "track/hex8_element_cycle_block_1e5_avx2",
+        "the block's explicit steps with the batches in AVX2 and its 16 vector registers (`Kernel::Avx2`) instead of `Kernel::Native` (AVX-512VL's 32 where the CPU has them)",
+        "(no target; what the extra registers gain)",
+    ),
+    (
         "track/hex8_element_cycle_block_1e5_scalar",
-        "the block's explicit steps with the one-element-at-a-time kernel (`Kernel::Scalar`, baseline instructions) instead of the AVX2 batches",
+        "the block's explicit steps with the one-element-at-a-time kernel (`Kernel::Scalar`, baseline instructions) instead of the batches",
         "(no target; what the batching gains)",
     ),
     (

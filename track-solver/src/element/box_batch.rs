@@ -17,8 +17,52 @@
 /// Elements per batch: one 256-bit register of f64.
 pub const BATCH_LANES: usize = 4;
 
-use super::box_kernel::{BoxValues, Lanes, SLOT};
+use super::box_kernel::{BoxValues, LaneOps, LaneValues, Lanes, Portable, SLOT};
 use seq_macro::seq;
+
+/// Lane operations of [`BATCH_LANES`] elements with the row batch's gather and scatter in the same instruction set,
+/// and the conversion to and from plain lanes for the general gather.
+pub(crate) trait BatchOps: LaneOps {
+    /// [`gather_row`]'s lanes.
+    fn gather_row(self, u: &[[f64; 3]], base: usize, lines: Lines) -> LaneValues<Self>;
+    /// [`scatter_row`] of `r`.
+    fn scatter_row(self, f: &mut [[f64; 3]], base: usize, lines: Lines, r: &LaneValues<Self>);
+    /// A lane vector of four values.
+    fn load_lanes(self, a: Lanes<BATCH_LANES>) -> Self::V;
+    /// The four values of a lane vector.
+    fn store_lanes(self, v: Self::V) -> Lanes<BATCH_LANES>;
+}
+
+impl BatchOps for Portable<BATCH_LANES> {
+    #[inline(always)]
+    fn gather_row(self, u: &[[f64; 3]], base: usize, lines: Lines) -> LaneValues<Self> {
+        gather_row(u, base, lines)
+    }
+    #[inline(always)]
+    fn scatter_row(self, f: &mut [[f64; 3]], base: usize, lines: Lines, r: &LaneValues<Self>) {
+        scatter_row(f, base, lines, r)
+    }
+    #[inline(always)]
+    fn load_lanes(self, a: Lanes<BATCH_LANES>) -> Self::V {
+        a
+    }
+    #[inline(always)]
+    fn store_lanes(self, v: Self::V) -> Lanes<BATCH_LANES> {
+        v
+    }
+}
+
+/// [`gather_any`] as lane vectors of `o`.
+#[inline(always)]
+pub(crate) fn gather_any_in<O: BatchOps>(o: O, u: &[[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES]) -> LaneValues<O> {
+    gather_any(u, base, nodes).map(|d| d.map(|v| o.load_lanes(v)))
+}
+
+/// [`scatter_any`] of lane vectors of `o`.
+#[inline(always)]
+pub(crate) fn scatter_any_in<O: BatchOps>(o: O, f: &mut [[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES], r: &LaneValues<O>) {
+    scatter_any(f, base, nodes, &r.map(|d| d.map(|v| o.store_lanes(v))))
+}
 
 /// The four lines of a row batch: the first node of each (y, z) edge, in slot pairs (0, 1), (2, 3), (4, 5), (6, 7) —
 /// slot 2m at the element's low-x end, 2m + 1 at its high-x end.

@@ -34,6 +34,51 @@ pub(crate) type Lanes<const L: usize> = [f64; L];
 /// The nodal values of a batch per direction, in Walsh slot order: `[direction][slot][lane]`.
 pub(crate) type BoxValues<const L: usize> = [[Lanes<L>; 8]; 3];
 
+/// The nodal values of a batch per direction and Walsh slot, each a lane vector of `O`.
+pub(crate) type LaneValues<O> = [[<O as LaneOps>::V; 8]; 3];
+
+/// The arithmetic the kernel is written in: lane vectors `V` of one value per element and their element-wise
+/// operations. A value of the implementing type is the licence to use them ([`Portable`] always; the AVX2 one only
+/// where the CPU has AVX2, [`crate::element::row_avx2::Avx2`]), so the kernel is generic over the instruction set
+/// without any `unsafe` of its own. Every implementation rounds each operation as one IEEE-754 double operation,
+/// never fused, so all give the same bits.
+pub(crate) trait LaneOps: Copy {
+    /// One value per element of the batch.
+    type V: Copy;
+    /// a + b.
+    fn add(self, a: Self::V, b: Self::V) -> Self::V;
+    /// a − b.
+    fn sub(self, a: Self::V, b: Self::V) -> Self::V;
+    /// a·b.
+    fn mul(self, a: Self::V, b: Self::V) -> Self::V;
+    /// s in every lane.
+    fn splat(self, s: f64) -> Self::V;
+}
+
+/// Lanes as plain arrays, for any instruction set (the compiler vectorises what it can).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Portable<const L: usize>;
+
+impl<const L: usize> LaneOps for Portable<L> {
+    type V = Lanes<L>;
+    #[inline(always)]
+    fn add(self, a: Self::V, b: Self::V) -> Self::V {
+        std::array::from_fn(|l| a[l] + b[l])
+    }
+    #[inline(always)]
+    fn sub(self, a: Self::V, b: Self::V) -> Self::V {
+        std::array::from_fn(|l| a[l] - b[l])
+    }
+    #[inline(always)]
+    fn mul(self, a: Self::V, b: Self::V) -> Self::V {
+        std::array::from_fn(|l| a[l] * b[l])
+    }
+    #[inline(always)]
+    fn splat(self, s: f64) -> Self::V {
+        [s; L]
+    }
+}
+
 /// The shape data a box's kernel reads: c_j [1/m], λV and μV [N·m], K_q at [`BOX_PATTERN`] [N/m].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct BoxShape<'a> {
@@ -41,26 +86,6 @@ pub(crate) struct BoxShape<'a> {
     pub lambda_volume: f64,
     pub mu_volume: f64,
     pub hourglass: &'a [f64; 24],
-}
-
-#[inline(always)]
-fn add<const L: usize>(a: Lanes<L>, b: Lanes<L>) -> Lanes<L> {
-    std::array::from_fn(|l| a[l] + b[l])
-}
-
-#[inline(always)]
-fn sub<const L: usize>(a: Lanes<L>, b: Lanes<L>) -> Lanes<L> {
-    std::array::from_fn(|l| a[l] - b[l])
-}
-
-#[inline(always)]
-fn mul<const L: usize>(a: Lanes<L>, b: Lanes<L>) -> Lanes<L> {
-    std::array::from_fn(|l| a[l] * b[l])
-}
-
-#[inline(always)]
-fn scale<const L: usize>(s: f64, a: Lanes<L>) -> Lanes<L> {
-    std::array::from_fn(|l| s * a[l])
 }
 
 /// The butterfly pairs of the three stages (bit 1, 2, 4 of the slot).
@@ -72,16 +97,16 @@ const PAIRS: [(usize, usize); 12] = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1,
 ///   where not — each pair (x, y) becomes (x + y, y − x);
 /// - synthesis: f_n = Σ_m Π_{b∈m} s_b(n)·a[m], its transpose — each pair becomes (x − y, x + y).
 #[inline(always)]
-fn walsh<const L: usize, const SYNTHESIS: bool>(a: &mut [Lanes<L>; 8]) {
+fn walsh<O: LaneOps, const SYNTHESIS: bool>(o: O, a: &mut [O::V; 8]) {
     seq!(P in 0..12 {
         let (j, k) = PAIRS[P];
         let (x, y) = (a[j], a[k]);
         if SYNTHESIS {
-            a[j] = sub(x, y);
-            a[k] = add(x, y);
+            a[j] = o.sub(x, y);
+            a[k] = o.add(x, y);
         } else {
-            a[j] = add(x, y);
-            a[k] = sub(y, x);
+            a[j] = o.add(x, y);
+            a[k] = o.sub(y, x);
         }
     });
 }
@@ -92,12 +117,14 @@ fn walsh<const L: usize, const SYNTHESIS: bool>(a: &mut [Lanes<L>; 8]) {
 /// Every loop is unrolled by `seq!`, so each index is a constant and the arrays stay in registers (LLVM would keep
 /// the 24-entry K_q loop and the stage loops rolled at four lanes, with the values on the stack).
 #[inline(always)]
-pub(crate) fn box_forces<const L: usize, const ENERGY: bool>(shape: &BoxShape<'_>, mut w: BoxValues<L>) -> (BoxValues<L>, [Lanes<L>; 2]) {
+pub(crate) fn box_forces<O: LaneOps, const ENERGY: bool>(o: O, shape: &BoxShape<'_>, mut w: LaneValues<O>) -> (LaneValues<O>, [O::V; 2]) {
+    let add = |a, b| o.add(a, b);
+    let scale = |s: f64, a| o.mul(o.splat(s), a);
     let c = shape.scale;
     seq!(I in 0..3 {
-        walsh::<L, false>(&mut w[I]);
+        walsh::<O, false>(o, &mut w[I]);
     });
-    let grad: [[Lanes<L>; 3]; 3] = [
+    let grad: [[O::V; 3]; 3] = [
         [scale(c[0], w[0][1]), scale(c[1], w[0][2]), scale(c[2], w[0][4])],
         [scale(c[0], w[1][1]), scale(c[1], w[1][2]), scale(c[2], w[1][4])],
         [scale(c[0], w[2][1]), scale(c[1], w[2][2]), scale(c[2], w[2][4])],
@@ -106,36 +133,37 @@ pub(crate) fn box_forces<const L: usize, const ENERGY: bool>(shape: &BoxShape<'_
     let (l, m) = (shape.lambda_volume, shape.mu_volume);
     let two_m = 2.0 * m;
     let (sxy, syz, szx) = (scale(m, add(grad[0][1], grad[1][0])), scale(m, add(grad[1][2], grad[2][1])), scale(m, add(grad[0][2], grad[2][0])));
-    let normal = |g: Lanes<L>| add(scale(l, trace), scale(two_m, g));
+    let normal = |g| add(scale(l, trace), scale(two_m, g));
     let s = [[normal(grad[0][0]), sxy, szx], [sxy, normal(grad[1][1]), syz], [szx, syz, normal(grad[2][2])]];
-    let mut q = [[0.0; L]; 12];
+    let zero = o.splat(0.0);
+    let mut q = [zero; 12];
     seq!(I in 0..3 {
         seq!(A in 0..4 {
             q[4 * I + A] = scale(0.125, w[I][MODE[A]]);
         });
     });
-    let mut k = [[0.0; L]; 12];
+    let mut k = [zero; 12];
     let v = shape.hourglass;
     seq!(P in 0..24 {
         let (r, col) = (BOX_PATTERN[P].0 as usize, BOX_PATTERN[P].1 as usize);
         k[r] = add(k[r], scale(v[P], q[col]));
     });
     let energy = if ENERGY {
-        let mut strain = [0.0; L];
+        let mut strain = zero;
         seq!(I in 0..3 {
             seq!(J in 0..3 {
-                strain = add(strain, mul(s[I][J], grad[I][J]));
+                strain = add(strain, o.mul(s[I][J], grad[I][J]));
             });
         });
-        let mut hourglass = [0.0; L];
+        let mut hourglass = zero;
         seq!(R in 0..12 {
-            hourglass = add(hourglass, mul(q[R], k[R]));
+            hourglass = add(hourglass, o.mul(q[R], k[R]));
         });
         [scale(0.5, strain), scale(0.5, hourglass)]
     } else {
-        [[0.0; L]; 2]
+        [zero; 2]
     };
-    let mut force = [[[0.0; L]; 8]; 3];
+    let mut force = [[zero; 8]; 3];
     seq!(I in 0..3 {
         force[I][1] = scale(c[0], s[I][0]);
         force[I][2] = scale(c[1], s[I][1]);
@@ -143,7 +171,7 @@ pub(crate) fn box_forces<const L: usize, const ENERGY: bool>(shape: &BoxShape<'_
         seq!(A in 0..4 {
             force[I][MODE[A]] = scale(0.125, k[4 * I + A]);
         });
-        walsh::<L, true>(&mut force[I]);
+        walsh::<O, true>(o, &mut force[I]);
     });
     (force, energy)
 }

@@ -315,7 +315,7 @@ impl Hex8 {
                 w[I][SLOT[N]] = [u[N][I]];
             });
         });
-        let (r, [[strain], [hourglass]]) = super::box_kernel::box_forces::<1, ENERGY>(shape, w);
+        let (r, [[strain], [hourglass]]) = super::box_kernel::box_forces::<super::box_kernel::Portable<1>, ENERGY>(super::box_kernel::Portable, shape, w);
         let mut f = [[0.0; 3]; 8];
         seq!(N in 0..8 {
             seq!(I in 0..3 {

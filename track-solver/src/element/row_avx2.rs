@@ -1,5 +1,7 @@
-//! The row batch's gather and scatter ([`super::box_batch::gather_row`], [`super::box_batch::scatter_row`]) with
-//! AVX2 shuffles, for the element loop compiled for AVX2.
+//! The box kernel's lane operations on AVX2 registers ([`Avx2`]: one 256-bit register holds one value of the four
+//! elements of a batch) and the row batch's gather and scatter ([`super::box_batch::gather_row`],
+//! [`super::box_batch::scatter_row`]) with AVX2 shuffles straight into and out of those registers, for the element
+//! loop compiled for AVX2.
 //!
 //! A line of a row batch is five consecutive nodes, 15 consecutive numbers x₀ y₀ z₀ … x₄ y₄ z₄. Its four low-x
 //! nodes are three 256-bit loads a = (x₀ y₀ z₀ x₁), b = (y₁ z₁ x₂ y₂), c = (z₂ x₃ y₃ z₃), and the lanes are
@@ -16,11 +18,76 @@
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::{
-    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_permute_pd, _mm256_permute4x64_pd, _mm256_storeu_pd,
+    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_permute_pd, _mm256_permute4x64_pd, _mm256_set1_pd,
+    _mm256_storeu_pd, _mm256_sub_pd,
 };
 
-use super::box_batch::{BATCH_LANES, Lines};
-use super::box_kernel::BoxValues;
+use super::box_batch::{BATCH_LANES, BatchOps, Lines};
+use super::box_kernel::{LaneOps, LaneValues, Lanes};
+
+/// The licence to run the box kernel and the row batch's moves in AVX2: a value exists only where the CPU has AVX2
+/// ([`Avx2::new_unchecked`]), so its lane operations ([`LaneOps`] on `__m256d`, one batch of four elements per
+/// register) are safe to call.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Avx2 {
+    _proof: (),
+}
+
+impl Avx2 {
+    /// # Safety
+    /// The CPU must have AVX2 (`is_x86_feature_detected!("avx2")`).
+    #[inline(always)]
+    pub(crate) unsafe fn new_unchecked() -> Self {
+        Self { _proof: () }
+    }
+}
+
+impl LaneOps for Avx2 {
+    type V = __m256d;
+    #[inline(always)]
+    fn add(self, a: __m256d, b: __m256d) -> __m256d {
+        // SAFETY: an `Avx2` exists only where the CPU has AVX2.
+        unsafe { _mm256_add_pd(a, b) }
+    }
+    #[inline(always)]
+    fn sub(self, a: __m256d, b: __m256d) -> __m256d {
+        // SAFETY: as for `add`.
+        unsafe { _mm256_sub_pd(a, b) }
+    }
+    #[inline(always)]
+    fn mul(self, a: __m256d, b: __m256d) -> __m256d {
+        // SAFETY: as for `add`.
+        unsafe { _mm256_mul_pd(a, b) }
+    }
+    #[inline(always)]
+    fn splat(self, s: f64) -> __m256d {
+        // SAFETY: as for `add`.
+        unsafe { _mm256_set1_pd(s) }
+    }
+}
+
+impl BatchOps for Avx2 {
+    #[inline(always)]
+    fn gather_row(self, u: &[[f64; 3]], base: usize, lines: Lines) -> LaneValues<Self> {
+        // SAFETY: an `Avx2` exists only where the CPU has AVX2.
+        unsafe { gather_row(u, base, lines) }
+    }
+    #[inline(always)]
+    fn scatter_row(self, f: &mut [[f64; 3]], base: usize, lines: Lines, r: &LaneValues<Self>) {
+        // SAFETY: as for `gather_row`.
+        unsafe { scatter_row(f, base, lines, r) }
+    }
+    #[inline(always)]
+    fn load_lanes(self, a: Lanes<BATCH_LANES>) -> __m256d {
+        // SAFETY: as for `gather_row`.
+        unsafe { from_array(&a) }
+    }
+    #[inline(always)]
+    fn store_lanes(self, v: __m256d) -> Lanes<BATCH_LANES> {
+        // SAFETY: as for `gather_row`.
+        unsafe { to_array(v) }
+    }
+}
 
 /// Swap lanes 1 and 3 (X's order).
 const SWAP_13: i32 = 0b01_10_11_00;
@@ -88,46 +155,45 @@ unsafe fn transpose_out_add(p: &mut [f64], [x, y, z]: [__m256d; 3]) {
     }
 }
 
-/// [`super::box_batch::gather_row`] with AVX2 shuffles.
+/// [`super::box_batch::gather_row`] with AVX2 shuffles, into registers.
 ///
 /// # Safety
 /// The CPU must have AVX2.
 #[inline(always)]
-pub(crate) unsafe fn gather_row(u: &[[f64; 3]], base: usize, lines: Lines) -> BoxValues<BATCH_LANES> {
-    let mut w = [[[0.0; BATCH_LANES]; 8]; 3];
+unsafe fn gather_row(u: &[[f64; 3]], base: usize, lines: Lines) -> LaneValues<Avx2> {
+    // SAFETY: the caller guarantees AVX2.
+    let mut w = [[unsafe { _mm256_set1_pd(0.0) }; 8]; 3];
     for m in 0..4 {
         let line = u[lines[m] - base..lines[m] - base + BATCH_LANES + 1].as_flattened();
         // SAFETY: the caller guarantees AVX2.
         let (low, high) = unsafe { (transpose_in(line), transpose_in(&line[3..])) };
         for i in 0..3 {
-            // SAFETY: as above.
-            unsafe {
-                w[i][2 * m] = to_array(low[i]);
-                w[i][2 * m + 1] = to_array(high[i]);
-            }
+            w[i][2 * m] = low[i];
+            w[i][2 * m + 1] = high[i];
         }
     }
     w
 }
 
-/// [`super::box_batch::scatter_row`] with AVX2 shuffles.
+/// [`super::box_batch::scatter_row`] with AVX2 shuffles, from registers.
 ///
 /// # Safety
 /// The CPU must have AVX2.
 #[inline(always)]
-pub(crate) unsafe fn scatter_row(f: &mut [[f64; 3]], base: usize, lines: Lines, r: &BoxValues<BATCH_LANES>) {
+unsafe fn scatter_row(f: &mut [[f64; 3]], base: usize, lines: Lines, r: &LaneValues<Avx2>) {
     for m in 0..4 {
         let line = f[lines[m] - base..lines[m] - base + BATCH_LANES + 1].as_flattened_mut();
         // SAFETY: the caller guarantees AVX2.
         unsafe {
             let sums: [__m256d; 3] = std::array::from_fn(|i| {
-                let (low, high) = (from_array(&r[i][2 * m]), from_array(&r[i][2 * m + 1]));
+                let (low, high) = (r[i][2 * m], r[i][2 * m + 1]);
                 _mm256_blend_pd::<0b1110>(low, _mm256_add_pd(low, _mm256_permute4x64_pd::<SHIFT_UP>(high)))
             });
             transpose_out_add(line, sums);
         }
         for i in 0..3 {
-            line[12 + i] += r[i][2 * m + 1][3];
+            // SAFETY: the caller guarantees AVX2.
+            line[12 + i] += unsafe { to_array(r[i][2 * m + 1]) }[3];
         }
     }
 }

@@ -472,10 +472,6 @@ impl Structure for Solid {
         };
         StepForces { elastic, friction: HistoryEnergy::default(), damping_power: 0.0, sums }
     }
-
-    fn accumulates_forces(&self) -> bool {
-        true
-    }
 }
 
 fn max_face_area(x: &[[f64; 3]; 8]) -> f64 {

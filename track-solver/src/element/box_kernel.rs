@@ -11,7 +11,8 @@
 //! - the forces are the transpose: f_iI = Σ_m W_m(I)·g_i[m] with g_i[2^j] = V·σ_ij·c_j and g_i[MODE_α] = (K_q·q)_iα/8.
 //!
 //! Each transform is three butterflies of eight values (Walsh–Hadamard), 12 additions per direction instead of 24
-//! multiply–adds per dense product. K_q fills the constant [`BOX_PATTERN`] (24 of 144 entries), unrolled.
+//! multiply–adds per dense product. K_q fills the constant [`BOX_PATTERN`] (24 of 144 entries), unrolled; its entries
+//! are stored divided by 64 ([`super::hex8::Hex8::box_hourglass`]), which folds both eighths in exactly.
 //!
 //! Every lane goes through the same operations in the same order, and Rust never fuses a multiply and an add on its
 //! own, so the batched kernel, compiled for AVX2 or for baseline x86-64, gives each element bitwise the result of the
@@ -79,7 +80,7 @@ impl<const L: usize> LaneOps for Portable<L> {
     }
 }
 
-/// The shape data a box's kernel reads: c_j [1/m], λV and μV [N·m], K_q at [`BOX_PATTERN`] [N/m].
+/// The shape data a box's kernel reads: c_j [1/m], λV and μV [N·m], K_q/64 at [`BOX_PATTERN`] [N/m].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct BoxShape<'a> {
     pub scale: [f64; 3],
@@ -136,10 +137,13 @@ pub(crate) fn box_forces<O: LaneOps, const ENERGY: bool>(o: O, shape: &BoxShape<
     let normal = |g| add(scale(l, trace), scale(two_m, g));
     let s = [[normal(grad[0][0]), sxy, szx], [sxy, normal(grad[1][1]), syz], [szx, syz, normal(grad[2][2])]];
     let zero = o.splat(0.0);
+    // The hourglass coordinates times 8 (a_i[MODE_α]); the entries are K_q/64, so k below is (K_q·q)/8, the
+    // coefficient g_i[MODE_α] itself, and q·k is the true q·K_q·q — each bitwise what the eighths applied
+    // separately give, 8 being a power of two.
     let mut q = [zero; 12];
     seq!(I in 0..3 {
         seq!(A in 0..4 {
-            q[4 * I + A] = scale(0.125, w[I][MODE[A]]);
+            q[4 * I + A] = w[I][MODE[A]];
         });
     });
     let mut k = [zero; 12];
@@ -169,7 +173,7 @@ pub(crate) fn box_forces<O: LaneOps, const ENERGY: bool>(o: O, shape: &BoxShape<
         force[I][2] = scale(c[1], s[I][1]);
         force[I][4] = scale(c[2], s[I][2]);
         seq!(A in 0..4 {
-            force[I][MODE[A]] = scale(0.125, k[4 * I + A]);
+            force[I][MODE[A]] = k[4 * I + A];
         });
         walsh::<O, true>(o, &mut force[I]);
     });

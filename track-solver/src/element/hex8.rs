@@ -90,7 +90,10 @@ pub struct Hex8 {
     /// kernel then works in the basis {1, ξ, η, ζ, ηζ, ζξ, ξη, ξηζ} with two 8-point Walsh–Hadamard butterflies per
     /// direction instead of dense products.
     pub box_scale: Option<[f64; 3]>,
-    /// A box's K_q entries at [`BOX_PATTERN`], for the box kernel (a constant pattern the compiler unrolls).
+    /// A box's K_q entries at [`BOX_PATTERN`] divided by 64, for the box kernel (a constant pattern the compiler
+    /// unrolls): the kernel's hourglass coordinates q = a/8 and forces g = K_q·q/8 ([`super::box_kernel`]) with both
+    /// eighths folded into the entries — exact, 1/64 being a power of two, so the forces are bitwise those of the
+    /// unfolded form and 24 multiplications per batch fewer.
     pub box_hourglass: [f64; 24],
     lambda: f64,
     mu: f64,
@@ -219,7 +222,7 @@ impl Hex8 {
         let in_pattern = |r: usize, c: usize| BOX_PATTERN.contains(&(r as u8, c as u8));
         let fits = (0..12).all(|r| (0..12).all(|c| in_pattern(r, c) || hourglass_stiffness[r][c].abs() <= 1e-12 * largest));
         let box_scale = (is_box && fits).then_some(scale);
-        let box_hourglass = BOX_PATTERN.map(|(r, c)| hourglass_stiffness[r as usize][c as usize]);
+        let box_hourglass = BOX_PATTERN.map(|(r, c)| hourglass_stiffness[r as usize][c as usize] / 64.0);
         Ok(Self { volume, gradient, hourglass, hourglass_stiffness, hourglass_entries, box_scale, box_hourglass, lambda, mu })
     }
 

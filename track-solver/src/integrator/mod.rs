@@ -85,8 +85,8 @@ pub trait Structure {
     /// One step's forces and node update: the internal forces of `s`'s displacements (the stored energies with
     /// `account`), the history and the damping forces, then `update` applied once to every degree of freedom.
     ///
-    /// The internal forces of `s` arrive zeroed (as does every later step's if the forces are accumulated and the
-    /// update made with zeroing; the default overwrites them). Default: [`Self::internal_forces`] or
+    /// The internal forces of `s` arrive zeroed: the update zeroes each one in the loop that reads it, so a structure
+    /// may accumulate into them (the default overwrites them). Default: [`Self::internal_forces`] or
     /// [`Self::forces`], [`Self::add_history_forces`], [`Self::add_damping_forces`] over the whole vector, then the
     /// update in fixed chunks (in parallel if [`Self::parallel`]). A structure may instead update each node as soon as
     /// its forces are complete, while they are in cache ([`crate::solid::Solid`] and the slab track do): the state is
@@ -108,11 +108,6 @@ pub trait Structure {
             chunks.into_iter().map(|c| update.apply(c)).collect()
         };
         StepForces { elastic, friction, damping_power, sums: UpdateSums::total(sums) }
-    }
-    /// Whether [`Self::forces_and_update`] accumulates into zeroed internal forces (so the update must leave them
-    /// zero for the next step) rather than overwriting them (default false).
-    fn accumulates_forces(&self) -> bool {
-        false
     }
 }
 
@@ -413,7 +408,6 @@ impl ExplicitState {
         }
         let mut before = vec![(0.0, 0.0); dashpots.len()]; // (u̇_{n−½}, F_ext) of each dashpot's degree of freedom
         let interval = checks.check_interval.max(1);
-        let accumulates = structure.accumulates_forces();
         for taken in 0..steps {
             let t = self.time();
             // Stored and kinetic energies are evaluated on the first step, on check steps and on the last step of
@@ -430,7 +424,7 @@ impl ExplicitState {
             for (b, &(d, _)) in before.iter_mut().zip(&dashpots) {
                 *b = (self.velocity[d], f_ext[d] + self.steady_load.get(d).copied().unwrap_or(0.0));
             }
-            let update = NodeUpdate { pass: Pass { half, dt, shift, account, first, last }, zero_internal: accumulates };
+            let update = NodeUpdate { pass: Pass { half, dt, shift, account, first, last } };
             let slices = UpdateSlices {
                 u: &mut self.displacement,
                 v: &mut self.velocity,

@@ -12,7 +12,7 @@ pub(super) const CHUNK: usize = 8192;
 
 /// The vectors of one step's node update over a range of degrees of freedom: displacement, velocity, acceleration
 /// (written on the last step of a call only), external forces (zeroed once read, ready for the next step), internal
-/// forces (the elastic, friction and damping forces: read, and zeroed with `zero_internal`), inverse masses and the
+/// forces (the elastic, friction and damping forces: zeroed once read, so a structure may accumulate into them), inverse masses and the
 /// steady load (empty if there is none).
 pub struct UpdateSlices<'a> {
     pub(super) u: &'a mut [f64],
@@ -105,12 +105,10 @@ impl UpdateSums {
 #[derive(Clone, Copy)]
 pub struct NodeUpdate {
     pub(super) pass: Pass,
-    /// Whether the update zeroes the internal forces it read (the fused loops accumulate into zeroed forces).
-    pub(super) zero_internal: bool,
 }
 
 impl NodeUpdate {
-    /// Update the range `s` and return its sums; if the update was made to zero the internal forces, they are left zero.
+    /// Update the range `s` and return its sums; its external and internal forces are left zero.
     pub fn apply(&self, mut s: UpdateSlices<'_>) -> UpdateSums {
         #[cfg(target_arch = "x86_64")]
         let sums = if std::is_x86_feature_detected!("avx2") {
@@ -121,9 +119,7 @@ impl NodeUpdate {
         };
         #[cfg(not(target_arch = "x86_64"))]
         let sums = self.pass.update_any(&mut s);
-        if self.zero_internal {
-            s.fi.fill(0.0);
-        }
+
         let total = |l: &[f64; LANES]| (l[0] + l[1]) + (l[2] + l[3]);
         UpdateSums { behind: total(&sums[0]) * self.pass.shift, ahead: total(&sums[1]) * self.pass.dt, kinetic: total(&sums[2]) }
     }
@@ -133,7 +129,7 @@ impl NodeUpdate {
 type StateChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a mut [f64]);
 
 /// One chunk of what the update reads: external and internal forces, inverse masses.
-type ForceChunk<'a> = ((&'a mut [f64], &'a [f64]), &'a [f64]);
+type ForceChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a [f64]);
 
 /// What one step's node update needs besides the vectors.
 #[derive(Clone, Copy)]
@@ -169,7 +165,7 @@ impl Pass {
     /// The update with the step's options as constants, so each variant is a branch-free loop.
     #[inline(always)]
     fn update_any(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
-        let (state, forces, steady) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &*s.fi), s.w), s.steady);
+        let (state, forces, steady) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
         match (!steady.is_empty(), self.account, self.last) {
             (false, false, false) => self.update::<false, false, false>(state, forces, steady),
             (false, false, true) => self.update::<false, false, true>(state, forces, steady),
@@ -182,7 +178,8 @@ impl Pass {
         }
     }
 
-    /// u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½}, the external forces zeroed once read —
+    /// u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½}, the external and internal forces zeroed
+    /// once read (in the same pass, so the internal forces are not streamed a second time) —
     /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
     /// remainder as a shorter group.
     #[inline(always)]
@@ -193,32 +190,33 @@ impl Pass {
         let (u4, u_rest) = u.split_at_mut(whole);
         let (v4, v_rest) = v[..len].split_at_mut(whole);
         let (fe4, fe_rest) = fe[..len].split_at_mut(whole);
-        let (fi4, fi_rest) = fi[..len].split_at(whole);
+        let (fi4, fi_rest) = fi[..len].split_at_mut(whole);
         let (w4, w_rest) = w[..len].split_at(whole);
         let none: &[f64] = &[];
         let (s4, s_rest) = if STEADY { steady[..len].split_at(whole) } else { (none, none) };
         let (a4, a_rest) = if LAST { acc[..len].split_at_mut(whole) } else { (&mut [][..], &mut [][..]) };
         let (u4, v4, fe4) = (u4.as_chunks_mut::<LANES>().0, v4.as_chunks_mut::<LANES>().0, fe4.as_chunks_mut::<LANES>().0);
-        let (fi4, w4, s4) = (fi4.as_chunks::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
+        let (fi4, w4, s4) = (fi4.as_chunks_mut::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
         let a4 = a4.as_chunks_mut::<LANES>().0;
         for k in 0..u4.len() {
             let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
             let acc = if LAST { Some(&mut a4[k]) } else { None };
-            self.group::<STEADY, ACCOUNT, LAST>(&mut u4[k], &mut v4[k], &mut fe4[k], &fi4[k], &w4[k], steady, acc, &mut sums);
+            self.group::<STEADY, ACCOUNT, LAST>(&mut u4[k], &mut v4[k], &mut fe4[k], &mut fi4[k], &w4[k], steady, acc, &mut sums);
         }
         // The remainder (fewer than four) padded to a group: the padding has no mass (w = 0) and no force.
         let rest = len - whole;
         if rest > 0 {
             let pad = |x: &[f64]| -> [f64; LANES] { std::array::from_fn(|l| if l < rest { x[l] } else { 0.0 }) };
             let (mut u, mut v, mut fe) = (pad(u_rest), pad(v_rest), pad(fe_rest));
-            let (fi, w) = (pad(fi_rest), pad(w_rest));
+            let (mut fi, w) = (pad(fi_rest), pad(w_rest));
             let steady = if STEADY { pad(s_rest) } else { [0.0; LANES] };
             let mut a = [0.0; LANES];
-            self.group::<STEADY, ACCOUNT, LAST>(&mut u, &mut v, &mut fe, &fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
+            self.group::<STEADY, ACCOUNT, LAST>(&mut u, &mut v, &mut fe, &mut fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
             for l in 0..rest {
                 u_rest[l] = u[l];
                 v_rest[l] = v[l];
                 fe_rest[l] = fe[l];
+                fi_rest[l] = fi[l];
                 if LAST {
                     a_rest[l] = a[l];
                 }
@@ -235,7 +233,7 @@ impl Pass {
         u: &mut [f64; LANES],
         v: &mut [f64; LANES],
         fe: &mut [f64; LANES],
-        fi: &[f64; LANES],
+        fi: &mut [f64; LANES],
         w: &[f64; LANES],
         steady: &[f64; LANES],
         acc: Option<&mut [f64; LANES]>,
@@ -253,6 +251,7 @@ impl Pass {
                 sums[2][l] += 0.5 * m * if self.first { old[l] * old[l] } else { old[l] * new[l] };
             }
             fe[l] = 0.0;
+            fi[l] = 0.0;
             v[l] = new[l];
             u[l] += self.dt * new[l];
         }

@@ -223,10 +223,6 @@ impl Structure for SlabTrack {
         StepForces { elastic, friction, damping_power, sums }
     }
 
-    fn accumulates_forces(&self) -> bool {
-        true
-    }
-
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
         self.elastic_forces(u, f, ContactMode::AllClosed);
         let (kt, ks) = (self.parameters.isolation.tangential_stiffness, self.parameters.subgrade.tangential_stiffness);

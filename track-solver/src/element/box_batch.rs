@@ -55,13 +55,28 @@ impl BatchOps for Portable<BATCH_LANES> {
 /// [`gather_any`] as lane vectors of `o`.
 #[inline(always)]
 pub(crate) fn gather_any_in<O: BatchOps>(o: O, u: &[[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES]) -> LaneValues<O> {
-    gather_any(u, base, nodes).map(|d| d.map(|v| o.load_lanes(v)))
+    // Constant-index loops rather than `map` closures: a closure is a function of its own, compiled without the
+    // caller's target features, which kept the AVX2 loads and stores out of line (seen in a profile).
+    let w = gather_any(u, base, nodes);
+    let mut out = [[o.splat(0.0); 8]; 3];
+    seq!(I in 0..3 {
+        seq!(S in 0..8 {
+            out[I][S] = o.load_lanes(w[I][S]);
+        });
+    });
+    out
 }
 
 /// [`scatter_any`] of lane vectors of `o`.
 #[inline(always)]
 pub(crate) fn scatter_any_in<O: BatchOps>(o: O, f: &mut [[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES], r: &LaneValues<O>) {
-    scatter_any(f, base, nodes, &r.map(|d| d.map(|v| o.store_lanes(v))))
+    let mut lanes = [[[0.0; BATCH_LANES]; 8]; 3];
+    seq!(I in 0..3 {
+        seq!(S in 0..8 {
+            lanes[I][S] = o.store_lanes(r[I][S]);
+        });
+    });
+    scatter_any(f, base, nodes, &lanes)
 }
 
 /// The four lines of a row batch: the first node of each (y, z) edge, in slot pairs (0, 1), (2, 3), (4, 5), (6, 7) —

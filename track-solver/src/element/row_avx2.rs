@@ -185,10 +185,12 @@ unsafe fn scatter_row(f: &mut [[f64; 3]], base: usize, lines: Lines, r: &LaneVal
         let line = f[lines[m] - base..lines[m] - base + BATCH_LANES + 1].as_flattened_mut();
         // SAFETY: the caller guarantees AVX2.
         unsafe {
-            let sums: [__m256d; 3] = std::array::from_fn(|i| {
+            // A loop, not `array::from_fn`: a closure would be compiled without AVX2 and keep the shuffles out of line.
+            let mut sums = [_mm256_set1_pd(0.0); 3];
+            for i in 0..3 {
                 let (low, high) = (r[i][2 * m], r[i][2 * m + 1]);
-                _mm256_blend_pd::<0b1110>(low, _mm256_add_pd(low, _mm256_permute4x64_pd::<SHIFT_UP>(high)))
-            });
+                sums[i] = _mm256_blend_pd::<0b1110>(low, _mm256_add_pd(low, _mm256_permute4x64_pd::<SHIFT_UP>(high)));
+            }
             transpose_out_add(line, sums);
         }
         for i in 0..3 {

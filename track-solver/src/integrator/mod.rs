@@ -378,9 +378,15 @@ impl ExplicitState {
             work.inverse[d] = 0.0;
             self.velocity[d] = 0.0;
         }
+        // The force vectors are zero between calls: every step's update zeroes each entry it reads, and a call ends
+        // only after a whole step (a panic inside a step drops the taken workspace, so the next call starts afresh).
+        // They are zeroed here only when new or resized, which saves two passes over them per call.
         for v in [&mut work.internal, &mut work.external] {
-            v.clear();
-            v.resize(n, 0.0);
+            if v.len() != n {
+                v.clear();
+                v.resize(n, 0.0);
+            }
+            debug_assert!(v.iter().all(|&x| x == 0.0), "force vectors left non-zero by the last call");
         }
         let result = self.steps(structure, steps, checks, &mut external, &mut work);
         self.work = work;

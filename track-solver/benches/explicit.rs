@@ -1,5 +1,6 @@
 //! Explicit-solver speed (issue 4): ns per hex8 element-cycle including the node update, on a plain block and on the
-//! paper-class slab track with one and two threads, and the implicit preload of the paper-class mesh.
+//! paper-class slab track with one and two threads, and the machine's memory bandwidth with one and two threads
+//! (what bounds the two-thread speed-up of a step that streams its vectors).
 //!
 //! Each benchmark writes `units.txt` (element-cycles per iteration), `memory.txt` (bytes per element of the
 //! model's and state's vectors) and `step.txt` (simulated seconds per iteration at 0.9 × the stable step) beside
@@ -88,9 +89,41 @@ fn track(c: &mut Criterion) {
     }
 }
 
+/// The machine's memory bandwidth with one and two threads: b ← b + 1.5·a over two 64 MB vectors (24 B moved per
+/// entry: a read, b read and written), far beyond the caches, as the explicit step's vectors are. A step whose time
+/// goes into moving its vectors cannot speed up on two cores by more than this bandwidth does. Writes `bytes.txt`
+/// (bytes moved per iteration) for `cargo xtask bench-report`.
+fn stream(c: &mut Criterion) {
+    use rayon::prelude::*;
+    const ENTRIES: usize = 8_000_000;
+    let a = vec![1.0f64; ENTRIES];
+    let mut b = vec![2.0f64; ENTRIES];
+    let mut g = c.benchmark_group("machine");
+    g.sample_size(10).measurement_time(std::time::Duration::from_secs(5));
+    for threads in [1, 2] {
+        let id = format!("stream_{threads}_threads");
+        let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/criterion/machine").join(&id);
+        let _ = std::fs::create_dir_all(&dir);
+        let _ = std::fs::write(dir.join("bytes.txt"), format!("{}\n", 24 * ENTRIES));
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        g.bench_function(&id, |bench| {
+            bench.iter(|| {
+                pool.install(|| {
+                    b.par_chunks_mut(1 << 16).zip(a.par_chunks(1 << 16)).for_each(|(b, a)| {
+                        for (x, y) in b.iter_mut().zip(a) {
+                            *x += 1.5 * *y;
+                        }
+                    })
+                })
+            })
+        });
+    }
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10).measurement_time(std::time::Duration::from_secs(10));
-    targets = block, track
+    targets = stream, block, track
 }
 criterion_main!(benches);

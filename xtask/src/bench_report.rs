@@ -83,14 +83,60 @@ fn read_estimate(dir: &Path) -> Result<(f64, f64)> {
     Ok((get(&median["point_estimate"]), width))
 }
 
+/// The fastest sample's time per iteration [ns] from criterion's sample.json: on a machine shared with others, the
+/// figure least disturbed by them (the median is the one the targets are judged by).
+fn read_fastest(dir: &Path) -> Option<f64> {
+    let text = std::fs::read_to_string(dir.join("new").join("sample.json")).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    let (iters, times) = (v["iters"].as_array()?, v["times"].as_array()?);
+    iters.iter().zip(times).filter_map(|(n, t)| Some(t.as_f64()? / n.as_f64()?)).reduce(f64::min)
+}
+
+/// The memory-bandwidth section: GB/s of the stream benchmark with one and two threads and their ratio.
+fn machine_section(criterion: &Path) -> Option<String> {
+    let mut lines = Vec::new();
+    let mut rates = Vec::new();
+    for threads in [1, 2] {
+        let dir = criterion.join("machine").join(format!("stream_{threads}_threads"));
+        let (median_ns, _) = read_estimate(&dir).ok()?;
+        let bytes = read_number(&dir.join("bytes.txt"))?;
+        let fastest = read_fastest(&dir).unwrap_or(median_ns);
+        rates.push(bytes / median_ns);
+        lines.push(format!("- `machine/stream_{threads}_threads`: {:.1} GB/s (median), {:.1} GB/s (fastest sample)", bytes / median_ns, bytes / fastest));
+    }
+    Some(format!(
+        "\n## Machine: memory bandwidth\n\nb ← b + 1.5·a over two 64 MB vectors (24 B per entry), as the explicit step streams its vectors:\n\n{}\n\n\
+Two-thread bandwidth ratio: {:.2}× — the bound on the two-thread speed-up of a step whose time goes into moving memory.\n",
+        lines.join("\n"),
+        rates[1] / rates[0]
+    ))
+}
+
+/// The vector instruction sets the element loop can use on this machine (the bench-report runs where the benches ran).
+fn cpu_features() -> String {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let yes = |b: bool| if b { "yes" } else { "no" };
+        let avx512 = std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl");
+        format!("AVX2: {}, AVX-512VL: {}", yes(std::is_x86_feature_detected!("avx2")), yes(avx512))
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        "not x86-64: the portable kernels".to_string()
+    }
+}
+
 /// Write the report.
 pub fn write() -> Result<()> {
     let root = crate::package::root();
     let criterion = root.join("target").join("criterion");
-    let mut out = String::from(
+    let mut out = format!(
         "# Benchmarks\n\nWritten by `cargo xtask bench-report` from the criterion results of `cargo bench`; \
-machine: 2 cores, as every machine of this project. Figures are medians with the width of criterion's 95% interval.\n\n\
+machine: 2 cores, as every machine of this project ({}). Figures are medians with the width of criterion's 95% \
+interval; the per-element table also gives the fastest of criterion's samples, the figure least disturbed by the \
+machine's other tenants (targets are judged by the median).\n\n\
 | benchmark | what | median | 95% CI width | × real time | target |\n|---|---|---|---|---|---|\n",
+        cpu_features()
     );
     let mut found = 0;
     for (id, what, simulated, target) in KNOWN {
@@ -100,7 +146,7 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
         let _ = writeln!(out, "| `{id}` | {what} | {median_ns:.1} ns | {width:.1} ns | {speed} | {target} |");
     }
     let mut per_element = String::from(
-        "\n## Explicit solver, per element-cycle\n\n| benchmark | what | median per element-cycle | 95% CI width | bytes per element | target |\n|---|---|---|---|---|---|\n",
+        "\n## Explicit solver, per element-cycle\n\n| benchmark | what | median per element-cycle | 95% CI width | fastest sample | bytes per element | target |\n|---|---|---|---|---|---|---|\n",
     );
     let mut single = None;
     let mut runs = Vec::new();
@@ -110,7 +156,8 @@ machine: 2 cores, as every machine of this project. Figures are medians with the
         let Some(units) = read_number(&dir.join("units.txt")) else { continue };
         found += 1;
         let bytes = read_number(&dir.join("memory.txt")).map_or("–".into(), |b| format!("{b:.0} B"));
-        let _ = writeln!(per_element, "| `{id}` | {what} | {:.1} ns | {:.1} ns | {bytes} | {target} |", median_ns / units, width / units);
+        let fastest = read_fastest(&dir).map_or("–".into(), |t| format!("{:.1} ns", t / units));
+        let _ = writeln!(per_element, "| `{id}` | {what} | {:.1} ns | {:.1} ns | {fastest} | {bytes} | {target} |", median_ns / units, width / units);
         if id.ends_with("1_threads") {
             single = Some(median_ns);
         }
@@ -125,7 +172,13 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
             ));
         }
         if let (true, Some(one)) = (id.ends_with("2_threads"), single) {
-            let _ = writeln!(per_element, "\nTwo-thread speed-up on the paper-class track: {:.2}×.", one / median_ns);
+            let fastest = read_fastest(&criterion.join("track/paper_class_step_1_threads")).zip(read_fastest(&dir)).map(|(a, b)| a / b);
+            let _ = writeln!(
+                per_element,
+                "\nTwo-thread speed-up on the paper-class track: {:.2}× (medians){}.",
+                one / median_ns,
+                fastest.map_or(String::new(), |r| format!(", {r:.2}× (fastest samples)"))
+            );
         }
     }
     out.push_str(&per_element);
@@ -133,6 +186,10 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
         out.push('\n');
         out.push_str(&runs.join("\n"));
         out.push('\n');
+    }
+    if let Some(machine) = machine_section(&criterion) {
+        found += 1;
+        out.push_str(&machine);
     }
     if found == 0 {
         anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());

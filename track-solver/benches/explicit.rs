@@ -89,10 +89,10 @@ fn track(c: &mut Criterion) {
     }
 }
 
-/// The machine's memory bandwidth with one and two threads: b ← b + 1.5·a over two 64 MB vectors (24 B moved per
-/// entry: a read, b read and written), far beyond the caches, as the explicit step's vectors are. A step whose time
-/// goes into moving its vectors cannot speed up on two cores by more than this bandwidth does. Writes `bytes.txt`
-/// (bytes moved per iteration) for `cargo xtask bench-report`.
+/// What the machine's second core gives: the memory bandwidth with one and two threads — b ← b + 1.5·a over two
+/// 64 MB vectors (24 B moved per entry: a read, b read and written), far beyond the caches, as the explicit step's
+/// vectors are — and the throughput of pure arithmetic with one and two threads. A step cannot speed up on two
+/// cores by more than these do. Writes `bytes.txt` (bytes moved per iteration) for `cargo xtask bench-report`.
 fn stream(c: &mut Criterion) {
     use rayon::prelude::*;
     const ENTRIES: usize = 8_000_000;
@@ -118,8 +118,35 @@ fn stream(c: &mut Criterion) {
             })
         });
     }
+    // The same for arithmetic alone: each thread runs its own copy of a register-resident recurrence (eight
+    // independent multiply–add chains), so two threads do twice the work; their time against one thread's tells what
+    // the second core gives to work that needs no memory at all.
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        g.bench_function(format!("compute_{threads}_threads"), |bench| {
+            bench.iter(|| {
+                pool.install(|| {
+                    (0..threads)
+                        .into_par_iter()
+                        .map(|k| {
+                            let mut x = [1.0 + k as f64; 8];
+                            for _ in 0..COMPUTE_ROUNDS {
+                                for v in x.iter_mut() {
+                                    *v = *v * 0.999_999 + 1e-9;
+                                }
+                            }
+                            std::hint::black_box(x).iter().sum::<f64>()
+                        })
+                        .sum::<f64>()
+                })
+            })
+        });
+    }
     g.finish();
 }
+
+/// Rounds of the compute benchmark's recurrence per thread (≈ 0.1 s on one core).
+const COMPUTE_ROUNDS: u64 = 50_000_000;
 
 criterion_group! {
     name = benches;

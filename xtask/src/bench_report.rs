@@ -92,7 +92,8 @@ fn read_fastest(dir: &Path) -> Option<f64> {
     iters.iter().zip(times).filter_map(|(n, t)| Some(t.as_f64()? / n.as_f64()?)).reduce(f64::min)
 }
 
-/// The memory-bandwidth section: GB/s of the stream benchmark with one and two threads and their ratio.
+/// The machine section: GB/s of the stream benchmark with one and two threads and their ratio, and the two-thread
+/// throughput ratio of pure arithmetic.
 fn machine_section(criterion: &Path) -> Option<String> {
     let mut lines = Vec::new();
     let mut rates = Vec::new();
@@ -104,9 +105,21 @@ fn machine_section(criterion: &Path) -> Option<String> {
         rates.push(bytes / median_ns);
         lines.push(format!("- `machine/stream_{threads}_threads`: {:.1} GB/s (median), {:.1} GB/s (fastest sample)", bytes / median_ns, bytes / fastest));
     }
+    // Arithmetic alone: two threads do twice one thread's work, so the throughput ratio is 2·t₁/t₂.
+    let compute = |threads: usize| read_estimate(&criterion.join("machine").join(format!("compute_{threads}_threads"))).ok().map(|(m, _)| m);
+    let arithmetic = match (compute(1), compute(2)) {
+        (Some(one), Some(two)) => format!(
+            "\nArithmetic alone (`machine/compute_1_threads`, `machine/compute_2_threads`: each thread its own copy of a \
+register-resident recurrence): two threads do twice the work in {:.2}× one thread's time, a throughput ratio of {:.2}×.\n",
+            two / one,
+            2.0 * one / two
+        ),
+        _ => String::new(),
+    };
     Some(format!(
-        "\n## Machine: memory bandwidth\n\nb ← b + 1.5·a over two 64 MB vectors (24 B per entry), as the explicit step streams its vectors:\n\n{}\n\n\
-Two-thread bandwidth ratio: {:.2}× — the bound on the two-thread speed-up of a step whose time goes into moving memory.\n",
+        "\n## Machine: what the second core gives\n\nb ← b + 1.5·a over two 64 MB vectors (24 B per entry), as the explicit step streams its vectors:\n\n{}\n\n\
+Two-thread bandwidth ratio: {:.2}× (medians).\n{arithmetic}\nA step cannot speed up on two cores by more than the machine gives \
+its mix of memory traffic and arithmetic; on a machine shared with other tenants both ratios vary from run to run.\n",
         lines.join("\n"),
         rates[1] / rates[0]
     ))

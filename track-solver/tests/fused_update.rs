@@ -83,20 +83,35 @@ fn the_fused_solid_update_is_bitwise_the_plain_one() {
     }
 }
 
+/// The track's fused step — links, then the contacts' normal, friction and dashpot forces in one pass, then the
+/// concrete with its update — against the plain sequence (links and normal forces, friction, dampers in separate
+/// passes), undamped and with the relaxation dampers (contact and mass damping) on.
 #[test]
 fn the_fused_track_update_is_the_plain_one_to_rounding() {
     // Two plates: two slab-unit blocks and two plate blocks, their contacts, rails and fasteners.
-    let track = SlabTrack::new(&TrackParameters { length: 2.0 * 11.34, ..Default::default() }).unwrap();
-    let gravity = track.gravity_loads();
-    let dt = 0.9 * track_solver::integrator::stable_step(&track);
-    let fused = run(&track, 50, 4, dt, &gravity);
-    let plain = run(&Unfused(&track), 50, 4, dt, &gravity);
-    let scale = plain.displacement.iter().fold(0.0f64, |m, u| m.max(u.abs()));
-    let worst = fused.displacement.iter().zip(&plain.displacement).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-    assert!(scale > 1e-7, "the track moved ({scale} m)");
-    assert!(worst <= 1e-9 * scale, "fused and plain displacements differ by {worst} m of {scale} m");
-    let (a, b) = (fused.energy, plain.energy);
-    for (what, x, y) in [("kinetic", a.kinetic, b.kinetic), ("strain", a.strain, b.strain), ("contact", a.contact, b.contact), ("external work", a.external_work, b.external_work)] {
-        assert!(relative(x, y) <= 1e-9, "{what}: {x} fused, {y} plain");
+    let undamped = SlabTrack::new(&TrackParameters { length: 2.0 * 11.34, ..Default::default() }).unwrap();
+    let mut damped = undamped.clone();
+    damped.contact_damping = 0.2;
+    damped.mass_damping = 5.0;
+    for track in [&undamped, &damped] {
+        let gravity = track.gravity_loads();
+        let dt = 0.9 * track_solver::integrator::stable_step(track);
+        let fused = run(track, 50, 4, dt, &gravity);
+        let plain = run(&Unfused(track), 50, 4, dt, &gravity);
+        let scale = plain.displacement.iter().fold(0.0f64, |m, u| m.max(u.abs()));
+        let worst = fused.displacement.iter().zip(&plain.displacement).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        assert!(scale > 1e-7, "the track moved ({scale} m)");
+        assert!(worst <= 1e-9 * scale, "fused and plain displacements differ by {worst} m of {scale} m");
+        let (a, b) = (fused.energy, plain.energy);
+        assert!(a.contact > 0.0 && a.dissipated > 0.0, "contacts closed and dampers working: {a:?}");
+        for (what, x, y) in [
+            ("kinetic", a.kinetic, b.kinetic),
+            ("strain", a.strain, b.strain),
+            ("contact", a.contact, b.contact),
+            ("external work", a.external_work, b.external_work),
+            ("dissipated", a.dissipated, b.dissipated),
+        ] {
+            assert!(relative(x, y) <= 1e-9, "{what}: {x} fused, {y} plain (contact damping {})", track.contact_damping);
+        }
     }
 }

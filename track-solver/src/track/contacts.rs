@@ -1,5 +1,6 @@
 //! The interface passes — isolation layer and subgrade: normal penalty forces, Coulomb friction, contact and
-//! subgrade dashpots — run plate by plate, in parallel when the solid runs in parallel.
+//! subgrade dashpots — run plate by plate, in parallel when the solid runs in parallel (the explicit step runs all
+//! three in one pass, [`super::contact_step`]).
 //!
 //! The force laws are those of [`super::forces`]. A plate's group holds the isolation pairs between it and the slab
 //! units on it and its own subgrade nodes: the pairs' upper nodes lie in those slab units, their lower nodes and the
@@ -78,21 +79,48 @@ pub(crate) fn groups_of(isolation: &[NodePair], support: &[SupportNode], compone
 }
 
 /// A group with its slices of the concrete forces (upper and lower node ranges).
-struct GroupForces<'a> {
-    group: &'a ContactGroup,
+pub(super) struct GroupForces<'a> {
+    pub(super) group: &'a ContactGroup,
     upper: &'a mut [[f64; 3]],
     lower: &'a mut [[f64; 3]],
 }
 
 impl GroupForces<'_> {
+    /// Add `v` to component `c` of upper node `node`.
     #[inline]
-    fn add_upper(&mut self, node: usize, c: usize, v: f64) {
+    pub(super) fn add_upper(&mut self, node: usize, c: usize, v: f64) {
         self.upper[node - self.group.upper.start][c] += v;
     }
+    /// Add `v` to component `c` of lower node `node`.
     #[inline]
-    fn add_lower(&mut self, node: usize, c: usize, v: f64) {
+    pub(super) fn add_lower(&mut self, node: usize, c: usize, v: f64) {
         self.lower[node - self.group.lower.start][c] += v;
     }
+}
+
+/// A group's force slices with its isolation pairs' and support nodes' friction histories.
+pub(super) type GroupWithHistory<'a> = (GroupForces<'a>, &'a mut [f64], &'a mut [f64]);
+
+/// Each group's force slices and friction histories (`history`: the `isolation` pairs' [`HISTORY`] values each,
+/// then the support nodes').
+pub(super) fn group_views<'a>(groups: &'a [ContactGroup], isolation: usize, history: &'a mut [f64], f: &'a mut [[f64; 3]]) -> Vec<GroupWithHistory<'a>> {
+    let (mut iso_history, mut sub_history) = history.split_at_mut(HISTORY * isolation);
+    let mut items = Vec::with_capacity(groups.len());
+    for view in split(groups, f) {
+        let (a, rest) = iso_history.split_at_mut(HISTORY * view.group.isolation.len());
+        let (b, tail) = sub_history.split_at_mut(HISTORY * view.group.support.len());
+        iso_history = rest;
+        sub_history = tail;
+        items.push((view, a, b));
+    }
+    items
+}
+
+/// Run `pass` on every group (in parallel if `parallel`) and add the results in group order.
+pub(super) fn each_group_of<T: Send, R: Send + Copy + Default + std::ops::Add<Output = R>>(parallel: bool, items: Vec<T>, pass: impl Fn(T) -> R + Sync) -> R {
+    use rayon::prelude::*;
+    let parts: Vec<R> = if parallel { items.into_par_iter().map(&pass).collect() } else { items.into_iter().map(&pass).collect() };
+    parts.into_iter().fold(R::default(), |a, b| a + b)
 }
 
 /// Split the concrete forces `f` into the groups' slices.
@@ -121,9 +149,7 @@ fn split<'a>(groups: &'a [ContactGroup], f: &'a mut [[f64; 3]]) -> Vec<GroupForc
 impl SlabTrack {
     /// Run `pass` on every group (in parallel if the solid is) and add the results in group order.
     fn each_group<T: Send, R: Send + Copy + Default + std::ops::Add<Output = R>>(&self, items: Vec<T>, pass: impl Fn(T) -> R + Sync) -> R {
-        use rayon::prelude::*;
-        let parts: Vec<R> = if self.solid.parallel { items.into_par_iter().map(&pass).collect() } else { items.into_iter().map(&pass).collect() };
-        parts.into_iter().fold(R::default(), |a, b| a + b)
+        each_group_of(self.solid.parallel, items, pass)
     }
 
     /// Normal penalty forces of the closed contacts into the concrete forces `f`; returns their stored energy [J].
@@ -159,15 +185,7 @@ impl SlabTrack {
     pub(crate) fn friction_pass(&self, u: &[f64], history: &mut [f64], f: &mut [[f64; 3]], mode: ContactMode) -> HistoryEnergy {
         let (iso, sub) = (&self.parameters.isolation, &self.parameters.subgrade);
         let ni = self.isolation.len();
-        let (mut iso_history, mut sub_history) = history.split_at_mut(HISTORY * ni);
-        let mut items = Vec::with_capacity(self.contact_groups.len());
-        for view in split(&self.contact_groups, f) {
-            let (a, rest) = iso_history.split_at_mut(HISTORY * view.group.isolation.len());
-            let (b, tail) = sub_history.split_at_mut(HISTORY * view.group.support.len());
-            iso_history = rest;
-            sub_history = tail;
-            items.push((view, a, b));
-        }
+        let items = group_views(&self.contact_groups, ni, history, f);
         let energy = self.each_group(items, |(mut view, iso_h, sub_h)| {
             let (mut stored, mut dissipated) = (0.0, 0.0);
             for (i, h) in view.group.isolation.clone().zip(iso_h.chunks_exact_mut(HISTORY)) {

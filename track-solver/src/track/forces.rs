@@ -101,7 +101,14 @@ impl SlabTrack {
     /// Add the forces of the rails, fasteners, cushions and the contacts' normal springs to `f`, and return their
     /// stored energies.
     fn add_links_and_contacts(&self, u: &[f64], f: &mut [f64], mode: ContactMode) -> StoredEnergy {
-        let ns = 3 * self.solid.nodes();
+        let mut energy = self.add_links(u, f);
+        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
+        energy.contact += self.normal_pass(u, f3, mode);
+        energy
+    }
+
+    /// The rails' internal forces and the fasteners' and cushions' spring forces; returns their strain energy.
+    fn add_links(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy {
         let mut energy = StoredEnergy::default();
         for r in 0..2 {
             let (off, len) = (self.rail_offset(r), RAIL_DOFS * self.rails[r].nodes());
@@ -127,8 +134,6 @@ impl SlabTrack {
                 energy.strain += 0.5 * link.stiffness * d * d;
             }
         }
-        let (f3, _) = f[..ns].as_chunks_mut::<3>();
-        energy.contact += self.normal_pass(u, f3, mode);
         energy
     }
 
@@ -208,14 +213,18 @@ impl Structure for SlabTrack {
         self.solid.parallel
     }
 
-    /// The links', contacts', friction and damping forces first (they touch few concrete nodes), then the concrete
+    /// The links' forces first, then the contacts' normal, friction and dashpot forces in one pass
+    /// ([`super::contact_step`]) and the fasteners' and mass dampers (all touch few concrete nodes), then the concrete
     /// element loop with each concrete node updated as soon as its element forces are in
     /// ([`crate::solid::Solid::add_forces_and_update`]), then the rails' degrees of freedom.
     fn forces_and_update(&self, mut s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
         let (u, v, f) = s.state_and_forces();
-        let links = self.add_links_and_contacts(u, f, ContactMode::Actual);
-        let friction = self.add_history_forces(u, history, f);
-        let damping_power = self.add_damping_forces(u, v, f);
+        let mut links = self.add_links(u, f);
+        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
+        let contacts = self.contact_step_pass(u, v, history, f3);
+        links.contact = contacts.normal;
+        let friction = contacts.friction;
+        let damping_power = contacts.power + self.add_fastener_damping(v, f) + self.add_mass_damping(v, f);
         let (solid, rails) = s.split_at(3 * self.solid.nodes());
         let (concrete, sums) = if account { self.solid.add_forces_and_update::<true>(solid, update) } else { self.solid.add_forces_and_update::<false>(solid, update) };
         let sums = sums.then(update.apply(rails));
@@ -255,6 +264,24 @@ impl Structure for SlabTrack {
     }
 
     fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
+        let mut power = self.add_fastener_damping(v, f);
+        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
+        power += self.contact_damping_pass(u, v, f3);
+        power + self.add_mass_damping(v, f)
+    }
+
+    fn history_len(&self) -> usize {
+        HISTORY * (self.isolation.len() + self.support.len())
+    }
+
+    fn add_history_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64]) -> HistoryEnergy {
+        self.friction_forces(u, history, f, ContactMode::Actual)
+    }
+}
+
+impl SlabTrack {
+    /// The fasteners' dashpots of velocities `v` into `f`; returns their power [W].
+    fn add_fastener_damping(&self, v: &[f64], f: &mut [f64]) -> f64 {
         let mut power = 0.0;
         let c = self.fastener_damping();
         for link in &self.fasteners {
@@ -270,8 +297,12 @@ impl Structure for SlabTrack {
             f[rn + 3] += roll;
             power += roll * v[rn + 3];
         }
-        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
-        power += self.contact_damping_pass(u, v, f3);
+        power
+    }
+
+    /// The mass-proportional relaxation damping α·m·u̇ (nothing if α = 0) into `f`; returns its power [W].
+    fn add_mass_damping(&self, v: &[f64], f: &mut [f64]) -> f64 {
+        let mut power = 0.0;
         if self.mass_damping != 0.0 {
             use rayon::prelude::*;
             const CHUNK: usize = 8192;
@@ -293,14 +324,6 @@ impl Structure for SlabTrack {
             power += parts.iter().sum::<f64>();
         }
         power
-    }
-
-    fn history_len(&self) -> usize {
-        HISTORY * (self.isolation.len() + self.support.len())
-    }
-
-    fn add_history_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64]) -> HistoryEnergy {
-        self.friction_forces(u, history, f, ContactMode::Actual)
     }
 }
 

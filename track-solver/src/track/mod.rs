@@ -6,10 +6,12 @@
 //! - [`layout`]: where the components sit and the grids;
 //! - [`model`]: the assembled model and its links;
 //! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping);
-//! - [`contacts`]: the interface passes, plate by plate in parallel;
+//! - [`contacts`]: the interface passes, plate by plate in parallel (`contact_step`: all three in one pass, for the
+//!   explicit step);
 //! - [`preload`]: the frost-heave preload, explicit and implicit ([`statics`]), with [`predictor`] for fine meshes;
 //! - [`variants`]: the paper's no-frost case and Models A, B, C from the preload.
 
+mod contact_step;
 pub mod contacts;
 pub mod forces;
 pub mod layout;

@@ -142,7 +142,40 @@ fn stream(c: &mut Criterion) {
             })
         });
     }
+    // What waking an idle worker costs: a two-way join of two 500 µs pieces of arithmetic, right after the other
+    // worker has idled 1 ms (long enough for a rayon worker to go to sleep). Back to back, the join takes ≈ 500 µs;
+    // the excess is the wake-up, which every short parallel region of a step pays after a serial stretch.
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    g.bench_function("join_after_idle", |bench| {
+        bench.iter_custom(|iterations| {
+            pool.install(|| {
+                let mut total = std::time::Duration::ZERO;
+                for _ in 0..iterations {
+                    busy_for(std::time::Duration::from_millis(1));
+                    let t = std::time::Instant::now();
+                    rayon::join(|| busy_for(HALF_JOIN), || busy_for(HALF_JOIN));
+                    total += t.elapsed();
+                }
+                total
+            })
+        })
+    });
     g.finish();
+}
+
+/// Each half of the join benchmark.
+const HALF_JOIN: std::time::Duration = std::time::Duration::from_micros(500);
+
+/// Arithmetic on this thread for `d`.
+fn busy_for(d: std::time::Duration) -> f64 {
+    let start = std::time::Instant::now();
+    let mut x = 1.0f64;
+    while start.elapsed() < d {
+        for _ in 0..100 {
+            x = std::hint::black_box(x * 0.999_9 + 1e-9);
+        }
+    }
+    x
 }
 
 /// Rounds of the compute benchmark's recurrence per thread (≈ 0.1 s on one core).

@@ -116,9 +116,18 @@ register-resident recurrence): two threads do twice the work in {:.2}× one thre
         ),
         _ => String::new(),
     };
+    let wake = read_estimate(&criterion.join("machine").join("join_after_idle")).ok().map_or(String::new(), |(median, _)| {
+        format!(
+            "\nWaking an idle worker (`machine/join_after_idle`: a two-way join of 2 × 500 µs of arithmetic right after the \
+second worker idled 1 ms): {:.0} µs, {:.0} µs more than the 500 µs of a join whose workers are awake — paid by every \
+short parallel region of a step that follows a serial stretch.\n",
+            median * 1e-3,
+            median * 1e-3 - 500.0
+        )
+    });
     Some(format!(
         "\n## Machine: what the second core gives\n\nb ← b + 1.5·a over two 64 MB vectors (24 B per entry), as the explicit step streams its vectors:\n\n{}\n\n\
-Two-thread bandwidth ratio: {:.2}× (medians).\n{arithmetic}\nA step cannot speed up on two cores by more than the machine gives \
+Two-thread bandwidth ratio: {:.2}× (medians).\n{arithmetic}{wake}\nA step cannot speed up on two cores by more than the machine gives \
 its mix of memory traffic and arithmetic; on a machine shared with other tenants both ratios vary from run to run.\n",
         lines.join("\n"),
         rates[1] / rates[0]

@@ -66,11 +66,6 @@ impl SymbolicFactor {
         Ok(Self { inner: Arc::new(inner) })
     }
 
-    /// Whether `other` is this same analysis (shared, not only equal).
-    pub fn shares_analysis(&self, other: &SymbolicFactor) -> bool {
-        Arc::ptr_eq(&self.inner, &other.inner)
-    }
-
     /// Number of stored values of the factor L.
     pub fn factor_len(&self) -> usize {
         self.inner.len_val()

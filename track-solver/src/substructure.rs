@@ -42,6 +42,8 @@ struct Pattern {
     interface: Vec<usize>,
     /// Interface–interface entries: (row, column) in interface numbering, input entry.
     interface_entries: Vec<(usize, usize, usize)>,
+    /// Distinct analyses (orderings and symbolic factorisations) among the parts.
+    analyses: usize,
 }
 
 struct PartPattern {
@@ -180,7 +182,29 @@ impl SubstructuredPattern {
                 && a.symbolic.row_idx() == b.symbolic.row_idx()
                 && a.nodes == b.nodes
         };
-        let first_alike: Vec<usize> = (0..locals.len()).map(|j| (0..j).find(|&i| same(&locals[i], &locals[j])).unwrap_or(j)).collect();
+        // Each part's coupling: the interface unknowns it touches (sorted) and its entries as (local row, index
+        // into them, input entry).
+        let couplings: Vec<(Vec<usize>, Vec<(usize, usize, usize)>)> = coupling
+            .into_iter()
+            .map(|coupling| {
+                let mut coupled: Vec<usize> = coupling.iter().map(|&(_, i, _)| i).collect();
+                coupled.sort_unstable();
+                coupled.dedup();
+                let coupling = coupling.iter().map(|&(r, i, e)| (r, coupled.binary_search(&i).expect("collected above"), e)).collect();
+                (coupled, coupling)
+            })
+            .collect();
+        // One pass classifies the parts: the analysis is shared by parts of the same pattern and numbering (its
+        // first such part analyses it), the class also needs the same coupling structure.
+        let structure = |(coupled, coupling): &(Vec<usize>, Vec<(usize, usize, usize)>)| (coupled.len(), coupling.iter().map(|&(r, i, _)| (r, i)).collect::<Vec<_>>());
+        let structures: Vec<_> = couplings.iter().map(structure).collect();
+        let mut first_alike = Vec::with_capacity(locals.len());
+        let mut class = Vec::with_capacity(locals.len());
+        for j in 0..locals.len() {
+            let analysis = (0..j).find(|&i| first_alike[i] == i && same(&locals[i], &locals[j])).unwrap_or(j);
+            first_alike.push(analysis);
+            class.push((0..j).find(|&i| first_alike[i] == analysis && structures[i] == structures[j]).unwrap_or(j));
+        }
         let distinct: Vec<usize> = (0..locals.len()).filter(|&j| first_alike[j] == j).collect();
         let analysed: Vec<SymbolicFactor> = distinct
             .par_iter()
@@ -198,27 +222,15 @@ impl SubstructuredPattern {
         let parts: Vec<PartPattern> = locals
             .into_iter()
             .zip(part_entries)
-            .zip(coupling)
+            .zip(couplings)
             .enumerate()
-            .map(|(j, ((local, part_entries), coupling))| {
+            .map(|(j, ((local, part_entries), (coupled, coupling)))| {
                 let llt = analysed[distinct.binary_search(&first_alike[j]).expect("every part's representative is analysed")].clone();
-                let mut coupled: Vec<usize> = coupling.iter().map(|&(_, i, _)| i).collect();
-                coupled.sort_unstable();
-                coupled.dedup();
-                let coupling = coupling.iter().map(|&(r, i, e)| (r, coupled.binary_search(&i).expect("collected above"), e)).collect();
                 let Local { dofs, symbolic, argsort, .. } = local;
-                PartPattern { dofs, symbolic, argsort, llt, entries: part_entries.iter().map(|&(_, _, e)| e).collect(), coupled, coupling, class: j }
+                PartPattern { dofs, symbolic, argsort, llt, entries: part_entries.iter().map(|&(_, _, e)| e).collect(), coupled, coupling, class: class[j] }
             })
             .collect();
-        let mut parts = parts;
-        let structure = |q: &PartPattern| q.coupling.iter().map(|&(r, i, _)| (r, i)).collect::<Vec<_>>();
-        for j in 0..parts.len() {
-            let class = (0..j).find(|&i| {
-                parts[i].llt.shares_analysis(&parts[j].llt) && parts[i].coupled.len() == parts[j].coupled.len() && structure(&parts[i]) == structure(&parts[j])
-            });
-            parts[j].class = class.unwrap_or(j);
-        }
-        Ok(Self { inner: Arc::new(Pattern { n, parts, interface, interface_entries }) })
+        Ok(Self { inner: Arc::new(Pattern { n, parts, interface, interface_entries, analyses: distinct.len() }) })
     }
 
     /// Number of parts.
@@ -228,8 +240,7 @@ impl SubstructuredPattern {
 
     /// Number of distinct part patterns, each ordered and factorised symbolically once (parts alike share them).
     pub fn distinct_parts(&self) -> usize {
-        let parts = &self.inner.parts;
-        (0..parts.len()).filter(|&j| (0..j).all(|i| !parts[i].llt.shares_analysis(&parts[j].llt))).count()
+        self.inner.analyses
     }
 
     /// Number of interface unknowns.
@@ -271,8 +282,8 @@ impl SubstructuredPattern {
         let alike = |a: &(usize, PartInput), b: &(usize, PartInput)| {
             p.parts[a.0].class == p.parts[b.0].class && close(&a.1 .0, &b.1 .0) && close(&a.1 .1, &b.1 .1)
         };
-        let changed_parts: Vec<usize> = changed.iter().map(|(j, _)| *j).collect();
-        let copy_of: Vec<Option<usize>> = (0..changed.len()).map(|k| (0..k).find(|&i| alike(&changed[i], &changed[k]))).collect();
+        // Each copy's source: the first alike changed part (by part index).
+        let copy_of: Vec<Option<usize>> = (0..changed.len()).map(|k| (0..k).find(|&i| alike(&changed[i], &changed[k])).map(|i| changed[i].0)).collect();
         let (originals, copies): (Vec<_>, Vec<_>) = changed.into_iter().zip(copy_of).partition(|(_, of)| of.is_none());
         let factorised = originals.len();
         let fresh: Vec<(usize, PartFactor)> = originals
@@ -296,13 +307,12 @@ impl SubstructuredPattern {
                 Ok((j, PartFactor { values: own, coupling_values, factor, z, contribution }))
             })
             .collect::<Result<_, String>>()?;
-        // The copies, each into its own old storage where it has one (`copy_of` indexes the changed parts).
-        let original_parts: Vec<usize> = fresh.iter().map(|(j, _)| *j).collect();
+        // The copies, each into its own old storage where it has one (`fresh` is in increasing part order).
         let copied: Vec<(usize, PartFactor)> = copies
             .into_par_iter()
             .map(|((j, (own, coupling_values, old)), of)| {
-                let source_part = changed_parts[of.expect("partitioned as a copy")];
-                let source = &fresh[original_parts.binary_search(&source_part).expect("a copy's original is factorised")].1;
+                let source_part = of.expect("partitioned as a copy");
+                let source = &fresh[fresh.binary_search_by_key(&source_part, |(i, _)| *i).expect("a copy's original is factorised")].1;
                 let factor = source.factor.copy_into(old.map(|o| o.factor));
                 (j, PartFactor { values: own, coupling_values, factor, z: source.z.clone(), contribution: source.contribution.clone() })
             })

@@ -7,7 +7,7 @@
 //! The element loop runs block by block ([`Block`]); inside a block, runs of four consecutive box elements of one
 //! shape go through the box kernel together ([`crate::element::box_batch`]); other elements one at a time. Where the
 //! CPU has AVX2 (detected at run time, [`Kernel`]) the kernel runs on 256-bit registers, one batch per register
-//! ([`crate::element::row_avx2::Avx2`]), and a row batch's 15 numbers per edge line are moved in and out of them
+//! (`element::row_avx2::Avx2`), and a row batch's 15 numbers per edge line are moved in and out of them
 //! with AVX2 shuffles; where it also has AVX-512VL, the same code is compiled with its 32 vector registers. (Written
 //! on arrays of four, the kernel had been compiled into 128-bit operations whose halves the scatter then read back
 //! as one 256-bit load, a store-forwarding stall: the registers made the element loop ≈ 14% faster, AVX-512VL's

@@ -46,6 +46,10 @@ struct Pattern {
     analyses: usize,
 }
 
+/// A part's coupling: the interface unknowns it touches (sorted) and its entries (local row, index into them, input
+/// entry).
+type PartCoupling = (Vec<usize>, Vec<(usize, usize, usize)>);
+
 struct PartPattern {
     /// Global degrees of freedom, increasing.
     dofs: Vec<usize>,
@@ -184,7 +188,7 @@ impl SubstructuredPattern {
         };
         // Each part's coupling: the interface unknowns it touches (sorted) and its entries as (local row, index
         // into them, input entry).
-        let couplings: Vec<(Vec<usize>, Vec<(usize, usize, usize)>)> = coupling
+        let couplings: Vec<PartCoupling> = coupling
             .into_iter()
             .map(|coupling| {
                 let mut coupled: Vec<usize> = coupling.iter().map(|&(_, i, _)| i).collect();
@@ -196,7 +200,7 @@ impl SubstructuredPattern {
             .collect();
         // One pass classifies the parts: the analysis is shared by parts of the same pattern and numbering (its
         // first such part analyses it), the class also needs the same coupling structure.
-        let structure = |(coupled, coupling): &(Vec<usize>, Vec<(usize, usize, usize)>)| (coupled.len(), coupling.iter().map(|&(r, i, _)| (r, i)).collect::<Vec<_>>());
+        let structure = |(coupled, coupling): &PartCoupling| (coupled.len(), coupling.iter().map(|&(r, i, _)| (r, i)).collect::<Vec<_>>());
         let structures: Vec<_> = couplings.iter().map(structure).collect();
         let mut first_alike = Vec::with_capacity(locals.len());
         let mut class = Vec::with_capacity(locals.len());

@@ -1,6 +1,6 @@
 //! The interface passes — isolation layer and subgrade: normal penalty forces, Coulomb friction, contact and
 //! subgrade dashpots — run plate by plate, in parallel when the solid runs in parallel (the explicit step runs all
-//! three in one pass, [`super::contact_step`]).
+//! three in one pass, `contact_step`).
 //!
 //! The force laws are those of [`super::forces`]. A plate's group holds the isolation pairs between it and the slab
 //! units on it and its own subgrade nodes: the pairs' upper nodes lie in those slab units, their lower nodes and the

@@ -214,7 +214,7 @@ impl Structure for SlabTrack {
     }
 
     /// The links' forces first, then the contacts' normal, friction and dashpot forces in one pass
-    /// ([`super::contact_step`]) and the fasteners' and mass dampers (all touch few concrete nodes), then the concrete
+    /// (`track::contact_step`) and the fasteners' and mass dampers (all touch few concrete nodes), then the concrete
     /// element loop with each concrete node updated as soon as its element forces are in
     /// ([`crate::solid::Solid::add_forces_and_update`]), then the rails' degrees of freedom.
     fn forces_and_update(&self, mut s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {

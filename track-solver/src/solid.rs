@@ -372,7 +372,7 @@ impl Solid {
             let nodes: &[[u32; 8]; BATCH_LANES] = self.connectivity[e..e + batch].try_into().expect("a batch of elements");
             #[cfg(target_arch = "x86_64")]
             if AVX2 {
-                // SAFETY: `AVX2` is set only by `block_body_avx2`, which runs only where the CPU has AVX2.
+                // SAFETY: `AVX2` is set only by `block_body_avx2` and `block_body_avx512`, which run only where the CPU has AVX2.
                 let o = unsafe { Avx2::new_unchecked() };
                 batch_forces::<_, ENERGY>(o, &box_shape, nodes, (u, f, base), energy);
                 return e + batch;

@@ -12,8 +12,8 @@ pub(super) const CHUNK: usize = 8192;
 
 /// The vectors of one step's node update over a range of degrees of freedom: displacement, velocity, acceleration
 /// (written on the last step of a call only), external forces (zeroed once read, ready for the next step), internal
-/// forces (the elastic, friction and damping forces: zeroed once read, so a structure may accumulate into them), inverse masses and the
-/// steady load (empty if there is none).
+/// forces (the elastic, friction and damping forces: zeroed once read, so a structure may accumulate into them),
+/// inverse masses and the steady load (empty if there is none).
 pub struct UpdateSlices<'a> {
     pub(super) u: &'a mut [f64],
     pub(super) v: &'a mut [f64],
@@ -119,7 +119,6 @@ impl NodeUpdate {
         };
         #[cfg(not(target_arch = "x86_64"))]
         let sums = self.pass.update_any(&mut s);
-
         let total = |l: &[f64; LANES]| (l[0] + l[1]) + (l[2] + l[3]);
         UpdateSums { behind: total(&sums[0]) * self.pass.shift, ahead: total(&sums[1]) * self.pass.dt, kinetic: total(&sums[2]) }
     }

@@ -293,6 +293,16 @@ impl Solid {
         results.iter().fold((InternalEnergy::default(), gap_sums), |(e, s), (be, bs)| (e.then(*be), s.then(*bs)))
     }
 
+    /// Block `b`'s element forces added to the internal forces of `s` (exactly its degrees of freedom, 3 per node, not
+    /// yet updated; they may already hold other forces), each node updated by `update` as soon as its element forces
+    /// are complete ([`Block::complete`]), as [`Self::add_forces_and_update`] runs each block. Returns the block's stored
+    /// energies (with `ENERGY`; zero otherwise) and the update's sums.
+    pub fn add_block_forces_and_update<const ENERGY: bool>(&self, b: usize, s: UpdateSlices<'_>, update: &NodeUpdate) -> (InternalEnergy, UpdateSums) {
+        let block = &self.blocks[b];
+        assert_eq!(s.len(), 3 * block.nodes.len(), "block {b}'s update covers its nodes exactly");
+        self.block_forces::<ENERGY>(block, BlockTarget::Fused { s, node: block.nodes.start, update })
+    }
+
     fn block_forces<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
         match self.kernel {
             Kernel::Scalar => self.block_body::<ENERGY, false, false>(b, target),

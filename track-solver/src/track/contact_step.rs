@@ -1,18 +1,27 @@
-//! One explicit step's interface forces in one pass over the contacts, plate by plate in parallel (as
-//! [`super::contacts`]): for each isolation pair and subgrade node the gap is read once, then its normal penalty
-//! force, its Coulomb friction (return mapping, updating the history) and its dashpots are added — the forces of
-//! the three separate passes [`SlabTrack::normal_pass`], [`SlabTrack::friction_pass`] and
-//! [`SlabTrack::contact_damping_pass`] with the actual contact status (closed where the gap g < 0), which read each
-//! contact's displacements three times. Each contact node belongs to one contact, so every node receives its
-//! contact forces in the same order as from the three passes (normal, then dashpot; friction); only the energy sums
-//! are grouped differently (compared in `tests/fused_update.rs`).
+//! The per-contact force laws of the two interfaces ([`super::forces`] states them), shared by the separate passes of
+//! [`super::contacts`] and by the explicit step's single pass over a plate's contacts ([`SlabTrack::group_step`]):
+//!
+//! - normal penalty of a closed contact (gap g < 0) of stiffness k = k_n·A: force k·g on the upper side's z (−k·g
+//!   on the lower side), normal force −k·g, stored energy ½k·g² ([`penalty`]);
+//! - Coulomb friction by return mapping with the interface's k_t·A and μ ([`SlabTrack::isolation_friction`],
+//!   [`SlabTrack::support_friction`]);
+//! - dashpots of a closed contact: on the isolation layer the relaxation dashpot 2ζ·√(k·m_r); on the subgrade
+//!   c_s·A (+ 2ζ·√(k·m) with relaxation damping) on the velocity relative to the ground's rate
+//!   ([`SlabTrack::isolation_dashpot`], [`SlabTrack::support_dashpot`]).
+//!
+//! In the single pass the gap of each isolation pair and subgrade node is read once, then its normal, friction and
+//! dashpot forces are added — with the actual contact status, the forces of the three separate passes
+//! [`SlabTrack::normal_pass`], [`SlabTrack::friction_pass`] and [`SlabTrack::contact_damping_pass`], which read each
+//! contact's displacements three times. Each contact node belongs to one contact, so every node receives its contact
+//! forces in the same order as from the three passes (normal, then dashpot; friction); only the energy sums are
+//! grouped differently (compared in `tests/fused_update.rs`).
 
-use super::contacts::{each_group_of, group_views};
+use super::contacts::ContactGroup;
 use super::forces::{HISTORY, friction};
 use super::model::SlabTrack;
 use crate::integrator::HistoryEnergy;
 
-/// What the pass returns: the stored energy of the normal penalty springs [J], the friction springs' stored and
+/// What a pass returns: the stored energy of the normal penalty springs [J], the friction springs' stored and
 /// dissipated energy [J], and the dashpots' power [W].
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct ContactStep {
@@ -32,70 +41,157 @@ impl std::ops::Add for ContactStep {
     }
 }
 
+/// A closed contact's normal penalty.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Penalty {
+    /// Force on the upper side's z, k·g [N] (the lower side gets its opposite).
+    pub(super) force: f64,
+    /// The normal (compressive) force −k·g ≥ 0 [N] that caps the friction.
+    pub(super) normal: f64,
+    /// Stored energy ½k·g² [J].
+    pub(super) energy: f64,
+}
+
+/// The normal penalty of a contact of stiffness `k` [N/m] at gap `g` < 0 [m].
+#[inline]
+pub(super) fn penalty(k: f64, g: f64) -> Penalty {
+    Penalty { force: k * g, normal: -k * g, energy: 0.5 * k * g * g }
+}
+
 impl SlabTrack {
-    /// The interface forces of one explicit step (normal, friction updating `history`, dashpots of velocities `v`)
-    /// at displacements `u`, into the concrete forces `f`.
-    pub(crate) fn contact_step_pass(&self, u: &[f64], v: &[f64], history: &mut [f64], f: &mut [[f64; 3]]) -> ContactStep {
-        let (iso, sub) = (&self.parameters.isolation, &self.parameters.subgrade);
-        let damping = self.contact_damping;
-        let items = group_views(&self.contact_groups, self.isolation.len(), history, f);
-        each_group_of(self.solid.parallel, items, |(mut view, iso_h, sub_h)| {
-            let mut out = ContactStep::default();
-            for (i, h) in view.group.isolation.clone().zip(iso_h.chunks_exact_mut(HISTORY)) {
-                let q = &self.isolation[i];
-                let g = self.isolation_gap_of(u, i);
-                let closed = g < 0.0;
-                let k = iso.normal_stiffness * q.area;
-                if closed {
-                    view.add_upper(q.upper, 2, k * g);
-                    view.add_lower(q.lower, 2, -k * g);
-                    out.normal += 0.5 * k * g * g;
-                }
-                let normal = if closed { -iso.normal_stiffness * q.area * g } else { 0.0 };
-                let s = [u[3 * q.upper] - u[3 * q.lower], u[3 * q.upper + 1] - u[3 * q.lower + 1]];
-                let (t, e, d) = friction(h, normal, s, iso.tangential_stiffness * q.area, iso.friction);
-                for c in 0..2 {
-                    view.add_upper(q.upper, c, t[c]);
-                    view.add_lower(q.lower, c, -t[c]);
-                }
-                out.friction.stored += e;
-                out.friction.dissipated += d;
-                if damping > 0.0 && closed {
-                    let c = 2.0 * damping * (k * self.reduced_mass(q.upper, Some(q.lower))).sqrt();
-                    let rate = v[3 * q.upper + 2] - v[3 * q.lower + 2];
-                    view.add_upper(q.upper, 2, c * rate);
-                    view.add_lower(q.lower, 2, -c * rate);
-                    out.power += c * rate * rate;
-                }
+    /// Isolation pair `i`'s normal stiffness k_n·A [N/m].
+    #[inline]
+    pub(super) fn isolation_stiffness(&self, i: usize) -> f64 {
+        self.parameters.isolation.normal_stiffness * self.isolation[i].area
+    }
+
+    /// Support node `i`'s normal stiffness k_s·A [N/m].
+    #[inline]
+    pub(super) fn support_stiffness(&self, i: usize) -> f64 {
+        self.parameters.subgrade.stiffness * self.support[i].area
+    }
+
+    /// Isolation pair `i`'s friction at normal force `normal` and tangential slip `s` (upper minus lower, x and y)
+    /// [m], updating its history `h`: (force on the upper side [N], stored [J], dissipated [J]).
+    #[inline]
+    pub(super) fn isolation_friction(&self, i: usize, h: &mut [f64], normal: f64, s: [f64; 2]) -> ([f64; 2], f64, f64) {
+        let iso = &self.parameters.isolation;
+        friction(h, normal, s, iso.tangential_stiffness * self.isolation[i].area, iso.friction)
+    }
+
+    /// Support node `i`'s friction at normal force `normal` and tangential displacement `s` [m] (the ground does
+    /// not move sideways), updating its history `h`: (force on the node [N], stored [J], dissipated [J]).
+    #[inline]
+    pub(super) fn support_friction(&self, i: usize, h: &mut [f64], normal: f64, s: [f64; 2]) -> ([f64; 2], f64, f64) {
+        let sub = &self.parameters.subgrade;
+        friction(h, normal, s, sub.tangential_stiffness * self.support[i].area, sub.friction)
+    }
+
+    /// The relaxation dashpot 2ζ·√(k·m_r) of closed isolation pair `i` [N·s/m] (zero without relaxation damping).
+    #[inline]
+    pub(super) fn isolation_dashpot(&self, i: usize) -> f64 {
+        let q = &self.isolation[i];
+        2.0 * self.contact_damping * (self.isolation_stiffness(i) * self.reduced_mass(q.upper, Some(q.lower))).sqrt()
+    }
+
+    /// The dashpot of closed support node `i` at vertical velocity `rate` [m/s]: c·(u̇_z − ż_s) with c = c_s·A
+    /// (+ 2ζ·√(k·m) with relaxation damping), relative to the ground, which moves while a heave is ramped. Returns
+    /// (force [N], power [W]): the power is that of the force on the track's node (the ground's side is prescribed
+    /// motion).
+    #[inline]
+    pub(super) fn support_dashpot(&self, i: usize, rate: f64) -> (f64, f64) {
+        let s = &self.support[i];
+        let mut c = self.parameters.subgrade.damping * s.area;
+        if self.contact_damping > 0.0 {
+            c += 2.0 * self.contact_damping * (self.support_stiffness(i) * self.reduced_mass(s.node, None)).sqrt();
+        }
+        let ground = self.surface_rate.get(i).copied().unwrap_or(0.0);
+        let force = c * (rate - ground);
+        (force, force * rate)
+    }
+
+    /// One explicit step's interface forces of plate group `group` in one pass: its upper nodes' state and forces in
+    /// `upper`, its lower nodes' in `lower`, its isolation pairs' and support nodes' friction histories in `iso_h`
+    /// and `sub_h`.
+    pub(crate) fn group_step(&self, group: &ContactGroup, mut upper: Side<'_>, mut lower: Side<'_>, iso_h: &mut [f64], sub_h: &mut [f64]) -> ContactStep {
+        let mut out = ContactStep::default();
+        for (i, h) in group.isolation.clone().zip(iso_h.chunks_exact_mut(HISTORY)) {
+            let q = &self.isolation[i];
+            let g = upper.u(q.upper, 2) - lower.u(q.lower, 2) + self.isolation_gap[i];
+            let closed = g < 0.0;
+            let mut normal = 0.0;
+            if closed {
+                let p = penalty(self.isolation_stiffness(i), g);
+                upper.add(q.upper, 2, p.force);
+                lower.add(q.lower, 2, -p.force);
+                out.normal += p.energy;
+                normal = p.normal;
             }
-            for (i, h) in view.group.support.clone().zip(sub_h.chunks_exact_mut(HISTORY)) {
-                let s = &self.support[i];
-                let g = self.support_gap_of(u, i);
-                let closed = g < 0.0;
-                let k = sub.stiffness * s.area;
-                if closed {
-                    view.add_lower(s.node, 2, k * g);
-                    out.normal += 0.5 * k * g * g;
-                }
-                let normal = if closed { -sub.stiffness * s.area * g } else { 0.0 };
-                let (t, e, lost) = friction(h, normal, [u[3 * s.node], u[3 * s.node + 1]], sub.tangential_stiffness * s.area, sub.friction);
-                view.add_lower(s.node, 0, t[0]);
-                view.add_lower(s.node, 1, t[1]);
-                out.friction.stored += e;
-                out.friction.dissipated += lost;
-                if closed {
-                    let mut c = sub.damping * s.area;
-                    if damping > 0.0 {
-                        c += 2.0 * damping * (k * self.reduced_mass(s.node, None)).sqrt();
-                    }
-                    // relative to the ground, which moves while a heave is ramped ([`SlabTrack::contact_damping_pass`])
-                    let ground = self.surface_rate.get(i).copied().unwrap_or(0.0);
-                    let force = c * (v[3 * s.node + 2] - ground);
-                    view.add_lower(s.node, 2, force);
-                    out.power += force * v[3 * s.node + 2];
-                }
+            let s = [upper.u(q.upper, 0) - lower.u(q.lower, 0), upper.u(q.upper, 1) - lower.u(q.lower, 1)];
+            let (t, e, d) = self.isolation_friction(i, h, normal, s);
+            for c in 0..2 {
+                upper.add(q.upper, c, t[c]);
+                lower.add(q.lower, c, -t[c]);
             }
-            out
-        })
+            out.friction.stored += e;
+            out.friction.dissipated += d;
+            if self.contact_damping > 0.0 && closed {
+                let c = self.isolation_dashpot(i);
+                let rate = upper.v(q.upper, 2) - lower.v(q.lower, 2);
+                upper.add(q.upper, 2, c * rate);
+                lower.add(q.lower, 2, -c * rate);
+                out.power += c * rate * rate;
+            }
+        }
+        for (i, h) in group.support.clone().zip(sub_h.chunks_exact_mut(HISTORY)) {
+            let node = self.support[i].node;
+            let g = lower.u(node, 2) - self.surface[i];
+            let closed = g < 0.0;
+            let mut normal = 0.0;
+            if closed {
+                let p = penalty(self.support_stiffness(i), g);
+                lower.add(node, 2, p.force);
+                out.normal += p.energy;
+                normal = p.normal;
+            }
+            let (t, e, lost) = self.support_friction(i, h, normal, [lower.u(node, 0), lower.u(node, 1)]);
+            lower.add(node, 0, t[0]);
+            lower.add(node, 1, t[1]);
+            out.friction.stored += e;
+            out.friction.dissipated += lost;
+            if closed {
+                let (force, power) = self.support_dashpot(i, lower.v(node, 2));
+                lower.add(node, 2, force);
+                out.power += power;
+            }
+        }
+        out
+    }
+}
+
+/// A run of consecutive concrete nodes from node `first`: their displacements and velocities (read) and internal
+/// forces (added to), 3 per node.
+pub(crate) struct Side<'a> {
+    pub(crate) first: usize,
+    pub(crate) u: &'a [f64],
+    pub(crate) v: &'a [f64],
+    pub(crate) f: &'a mut [f64],
+}
+
+impl Side<'_> {
+    /// Displacement component `c` of node `node` [m].
+    #[inline]
+    fn u(&self, node: usize, c: usize) -> f64 {
+        self.u[3 * (node - self.first) + c]
+    }
+    /// Velocity component `c` of node `node` [m/s].
+    #[inline]
+    fn v(&self, node: usize, c: usize) -> f64 {
+        self.v[3 * (node - self.first) + c]
+    }
+    /// Add `x` to force component `c` of node `node` [N].
+    #[inline]
+    fn add(&mut self, node: usize, c: usize, x: f64) {
+        self.f[3 * (node - self.first) + c] += x;
     }
 }

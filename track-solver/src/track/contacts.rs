@@ -10,7 +10,8 @@
 
 use std::ops::Range;
 
-use super::forces::{ContactMode, HISTORY, friction};
+use super::contact_step::penalty;
+use super::forces::{ContactMode, HISTORY};
 use super::model::{Component, NodePair, SlabTrack, SupportNode};
 use crate::error::TrackError;
 use crate::integrator::HistoryEnergy;
@@ -104,14 +105,19 @@ pub(super) type GroupWithHistory<'a> = (GroupForces<'a>, &'a mut [f64], &'a mut 
 /// Each group's force slices and friction histories (`history`: the `isolation` pairs' [`HISTORY`] values each,
 /// then the support nodes').
 pub(super) fn group_views<'a>(groups: &'a [ContactGroup], isolation: usize, history: &'a mut [f64], f: &'a mut [[f64; 3]]) -> Vec<GroupWithHistory<'a>> {
+    split(groups, f).into_iter().zip(history_views(groups, isolation, history)).map(|(view, (a, b))| (view, a, b)).collect()
+}
+
+/// Each group's friction histories: its isolation pairs' and its support nodes' (`history` as in [`group_views`]).
+pub(super) fn history_views<'a>(groups: &[ContactGroup], isolation: usize, history: &'a mut [f64]) -> Vec<(&'a mut [f64], &'a mut [f64])> {
     let (mut iso_history, mut sub_history) = history.split_at_mut(HISTORY * isolation);
     let mut items = Vec::with_capacity(groups.len());
-    for view in split(groups, f) {
-        let (a, rest) = iso_history.split_at_mut(HISTORY * view.group.isolation.len());
-        let (b, tail) = sub_history.split_at_mut(HISTORY * view.group.support.len());
+    for g in groups {
+        let (a, rest) = iso_history.split_at_mut(HISTORY * g.isolation.len());
+        let (b, tail) = sub_history.split_at_mut(HISTORY * g.support.len());
         iso_history = rest;
         sub_history = tail;
-        items.push((view, a, b));
+        items.push((a, b));
     }
     items
 }
@@ -154,7 +160,6 @@ impl SlabTrack {
 
     /// Normal penalty forces of the closed contacts into the concrete forces `f`; returns their stored energy [J].
     pub(crate) fn normal_pass(&self, u: &[f64], f: &mut [[f64; 3]], mode: ContactMode) -> f64 {
-        let (kn, ks) = (self.parameters.isolation.normal_stiffness, self.parameters.subgrade.stiffness);
         let ni = self.isolation.len();
         self.each_group(split(&self.contact_groups, f), |mut view| {
             let mut energy = 0.0;
@@ -162,19 +167,18 @@ impl SlabTrack {
                 let g = self.isolation_gap_of(u, i);
                 if mode.acts(i, g) {
                     let q = &self.isolation[i];
-                    let k = kn * q.area;
-                    view.add_upper(q.upper, 2, k * g);
-                    view.add_lower(q.lower, 2, -k * g);
-                    energy += 0.5 * k * g * g;
+                    let p = penalty(self.isolation_stiffness(i), g);
+                    view.add_upper(q.upper, 2, p.force);
+                    view.add_lower(q.lower, 2, -p.force);
+                    energy += p.energy;
                 }
             }
             for i in view.group.support.clone() {
                 let g = self.support_gap_of(u, i);
                 if mode.acts(ni + i, g) {
-                    let s = &self.support[i];
-                    let k = ks * s.area;
-                    view.add_lower(s.node, 2, k * g);
-                    energy += 0.5 * k * g * g;
+                    let p = penalty(self.support_stiffness(i), g);
+                    view.add_lower(self.support[i].node, 2, p.force);
+                    energy += p.energy;
                 }
             }
             energy
@@ -183,7 +187,6 @@ impl SlabTrack {
 
     /// Coulomb friction of both interfaces (return mapping, updating `history`) into the concrete forces `f`.
     pub(crate) fn friction_pass(&self, u: &[f64], history: &mut [f64], f: &mut [[f64; 3]], mode: ContactMode) -> HistoryEnergy {
-        let (iso, sub) = (&self.parameters.isolation, &self.parameters.subgrade);
         let ni = self.isolation.len();
         let items = group_views(&self.contact_groups, ni, history, f);
         let energy = self.each_group(items, |(mut view, iso_h, sub_h)| {
@@ -191,9 +194,9 @@ impl SlabTrack {
             for (i, h) in view.group.isolation.clone().zip(iso_h.chunks_exact_mut(HISTORY)) {
                 let q = &self.isolation[i];
                 let g = self.isolation_gap_of(u, i);
-                let normal = if mode.acts(i, g) { -iso.normal_stiffness * q.area * g } else { 0.0 };
+                let normal = if mode.acts(i, g) { penalty(self.isolation_stiffness(i), g).normal } else { 0.0 };
                 let s = [u[3 * q.upper] - u[3 * q.lower], u[3 * q.upper + 1] - u[3 * q.lower + 1]];
-                let (t, e, d) = friction(h, normal, s, iso.tangential_stiffness * q.area, iso.friction);
+                let (t, e, d) = self.isolation_friction(i, h, normal, s);
                 for c in 0..2 {
                     view.add_upper(q.upper, c, t[c]);
                     view.add_lower(q.lower, c, -t[c]);
@@ -202,13 +205,12 @@ impl SlabTrack {
                 dissipated += d;
             }
             for (i, h) in view.group.support.clone().zip(sub_h.chunks_exact_mut(HISTORY)) {
-                let s = &self.support[i];
+                let node = self.support[i].node;
                 let g = self.support_gap_of(u, i);
-                let normal = if mode.acts(ni + i, g) { -sub.stiffness * s.area * g } else { 0.0 };
-                let d = [u[3 * s.node], u[3 * s.node + 1]];
-                let (t, e, lost) = friction(h, normal, d, sub.tangential_stiffness * s.area, sub.friction);
-                view.add_lower(s.node, 0, t[0]);
-                view.add_lower(s.node, 1, t[1]);
+                let normal = if mode.acts(ni + i, g) { penalty(self.support_stiffness(i), g).normal } else { 0.0 };
+                let (t, e, lost) = self.support_friction(i, h, normal, [u[3 * node], u[3 * node + 1]]);
+                view.add_lower(node, 0, t[0]);
+                view.add_lower(node, 1, t[1]);
                 stored += e;
                 dissipated += lost;
             }
@@ -220,30 +222,21 @@ impl SlabTrack {
     /// Subgrade dashpots (relative to the ground's rate) and, with relaxation damping, the closed contacts'
     /// dashpots, of velocities `v`, into the concrete forces `f`; returns their power [W].
     pub(crate) fn contact_damping_pass(&self, u: &[f64], v: &[f64], f: &mut [[f64; 3]]) -> f64 {
-        let cs = self.parameters.subgrade.damping;
-        let (ks, kn) = (self.parameters.subgrade.stiffness, self.parameters.isolation.normal_stiffness);
         self.each_group(split(&self.contact_groups, f), |mut view| {
             let mut power = 0.0;
             for i in view.group.support.clone() {
                 if self.support_gap_of(u, i) < 0.0 {
-                    let s = &self.support[i];
-                    let mut c = cs * s.area;
-                    if self.contact_damping > 0.0 {
-                        c += 2.0 * self.contact_damping * (ks * s.area * self.reduced_mass(s.node, None)).sqrt();
-                    }
-                    // relative to the ground, which moves while a heave is ramped; the power is that of the force
-                    // on the track's node (the ground's side is prescribed motion)
-                    let ground = self.surface_rate.get(i).copied().unwrap_or(0.0);
-                    let force = c * (v[3 * s.node + 2] - ground);
-                    view.add_lower(s.node, 2, force);
-                    power += force * v[3 * s.node + 2];
+                    let node = self.support[i].node;
+                    let (force, p) = self.support_dashpot(i, v[3 * node + 2]);
+                    view.add_lower(node, 2, force);
+                    power += p;
                 }
             }
             if self.contact_damping > 0.0 {
                 for i in view.group.isolation.clone() {
                     if self.isolation_gap_of(u, i) < 0.0 {
                         let q = &self.isolation[i];
-                        let c = 2.0 * self.contact_damping * (kn * q.area * self.reduced_mass(q.upper, Some(q.lower))).sqrt();
+                        let c = self.isolation_dashpot(i);
                         let rate = v[3 * q.upper + 2] - v[3 * q.lower + 2];
                         view.add_upper(q.upper, 2, c * rate);
                         view.add_lower(q.lower, 2, -c * rate);

@@ -213,23 +213,21 @@ impl Structure for SlabTrack {
         self.solid.parallel
     }
 
-    /// The links' forces first, then the contacts' normal, friction and dashpot forces in one pass
-    /// (`track::contact_step`) and the fasteners' and mass dampers (all touch few concrete nodes), then the concrete
-    /// element loop with each concrete node updated as soon as its element forces are in
-    /// ([`crate::solid::Solid::add_forces_and_update`]), then the rails' degrees of freedom.
+    /// The links' forces and the fasteners' and mass dampers first (all touch few concrete nodes or run in order
+    /// over all), then the concrete plate unit by plate unit (`track::unit_step`): each unit's contacts' normal,
+    /// friction and dashpot forces in one pass (`track::contact_step`), then its blocks' element loops with each
+    /// concrete node updated as soon as its element forces are in ([`crate::solid::Solid::add_block_forces_and_update`]),
+    /// then the rails' degrees of freedom.
     fn forces_and_update(&self, mut s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
         let (u, v, f) = s.state_and_forces();
         let mut links = self.add_links(u, f);
-        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
-        let contacts = self.contact_step_pass(u, v, history, f3);
-        links.contact = contacts.normal;
-        let friction = contacts.friction;
-        let damping_power = contacts.power + self.add_fastener_damping(v, f) + self.add_mass_damping(v, f);
+        let dampers = self.add_fastener_damping(v, f) + self.add_mass_damping(v, f);
         let (solid, rails) = s.split_at(3 * self.solid.nodes());
-        let (concrete, sums) = if account { self.solid.add_forces_and_update::<true>(solid, update) } else { self.solid.add_forces_and_update::<false>(solid, update) };
+        let (concrete, sums, contacts) = if account { self.concrete_step::<true>(solid, history, update) } else { self.concrete_step::<false>(solid, history, update) };
+        links.contact = contacts.normal;
         let sums = sums.then(update.apply(rails));
         let elastic = account.then_some(StoredEnergy { strain: concrete.strain + links.strain, hourglass: concrete.hourglass, contact: links.contact });
-        StepForces { elastic, friction, damping_power, sums }
+        StepForces { elastic, friction: contacts.friction, damping_power: contacts.power + dampers, sums }
     }
 
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {

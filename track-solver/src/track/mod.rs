@@ -6,8 +6,8 @@
 //! - [`layout`]: where the components sit and the grids;
 //! - [`model`]: the assembled model and its links;
 //! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping);
-//! - [`contacts`]: the interface passes, plate by plate in parallel (`contact_step`: all three in one pass, for the
-//!   explicit step);
+//! - [`contacts`]: the interface passes, plate by plate in parallel (`contact_step`: the per-contact laws, and all
+//!   three in one pass for the explicit step; `unit_step`: that pass and the concrete in one parallel region);
 //! - [`preload`]: the frost-heave preload, explicit and implicit ([`statics`]), with [`predictor`] for fine meshes;
 //! - [`variants`]: the paper's no-frost case and Models A, B, C from the preload.
 
@@ -22,6 +22,7 @@ pub mod preload;
 pub mod probes;
 mod low_rank;
 pub mod statics;
+mod unit_step;
 mod units;
 pub mod variants;
 

@@ -99,6 +99,8 @@ pub struct SlabTrack {
     pub(crate) masses: Vec<f64>,
     /// The contacts grouped by plate for the parallel interface passes ([`super::contacts`]).
     pub(crate) contact_groups: Vec<super::contacts::ContactGroup>,
+    /// The plate units of the explicit step's parallel region ([`super::unit_step`]).
+    pub(crate) plate_units: Vec<super::unit_step::PlateUnit>,
 }
 
 /// Bytes the model needs per element and per node (measured layout: connectivity and shape index per element;
@@ -276,6 +278,7 @@ impl SlabTrack {
         }
         let (nisolation, nsupport) = (isolation.len(), support.len());
         let contact_groups = super::contacts::groups_of(&isolation, &support, &component)?;
+        let plate_units = super::unit_step::units_of(&solid.blocks, &contact_groups)?;
         Ok(Self {
             parameters: p.clone(),
             layout,
@@ -293,6 +296,7 @@ impl SlabTrack {
             surface_rate: Vec::new(),
             masses,
             contact_groups,
+            plate_units,
         })
     }
 

@@ -7,7 +7,8 @@
 //! wheel; writes `docs/paper-run/` (CSV, SVG, Markdown with the wall-clock time).
 //!
 //! `cargo run --release -p track-solver --example paper_run -- [coarse|paper] [wavelength m] [amplitude m] [run s]`
-//! (defaults: paper, 5, 0.010, 0.8). The loads enter with a smooth 0.05 s ramp so that their sudden appearance
+//! (defaults: paper, 5, 0.010, 0.8; `PLATE_DEPTH` [m] overrides the foundation plate's 0.10 m of Table 2, and the
+//! output names then carry it). The loads enter with a smooth 0.05 s ramp so that their sudden appearance
 //! does not shake the track; the leading axle starts 25 m from the model's start.
 
 use plotters::prelude::BLUE;
@@ -44,11 +45,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let wavelength: f64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(5.0);
     let amplitude: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.010);
     let run_time: f64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(0.8);
-    let parameters = match mesh {
+    let mut parameters = match mesh {
         "coarse" => TrackParameters::default(),
         "paper" => TrackParameters::paper_class(),
         other => return Err(format!("mesh must be coarse or paper, not {other}").into()),
     };
+    // PLATE_DEPTH [m] overrides the foundation plate's depth (Table 2 prints 0.10 m; the data sheet's real plate is
+    // 0.30 m) — the sensitivity study, as in `preload_study`; the output names carry it.
+    let plate_depth: Option<f64> = std::env::var("PLATE_DEPTH").ok().map(|s| s.parse()).transpose()?;
+    if let Some(d) = plate_depth {
+        parameters.plate.depth = d;
+    }
     let wall = Instant::now();
     let mut track = SlabTrack::new(&parameters)?;
     track.solid.parallel = true;
@@ -125,7 +132,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let total = wall.elapsed().as_secs_f64();
     let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/paper-run");
     std::fs::create_dir_all(&dir)?;
-    let name = format!("{mesh}-{wavelength}m-{:.0}mm", amplitude * 1e3);
+    let mut name = format!("{mesh}-{wavelength}m-{:.0}mm", amplitude * 1e3);
+    if let Some(d) = plate_depth {
+        name.push_str(&format!("-plate-{:.0}mm", d * 1e3));
+    }
     let mut csv = csv::Writer::from_path(dir.join(format!("{name}.csv")))?;
     csv.write_record([
         "time since the loads started [s]",
@@ -155,9 +165,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     writeln!(md, "# Paper-class run {name}: Model-C preload, then one CRH3 car at 300 km/h\n")?;
     writeln!(
         md,
-        "Model: {:.2} m, {hex} hex8 + {beams} rail elements, {} degrees of freedom, built in {built:.1} s. Heave {:.0} mm over {wavelength} m, crest at x = {crest:.3} m.\n",
+        "Model: {:.2} m, {hex} hex8 + {beams} rail elements, {} degrees of freedom, foundation plate {:.2} m deep, built in {built:.1} s. Heave {:.0} mm over {wavelength} m, crest at x = {crest:.3} m.\n",
         track.layout.length,
         track.masses_len(),
+        parameters.plate.depth,
         amplitude * 1e3
     )?;
     writeln!(md, "| phase | simulated [s] | steps | wall clock [s] |\n|---|---|---|---|")?;
@@ -187,7 +198,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         w_lo * 1e3,
         w_hi * 1e3
     )?;
-    writeln!(md, "Under Position A: isolation-layer gap up to {:.3} mm (slab unit off the plate), plate–subgrade gap {:.3} to {:.3} mm.\n", iso_hi * 1e3, sub_lo * 1e3, sub_hi * 1e3)?;
+    let off = if iso_hi > 1e-6 { " (slab unit off the plate)" } else { " (slab unit on the plate throughout: gap ≤ 1 µm)" };
+    writeln!(md, "Under Position A: isolation-layer gap up to {:.3} mm{off}, plate–subgrade gap {:.3} to {:.3} mm.\n", iso_hi * 1e3, sub_lo * 1e3, sub_hi * 1e3)?;
     writeln!(
         md,
         "Hourglass share of the stored strain energy (assumed-strain stabilisation: the physical bending part of the one-point element): {:.2}% to {:.2}%.\n",
@@ -217,7 +229,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         writeln!(md, "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n")?;
     }
     writeln!(md, "Files: `{name}.csv` (every {record_every} steps), `{name}-position-a-displacement.svg`, `{name}-position-a-acceleration.svg`, `{name}-position-b-pressure.svg`.\n")?;
-    writeln!(md, "Produced by `cargo run --release -p track-solver --example paper_run -- {mesh} {wavelength} {amplitude} {run_time}`.")?;
+    let env = plate_depth.map_or(String::new(), |d| format!("PLATE_DEPTH={d} "));
+    writeln!(md, "Produced by `{env}cargo run --release -p track-solver --example paper_run -- {mesh} {wavelength} {amplitude} {run_time}`.")?;
     std::fs::write(dir.join(format!("{name}.md")), &md)?;
     println!("{md}");
     match failure {

@@ -13,8 +13,11 @@ pub struct Style {
 pub fn lines(path: &std::path::Path, title: &str, x_label: &str, y_label: &str, x: &[f64], series: &[(&str, Vec<f64>, RGBColor)], style: &Style) -> Result<(), Box<dyn std::error::Error>> {
     let root = SVGBackend::new(path, style.size).into_drawing_area();
     root.fill(&WHITE)?;
-    let (lo, hi) = series.iter().flat_map(|s| s.1.iter()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-    let pad = 0.05 * (hi - lo).max(1e-12);
+    let (lo, hi) = series.iter().flat_map(|s| s.1.iter()).filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let (lo, hi) = if lo <= hi { (lo, hi) } else { (0.0, 1.0) };
+    // At least a millionth of the values' size: a flat series (a constant pressure) would otherwise give plotters an
+    // axis narrower than the values' rounding, on which its tick search never ends.
+    let pad = 0.05 * (hi - lo).max(1e-6 * lo.abs().max(hi.abs())).max(1e-12);
     let mut chart = ChartBuilder::on(&root)
         .caption(title, ("sans-serif", 18))
         .margin(12)

@@ -87,6 +87,44 @@ fn track(c: &mut Criterion) {
         track.solid.parallel = threads > 1;
         run(c, &format!("track/paper_class_step_{threads}_threads"), &track, elements, bytes, threads);
     }
+    interleaved_pairs(&mut track);
+}
+
+/// Pairs of interleaved runs on the paper-class track.
+const PAIRS: usize = 24;
+
+/// The two-thread speed-up measured in interleaved pairs: [`STEPS`] steps on 1 thread and [`STEPS`] on 2, back to
+/// back, [`PAIRS`] times, alternating which goes first. Criterion measures the two thread counts a minute apart, and
+/// on a machine shared with other tenants the speed of the machine can change more than that in between; each
+/// pair's ratio is taken under the same conditions. Writes `pairs.txt` (seconds on 1 and on 2 threads per line)
+/// under `target/criterion/track/paper_class_step_pairs` for `cargo xtask bench-report`.
+fn interleaved_pairs(track: &mut SlabTrack) {
+    let pools = [1, 2].map(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build().unwrap());
+    let n = track.dofs();
+    let dt = 0.9 * stable_step(&*track);
+    let checks = Checks { check_interval: 1000, blow_up_factor: 1e12 };
+    let mut states = [0, 1].map(|_| ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap());
+    let mut time = |track: &mut SlabTrack, k: usize| {
+        track.solid.parallel = k == 1;
+        let start = std::time::Instant::now();
+        pools[k].install(|| states[k].advance(&*track, STEPS, checks, |_, f| f[2] = -1.0).unwrap());
+        start.elapsed().as_secs_f64()
+    };
+    time(track, 0);
+    time(track, 1);
+    let mut lines = String::new();
+    for p in 0..PAIRS {
+        let order = if p % 2 == 0 { [0, 1] } else { [1, 0] };
+        let mut t = [0.0; 2];
+        for k in order {
+            t[k] = time(track, k);
+        }
+        lines.push_str(&format!("{} {}\n", t[0], t[1]));
+    }
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/criterion/track/paper_class_step_pairs");
+    let _ = std::fs::create_dir_all(&dir);
+    let _ = std::fs::write(dir.join("pairs.txt"), lines);
+    println!("track/paper_class_step_pairs: {PAIRS} interleaved pairs written");
 }
 
 /// What the machine's second core gives: the memory bandwidth with one and two threads — b ← b + 1.5·a over two

@@ -148,6 +148,34 @@ fn cpu_features() -> String {
     }
 }
 
+/// The speed-up of the interleaved pairs (`pairs.txt`: seconds on 1 and on 2 threads per line): the median and the
+/// quartiles of the pairs' ratios.
+fn pairs_line(path: &Path) -> Option<String> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let mut ratios: Vec<f64> = text
+        .lines()
+        .filter_map(|l| {
+            let mut w = l.split_whitespace().map(|x| x.parse::<f64>().ok());
+            let (one, two) = (w.next()??, w.next()??);
+            (one > 0.0 && two > 0.0).then_some(one / two)
+        })
+        .collect();
+    if ratios.len() < 4 {
+        return None;
+    }
+    ratios.sort_by(f64::total_cmp);
+    let at = |q: f64| ratios[((ratios.len() - 1) as f64 * q).round() as usize];
+    Some(format!(
+        "In {} interleaved pairs (`track/paper_class_step_pairs`: 10 steps on 1 thread and 10 on 2 \
+back to back, alternating which goes first, so both see the machine in the same state): speed-up {:.2}× (median \
+of the pairs' ratios; quartiles {:.2}–{:.2}×).\n",
+        ratios.len(),
+        at(0.5),
+        at(0.25),
+        at(0.75)
+    ))
+}
+
 /// Write the report.
 pub fn write() -> Result<()> {
     let root = crate::package::root();
@@ -202,6 +230,9 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
                 fastest.map_or(String::new(), |r| format!(", {r:.2}× (fastest samples)"))
             );
         }
+    }
+    if let Some(pairs) = pairs_line(&criterion.join("track/paper_class_step_pairs/pairs.txt")) {
+        per_element.push_str(&pairs);
     }
     out.push_str(&per_element);
     if !runs.is_empty() {

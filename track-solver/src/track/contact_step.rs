@@ -52,7 +52,9 @@ pub(super) struct Penalty {
     pub(super) energy: f64,
 }
 
-/// The normal penalty of a contact of stiffness `k` [N/m] at gap `g` < 0 [m].
+/// The normal penalty of a closed contact of stiffness `k` [N/m] at gap `g` [m] (g < 0 with the actual status; the
+/// static solver's contact modes may hold a contact closed at any gap, and a normal force ≤ 0 then carries no
+/// friction).
 #[inline]
 pub(super) fn penalty(k: f64, g: f64) -> Penalty {
     Penalty { force: k * g, normal: -k * g, energy: 0.5 * k * g * g }

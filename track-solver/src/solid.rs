@@ -271,19 +271,8 @@ impl Solid {
     /// gaps' first, then the blocks' in order: the same for any number of threads).
     pub fn add_forces_and_update<const ENERGY: bool>(&self, s: UpdateSlices<'_>, update: &NodeUpdate) -> (InternalEnergy, UpdateSums) {
         use rayon::prelude::*;
-        let mut gaps = Vec::with_capacity(self.blocks.len() + 1);
-        let mut parts = Vec::with_capacity(self.blocks.len());
-        let mut rest = s;
-        let mut at = 0;
-        for b in &self.blocks {
-            let (gap, tail) = rest.split_at(3 * (b.nodes.start - at));
-            let (mine, tail) = tail.split_at(3 * (b.nodes.end - b.nodes.start));
-            gaps.push(gap);
-            parts.push((b, Some(mine)));
-            rest = tail;
-            at = b.nodes.end;
-        }
-        gaps.push(rest);
+        let (gaps, pieces) = s.cut_at_nodes(self.blocks.iter().map(|b| &b.nodes));
+        let mut parts: Vec<(&Block, Option<UpdateSlices<'_>>)> = self.blocks.iter().zip(pieces.into_iter().map(Some)).collect();
         let gap_sums = UpdateSums::total(gaps.into_iter().map(|g| update.apply(g)));
         let run = |(b, s): &mut (&Block, Option<UpdateSlices<'_>>)| match s.take() {
             Some(s) => self.block_forces::<ENERGY>(b, BlockTarget::Fused { s, node: b.nodes.start, update }),

@@ -52,6 +52,25 @@ impl<'a> UpdateSlices<'a> {
         (Self { u: u0, v: v0, acc: a0, fe: e0, fi: i0, w: w0, steady: s0 }, Self { u: u1, v: v1, acc: a1, fe: e1, fi: i1, w: w1, steady: s1 })
     }
 
+    /// The range (3 degrees of freedom per node, from node 0) cut at the node ranges `parts` (increasing and
+    /// disjoint): the pieces between them — before the first, between each two, after the last: one more than the
+    /// parts — and the parts.
+    pub fn cut_at_nodes<'r>(self, parts: impl IntoIterator<Item = &'r std::ops::Range<usize>>) -> (Vec<Self>, Vec<Self>) {
+        let (mut gaps, mut pieces) = (Vec::new(), Vec::new());
+        let mut rest = self;
+        let mut at = 0;
+        for nodes in parts {
+            let (gap, tail) = rest.split_at(3 * (nodes.start - at));
+            let (mine, tail) = tail.split_at(3 * (nodes.end - nodes.start));
+            gaps.push(gap);
+            pieces.push(mine);
+            rest = tail;
+            at = nodes.end;
+        }
+        gaps.push(rest);
+        (gaps, pieces)
+    }
+
     /// The range cut into consecutive pieces of `size` (the last may be shorter).
     pub fn chunks(self, size: usize) -> Vec<Self> {
         let mut out = Vec::with_capacity(self.len().div_ceil(size.max(1)));

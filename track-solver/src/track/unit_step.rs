@@ -105,20 +105,8 @@ impl SlabTrack {
     pub(crate) fn concrete_step<const ENERGY: bool>(&self, s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate) -> (InternalEnergy, UpdateSums, ContactStep) {
         use rayon::prelude::*;
         let units = &self.plate_units;
-        let mut gaps = Vec::with_capacity(2 * units.len() + 1);
-        let mut uppers = Vec::with_capacity(2 * units.len());
-        let mut rest = s;
-        let mut at = 0;
-        for nodes in units.iter().map(|u| &u.upper_nodes).chain(units.iter().map(|u| &u.lower_nodes)) {
-            let (gap, tail) = rest.split_at(3 * (nodes.start - at));
-            let (mine, tail) = tail.split_at(3 * nodes.len());
-            gaps.push(gap);
-            uppers.push(mine);
-            rest = tail;
-            at = nodes.end;
-        }
+        let (gaps, mut uppers) = s.cut_at_nodes(units.iter().map(|u| &u.upper_nodes).chain(units.iter().map(|u| &u.lower_nodes)));
         let lowers = uppers.split_off(units.len());
-        gaps.push(rest);
         let gap_sums = UpdateSums::total(gaps.into_iter().map(|g| update.apply(g)));
         let histories = history_views(&self.contact_groups, self.isolation.len(), history);
         let work: Vec<UnitWork<'_, '_>> = units.iter().zip(uppers).zip(lowers).zip(histories).map(|(((unit, up), low), h)| (unit, up, low, h)).collect();

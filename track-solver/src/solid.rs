@@ -8,10 +8,13 @@
 //! shape go through the box kernel together ([`crate::element::box_batch`]); other elements one at a time. Where the
 //! CPU has AVX2 (detected at run time, [`Kernel`]) the kernel runs on 256-bit registers, one batch per register
 //! (`element::row_avx2::Avx2`), and a row batch's 15 numbers per edge line are moved in and out of them
-//! with AVX2 shuffles; where it also has AVX-512VL, the same code is compiled with its 32 vector registers. (Written
-//! on arrays of four, the kernel had been compiled into 128-bit operations whose halves the scatter then read back
-//! as one 256-bit load, a store-forwarding stall: the registers made the element loop ≈ 14% faster, AVX-512VL's
-//! registers another ≈ 8%.)
+//! with AVX2 shuffles; where it also has AVX-512VL, the same code is compiled with its 32 vector registers, and runs
+//! of eight box elements along a row go through the kernel together in 512-bit registers
+//! ([`crate::element::row_avx512`]; bitwise the forces of two four-element batches). (Written on arrays of four, the
+//! kernel had been compiled into 128-bit operations whose halves the scatter then read back as one 256-bit load, a
+//! store-forwarding stall: the registers made the element loop ≈ 14% faster, AVX-512VL's registers another ≈ 8%,
+//! the eight-element rows another ≈ 10% (fastest of interleaved runs of a 1e5-element block: 13.5 against 15.0 ns
+//! per element).)
 //!
 //! In an explicit step the node update is fused into the element loop ([`Solid::add_forces_and_update`]): every
 //! [`CHECKPOINT_ELEMENTS`] elements, the nodes that no later element of the block touches are updated while their
@@ -29,6 +32,8 @@ use crate::element::box_batch::{BatchOps, gather_any_in, row_lines, scatter_any_
 use crate::element::box_kernel::{BoxShape, Portable, box_forces};
 #[cfg(target_arch = "x86_64")]
 use crate::element::row_avx2::Avx2;
+#[cfg(target_arch = "x86_64")]
+use crate::element::row_avx512::{Avx512, WIDE_LANES};
 use crate::element::hex8::{Hex8, Stabilisation};
 use crate::error::TrackError;
 use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices, UpdateSums};
@@ -74,8 +79,8 @@ pub enum Kernel {
     Batched,
     /// Batched in AVX2 instructions when the CPU has them (detected at run time), otherwise as `Batched`.
     Avx2,
-    /// The fastest the CPU has (detected at run time): batched in AVX2 compiled with AVX-512VL's 32 vector
-    /// registers, else as `Avx2`.
+    /// The fastest the CPU has (detected at run time): with AVX-512F and VL, rows of eight box elements in 512-bit
+    /// registers and the rest batched in AVX2 compiled with AVX-512VL's 32 vector registers; else as `Avx2`.
     #[default]
     Native,
 }
@@ -294,8 +299,8 @@ impl Solid {
 
     fn block_forces<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
         match self.kernel {
-            Kernel::Scalar => self.block_body::<ENERGY, false, false>(b, target),
-            Kernel::Batched => self.block_body::<ENERGY, true, false>(b, target),
+            Kernel::Scalar => self.block_body::<ENERGY, false, false, false>(b, target),
+            Kernel::Batched => self.block_body::<ENERGY, true, false, false>(b, target),
             Kernel::Native => {
                 #[cfg(target_arch = "x86_64")]
                 if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl") && std::is_x86_feature_detected!("avx2") {
@@ -315,39 +320,41 @@ impl Solid {
             // SAFETY: the CPU has AVX2, the only feature `block_body_avx2` is compiled for.
             return unsafe { self.block_body_avx2::<ENERGY>(b, target) };
         }
-        self.block_body::<ENERGY, true, false>(b, target)
+        self.block_body::<ENERGY, true, false, false>(b, target)
     }
 
     /// [`Self::block_body`] batched, compiled for AVX2 (the lanes of a batch in one 256-bit register).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
     fn block_body_avx2<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
-        self.block_body::<ENERGY, true, true>(b, target)
+        self.block_body::<ENERGY, true, true, false>(b, target)
     }
 
     /// [`Self::block_body_avx2`] compiled with AVX-512VL as well: the same 256-bit operations (bitwise the same
     /// results), but 32 vector registers instead of 16, so the kernel's 24 lane vectors of displacements and then
-    /// of forces spill less to the stack (measured: the element loop ≈ 8% faster).
+    /// of forces spill less to the stack (measured: the element loop ≈ 8% faster); and rows of eight box elements
+    /// through the kernel in 512-bit registers (`WIDE`, bitwise the same results again).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f,avx512vl")]
     fn block_body_avx512<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
-        self.block_body::<ENERGY, true, true>(b, target)
+        self.block_body::<ENERGY, true, true, true>(b, target)
     }
 
     /// One block's element forces added to `target`, element by element in order (with `BATCH`, runs of
     /// [`BATCH_LANES`] consecutive elements of one box shape through the box kernel together,
     /// [`crate::element::box_batch`]); a fused target updates the nodes at each checkpoint the loop passes and the
     /// rest of the block at the end. `AVX2` (set only where the CPU has it) moves the row batches' values with AVX2
-    /// shuffles ([`crate::element::row_avx2`]).
+    /// shuffles ([`crate::element::row_avx2`]); `WIDE` (set only where the CPU has AVX-512F) first tries a row of
+    /// [`WIDE_LANES`] box elements in AVX-512 ([`crate::element::row_avx512`]).
     #[inline(always)]
-    fn block_body<const ENERGY: bool, const BATCH: bool, const AVX2: bool>(&self, b: &Block, mut target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+    fn block_body<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(&self, b: &Block, mut target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
         let mut energy = InternalEnergy::default();
         let mut sums = UpdateSums::default();
         let mut e = b.elements.start;
         let mut next = 0;
         while e < b.elements.end {
             let (u, f, base) = target.views();
-            e = self.element_step::<ENERGY, BATCH, AVX2>(e, b.elements.end, u, f, base, &mut energy);
+            e = self.element_step::<ENERGY, BATCH, AVX2, WIDE>(e, b.elements.end, u, f, base, &mut energy);
             while next < b.complete.len() && e >= b.complete[next].0 {
                 sums = sums.then(target.update_below(b.complete[next].1));
                 next += 1;
@@ -356,12 +363,25 @@ impl Solid {
         (energy, sums.then(target.update_below(b.nodes.end)))
     }
 
-    /// The forces of the batch of [`BATCH_LANES`] elements from `e` (if `BATCH`, they are all left before `end` and
-    /// share a box shape) or else of element `e` alone, added to `f` (node n at `f[n − base]`, its displacement at
-    /// `u[n − base]`); returns the next element.
+    /// The forces of the wide row batch of [`WIDE_LANES`] elements from `e` (if `WIDE`, they are all left before
+    /// `end`, share a box shape and form a row), else of the batch of [`BATCH_LANES`] elements from `e` (if `BATCH`,
+    /// they are all left before `end` and share a box shape), or else of element `e` alone, added to `f` (node n at
+    /// `f[n − base]`, its displacement at `u[n − base]`); returns the next element.
     #[inline(always)]
-    fn element_step<const ENERGY: bool, const BATCH: bool, const AVX2: bool>(&self, e: usize, end: usize, u: &[[f64; 3]], f: &mut [[f64; 3]], base: usize, energy: &mut InternalEnergy) -> usize {
+    fn element_step<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(&self, e: usize, end: usize, u: &[[f64; 3]], f: &mut [[f64; 3]], base: usize, energy: &mut InternalEnergy) -> usize {
         let shape = &self.shapes[self.shape_of[e] as usize];
+        #[cfg(target_arch = "x86_64")]
+        if WIDE
+            && e + WIDE_LANES <= end
+            && self.shape_of[e..e + WIDE_LANES].iter().all(|&s| s == self.shape_of[e])
+            && let Some(box_shape) = shape.box_shape()
+            && let Some(lines) = row_lines::<WIDE_LANES>(self.connectivity[e..e + WIDE_LANES].try_into().expect("a wide batch of elements"))
+        {
+            // SAFETY: `WIDE` is set only by `block_body_avx512`, which runs only where the CPU has AVX-512F.
+            let o = unsafe { Avx512::new_unchecked() };
+            wide_row_forces::<ENERGY>(o, &box_shape, lines, (u, f, base), energy);
+            return e + WIDE_LANES;
+        }
         let batch = BATCH_LANES;
         if BATCH
             && e + batch <= end
@@ -425,6 +445,24 @@ fn batch_forces<O: BatchOps, const ENERGY: bool>(o: O, shape: &BoxShape<'_>, nod
         Some(lines) => o.scatter_row(f, base, lines, &r),
         None => scatter_any_in(o, f, base, nodes, &r),
     }
+}
+
+/// The forces of a wide row batch ([`WIDE_LANES`] consecutive box elements of one shape along x, their edge lines
+/// `lines`) in AVX-512, added to `f` (node n at `f[n − base]`, its displacement at `u[n − base]`); with `ENERGY` the
+/// batch's energies added to `energy` half by half, as two four-element batches add them.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn wide_row_forces<const ENERGY: bool>(o: Avx512, shape: &BoxShape<'_>, lines: crate::element::box_batch::Lines, (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize), energy: &mut InternalEnergy) {
+    let w = o.gather_row(u, base, lines);
+    let (r, [strain, hourglass]) = box_forces::<Avx512, ENERGY>(o, shape, w);
+    if ENERGY {
+        let (s, h) = (o.store_lanes(strain), o.store_lanes(hourglass));
+        for half in [0, 4] {
+            energy.strain += (s[half] + s[half + 1]) + (s[half + 2] + s[half + 3]);
+            energy.hourglass += (h[half] + h[half + 1]) + (h[half + 2] + h[half + 3]);
+        }
+    }
+    o.scatter_row(f, base, lines, &r);
 }
 
 impl Structure for Solid {

@@ -1,5 +1,5 @@
 //! The element loop's four instruction choices ([`Kernel`]) give the same forces: `Batched`, `Avx2` (AVX2 registers
-//! when the CPU has them) and `Native` (with AVX-512VL's registers when the CPU has them) bitwise, `Scalar` to the
+//! when the CPU has them) and `Native` (with AVX-512VL's registers, and rows of eight elements in 512-bit registers, when the CPU has them) bitwise, `Scalar` to the
 //! rounding of the sums at nodes that two elements of a row batch share.
 
 use track_solver::element::hex8::Stabilisation;
@@ -7,11 +7,12 @@ use track_solver::material::Elastic;
 use track_solver::mesh::Mesh;
 use track_solver::solid::{Kernel, Solid};
 
-/// A 7 × 3 × 2 block (rows of seven: a row batch, then a batch across the row end that takes the general gather,
-/// then single elements) with its last layer of elements distorted (no boxes: the general kernel), under a
-/// pseudo-random displacement field.
-fn case() -> (Solid, Vec<[f64; 3]>) {
-    let mut mesh = Mesh::block([0.0; 3], [2.1, 0.9, 0.6], [7, 3, 2]).unwrap();
+/// A block of `rows` × 3 × 2 elements of 0.3 m with its last layer of elements distorted (no boxes: the general
+/// kernel), under a pseudo-random displacement field. Rows of seven: a row batch, then a batch across the row end that
+/// takes the general gather, then single elements; rows of 21 (on AVX-512): two wide row batches of eight, then a
+/// batch of four, then one element.
+fn case(rows: usize) -> (Solid, Vec<[f64; 3]>) {
+    let mut mesh = Mesh::block([0.0; 3], [0.3 * rows as f64, 0.9, 0.6], [rows, 3, 2]).unwrap();
     for (i, p) in mesh.nodes.iter_mut().enumerate() {
         if p[2] > 0.59 {
             p[0] += 0.01 * ((i * 37) % 7) as f64 / 7.0;
@@ -35,13 +36,15 @@ fn forces(solid: &mut Solid, kernel: Kernel, u: &[[f64; 3]]) -> (Vec<[f64; 3]>, 
 
 #[test]
 fn batched_avx2_and_native_kernels_are_bitwise_identical() {
-    let (mut solid, u) = case();
-    let (a, ea) = forces(&mut solid, Kernel::Batched, &u);
-    let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
-    for kernel in [Kernel::Avx2, Kernel::Native] {
-        let (b, eb) = forces(&mut solid, kernel, &u);
-        assert_eq!(bits(&a), bits(&b), "{kernel:?}");
-        assert_eq!((ea.strain.to_bits(), ea.hourglass.to_bits()), (eb.strain.to_bits(), eb.hourglass.to_bits()), "{kernel:?}");
+    for rows in [7, 21] {
+        let (mut solid, u) = case(rows);
+        let (a, ea) = forces(&mut solid, Kernel::Batched, &u);
+        let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for kernel in [Kernel::Avx2, Kernel::Native] {
+            let (b, eb) = forces(&mut solid, kernel, &u);
+            assert_eq!(bits(&a), bits(&b), "{kernel:?}, rows of {rows}");
+            assert_eq!((ea.strain.to_bits(), ea.hourglass.to_bits()), (eb.strain.to_bits(), eb.hourglass.to_bits()), "{kernel:?}, rows of {rows}");
+        }
     }
 }
 
@@ -49,7 +52,7 @@ fn batched_avx2_and_native_kernels_are_bitwise_identical() {
 /// of the energies.
 #[test]
 fn scalar_kernel_agrees_with_the_batched_one_to_rounding() {
-    let (mut solid, u) = case();
+    let (mut solid, u) = case(21);
     let (a, ea) = forces(&mut solid, Kernel::Scalar, &u);
     let (b, eb) = forces(&mut solid, Kernel::Native, &u);
     let largest = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));

@@ -88,13 +88,13 @@ const LOW_NODE: [usize; 4] = [0, 3, 4, 7];
 /// The element nodes at slots 1, 3, 5, 7 (high-x end).
 const HIGH_NODE: [usize; 4] = [1, 2, 5, 6];
 
-/// If the four elements are consecutive along x of a structured layer (lane l's node N is lane 0's plus l, and each
+/// If the `L` elements are consecutive along x of a structured layer (lane l's node N is lane 0's plus l, and each
 /// edge's high-x node follows its low-x node), the first node of each of their four edge lines.
 #[inline(always)]
-pub(crate) fn row_lines(nodes: &[[u32; 8]; BATCH_LANES]) -> Option<Lines> {
+pub(crate) fn row_lines<const L: usize>(nodes: &[[u32; 8]; L]) -> Option<Lines> {
     let first = &nodes[0];
     let along = (0..4).all(|m| first[HIGH_NODE[m]] == first[LOW_NODE[m]] + 1);
-    let consecutive = (1..BATCH_LANES).all(|l| (0..8).all(|n| nodes[l][n] == first[n] + l as u32));
+    let consecutive = (1..L).all(|l| (0..8).all(|n| nodes[l][n] == first[n] + l as u32));
     (along && consecutive).then(|| LOW_NODE.map(|n| first[n] as usize))
 }
 

@@ -89,6 +89,26 @@ pub(crate) struct BoxShape<'a> {
     pub hourglass: &'a [f64; 24],
 }
 
+/// Whether entry P of [`BOX_PATTERN`] is the first of its row: that product starts the row's sum instead of being
+/// added to zero (12 additions per batch fewer; the same bits, but for the sign of a zero).
+const FIRST_IN_ROW: [bool; 24] = {
+    let mut first = [false; 24];
+    let mut p = 0;
+    while p < 24 {
+        let mut q = 0;
+        let mut seen = false;
+        while q < p {
+            if BOX_PATTERN[q].0 == BOX_PATTERN[p].0 {
+                seen = true;
+            }
+            q += 1;
+        }
+        first[p] = !seen;
+        p += 1;
+    }
+    first
+};
+
 /// The butterfly pairs of the three stages (bit 1, 2, 4 of the slot).
 const PAIRS: [(usize, usize); 12] = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
 
@@ -150,7 +170,7 @@ pub(crate) fn box_forces<O: LaneOps, const ENERGY: bool>(o: O, shape: &BoxShape<
     let v = shape.hourglass;
     seq!(P in 0..24 {
         let (r, col) = (BOX_PATTERN[P].0 as usize, BOX_PATTERN[P].1 as usize);
-        k[r] = add(k[r], scale(v[P], q[col]));
+        k[r] = if FIRST_IN_ROW[P] { scale(v[P], q[col]) } else { add(k[r], scale(v[P], q[col])) };
     });
     let energy = if ENERGY {
         let mut strain = zero;

@@ -2,7 +2,8 @@
 //! ramped and relaxed — [`track_solver::track::preload::explicit`]), then one CRH3 car's eight static wheel loads
 //! (78.48 kN each, axles 2.5 m apart in a bogie, bogie centres 17.375 m apart; railway-data.md §2) running at
 //! 300 km/h over the heave on the undamped-by-relaxation track (fastener, subgrade and rail-end damping only).
-//! Records Position A (slab end over the plate end nearest the crest: vertical displacement and acceleration),
+//! Records Position A (slab end over the plate end nearest the crest: vertical displacement, and acceleration both
+//! instantaneous and averaged over the 0.5 ms record interval and over 5 ms),
 //! Position B (plate–subgrade contact pressure where the preload's gap is largest) and the rail under the leading
 //! wheel; writes `docs/paper-run/` (CSV, SVG, Markdown with the wall-clock time).
 //!
@@ -30,6 +31,8 @@ const SPEED: f64 = 300.0 / 3.6;
 const RAMP: f64 = 0.05;
 /// Leading axle at the start of the run [m].
 const START: f64 = 25.0;
+/// Record intervals of the longer acceleration average (ten: 5 ms at the 0.5 ms record interval, a 200 Hz window).
+const AVERAGE_INTERVALS: usize = 10;
 
 #[path = "common/plot.rs"]
 mod plot;
@@ -86,7 +89,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = (run_time / state.dt).ceil() as u64;
     let record_every = ((0.5e-3 / state.dt).round() as u64).max(1);
     let checks = Checks { check_interval: record_every, blow_up_factor: 1e6 };
-    let mut rows: Vec<[f64; 9]> = Vec::new();
+    let mut rows: Vec<[f64; 11]> = Vec::new();
+    // Position A's velocity u̇_{n−½} at the start and at every record, for its accelerations averaged over the last
+    // record interval and over the last ten: (u̇ now − u̇ then)/(t now − t then) is exactly the mean of the steps'
+    // accelerations in between — what an accelerometer read through a moving-average (box) filter of that length
+    // reports, where the instantaneous nodal acceleration also carries the clapping's content up to the mesh's
+    // highest frequencies.
+    let mut a_velocity = vec![(t0, state.velocity[3 * a_node + 2])];
+    let averaged = |history: &[(f64, f64)], intervals: usize| match history.len().checked_sub(intervals + 1) {
+        Some(then) => {
+            let ((t1, v1), (t2, v2)) = (history[then], history[history.len() - 1]);
+            (v2 - v1) / (t2 - t1)
+        }
+        None => f64::NAN,
+    };
     // The preload's heave does work through the rising ground that is not external work, so the balance is taken
     // over the moving-load phase: (change of the balance) / (external work in the phase).
     let (balance0, work0) = (state.energy.balance(), state.energy.external_work);
@@ -117,6 +133,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let rail = track.rail_point(0, lead, &state.displacement, &state.velocity)?;
         let pressure = b_support.map_or(f64::NAN, |i| track.contact_pressure(&state.displacement, i));
         let e = state.energy;
+        a_velocity.push((state.time(), state.velocity[3 * a_node + 2]));
         rows.push([
             t,
             state.displacement[3 * a_node + 2],
@@ -126,6 +143,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             track.isolation_gap_of(&state.displacement, a_pair),
             track.support_gap_of(&state.displacement, a_support),
             e.hourglass / (e.strain + e.hourglass).max(f64::MIN_POSITIVE),
+            averaged(&a_velocity, 1),
+            averaged(&a_velocity, AVERAGE_INTERVALS),
         ]);
     }
     let t_run = run_start.elapsed().as_secs_f64();
@@ -147,6 +166,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "isolation-layer gap under Position A [m]",
         "plate-subgrade gap under Position A [m]",
         "hourglass / (strain + hourglass) energy [1]",
+        "Position A slab vertical acceleration averaged over the record interval [m/s^2]",
+        "Position A slab vertical acceleration averaged over ten record intervals [m/s^2]",
     ])?;
     for r in &rows {
         csv.write_record(r.iter().map(|v| v.to_string()))?;
@@ -159,6 +180,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         plot(&dir.join(format!("{name}-position-a-acceleration.svg")), &format!("Position A slab vertical acceleration, {name}"), "a [m/s²]", &t, &col(2))?;
         plot(&dir.join(format!("{name}-position-b-pressure.svg")), &format!("Position B plate–subgrade contact pressure, {name}"), "p [kPa]", &t, &col(3).iter().map(|v| v * 1e-3).collect::<Vec<_>>())?;
     }
+    // NaN (the averages' first rows) is skipped: f64::min and max return the other operand.
     let range = |c: usize| col(c).iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
     let simulated = state.time();
     let mut md = String::new();
@@ -185,6 +207,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (_, iso_hi) = range(6);
     let (sub_lo, sub_hi) = range(7);
     let (hg_lo, hg_hi) = range(8);
+    let (avg1_lo, avg1_hi) = range(9);
+    let (avg10_lo, avg10_hi) = range(10);
     writeln!(
         md,
         "Position A (node {a_node}, x = {:.3} m): displacement {:.3} to {:.3} mm, acceleration {acc_lo:.2} to {acc_hi:.2} m/s². Position B: {}. Rail under the leading wheel: {:.3} to {:.3} mm. Energy balance change / external work in the moving-load phase: {b_lo:.2e} to {b_hi:.2e}.\n",
@@ -197,6 +221,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         },
         w_lo * 1e3,
         w_hi * 1e3
+    )?;
+    let interval = record_every as f64 * state.dt;
+    writeln!(
+        md,
+        "Position A acceleration averaged over {:.2} ms (the record interval): {avg1_lo:.2} to {avg1_hi:.2} m/s²; over {:.1} ms: {avg10_lo:.2} to {avg10_hi:.2} m/s² (the mean of the steps' accelerations in each window, from the velocity: what a box-filtered accelerometer reads; the paper does not state how its accelerations were sampled or filtered).\n",
+        interval * 1e3,
+        AVERAGE_INTERVALS as f64 * interval * 1e3
     )?;
     let off = if iso_hi > 1e-6 { " (slab unit off the plate)" } else { " (slab unit on the plate throughout: gap ≤ 1 µm)" };
     writeln!(md, "Under Position A: isolation-layer gap up to {:.3} mm{off}, plate–subgrade gap {:.3} to {:.3} mm.\n", iso_hi * 1e3, sub_lo * 1e3, sub_hi * 1e3)?;

@@ -41,7 +41,7 @@ pub struct BeamOnFoundation {
     /// Fixed degrees of freedom (2·node + 0 for w, + 1 for θ).
     pub fixed: Vec<usize>,
     /// Mass-proportional damping rate α [1/s] (force α·m·u̇ on every degree of freedom; 0 by default), for relaxation
-    /// to a static state.
+    /// to a static state; the integrator applies it in its node update ([`crate::integrator::Structure::mass_damping`]).
     pub mass_damping: f64,
     element: [[f64; 4]; 4],
 }
@@ -161,15 +161,11 @@ impl Structure for BeamOnFoundation {
                 power += d * v[2 * i];
             }
         }
-        if self.mass_damping != 0.0 {
-            let m = self.masses();
-            for (k, fk) in f.iter_mut().enumerate() {
-                let d = self.mass_damping * m[k] * v[k];
-                *fk += d;
-                power += d * v[k];
-            }
-        }
         power
+    }
+
+    fn mass_damping(&self) -> f64 {
+        self.mass_damping
     }
 }
 

@@ -44,6 +44,9 @@ impl<S: Structure> Structure for Unfused<'_, S> {
     fn parallel(&self) -> bool {
         self.0.parallel()
     }
+    fn mass_damping(&self) -> f64 {
+        self.0.mass_damping()
+    }
 }
 
 fn run<S: Structure>(structure: &S, steps: u64, calls: u64, dt: f64, load: &[f64]) -> ExplicitState {

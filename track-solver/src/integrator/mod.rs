@@ -54,6 +54,14 @@ pub trait Structure {
     fn add_damping_forces(&self, _u: &[f64], _v: &[f64], _f: &mut [f64]) -> f64 {
         0.0
     }
+    /// Mass-proportional damping α [1/s] (default 0): the force α·m·u̇_{n−½} against every degree of freedom's motion,
+    /// as for dynamic relaxation. The integrator applies it in the node update itself, as the acceleration
+    /// −α·u̇_{n−½} (no pass over a force vector), and books its power α·m·u̇²_{n−½} as dissipation, as it books
+    /// [`Self::add_damping_forces`]'. [`ExplicitState::advance`] refuses α·Δt ≥ 1 (alone the damping is stable for
+    /// α·Δt < 2, less with stiffness; the preload's α = 200 s⁻¹ at Δt ≈ 1.6e-5 s is α·Δt ≈ 3e-3).
+    fn mass_damping(&self) -> f64 {
+        0.0
+    }
     /// Dashpots from single degrees of freedom to the ground, (degree of freedom, c [N·s/m or N·m·s/rad]) (default
     /// none). The integrator applies them time-centred, F = c·(u̇_{n−½} + u̇_{n+½})/2, solved for u̇_{n+½} on their
     /// degree of freedom, so they are stable for any c (an absorbing boundary's dashpot on a light node exceeds
@@ -404,6 +412,10 @@ impl ExplicitState {
         if self.acceleration.len() != n {
             self.acceleration = vec![0.0; n];
         }
+        let alpha = structure.mass_damping();
+        if !(alpha.is_finite() && alpha >= 0.0 && alpha * self.dt < 1.0) {
+            return Err(TrackError::InvalidParameter { name: "mass damping α [1/s]", value: alpha, range: "finite, ≥ 0 and < 1/Δt" });
+        }
         let dashpots = structure.grounded_dashpots();
         if let Some(&(d, c)) = dashpots.iter().find(|&&(d, c)| d >= n || !(c.is_finite() && c >= 0.0)) {
             return Err(TrackError::InvalidParameter {
@@ -430,7 +442,7 @@ impl ExplicitState {
             for (b, &(d, _)) in before.iter_mut().zip(&dashpots) {
                 *b = (self.velocity[d], f_ext[d] + self.steady_load.get(d).copied().unwrap_or(0.0));
             }
-            let update = NodeUpdate { pass: Pass { half, dt, shift, account, first, last } };
+            let update = NodeUpdate { pass: Pass { half, dt, shift, account, first, last, alpha } };
             let slices = UpdateSlices {
                 u: &mut self.displacement,
                 v: &mut self.velocity,
@@ -452,7 +464,7 @@ impl ExplicitState {
             stored.contact += friction.stored;
             // Damping forces join the internal ones (they are subtracted alike); their work over the step is the
             // power at u̇_{n−½} times Δt.
-            let damping_power = step.damping_power;
+            let damping_power = step.damping_power + step.sums.damping;
             let (behind, mut ahead, mut kinetic) = (step.sums.behind, step.sums.ahead, step.sums.kinetic);
             let grounded = self.grounded_dashpot_correction(&dashpots, &before, inverse, half, account && !first);
             ahead += dt * grounded.work;

@@ -98,19 +98,25 @@ impl<'a> UpdateSlices<'a> {
     }
 }
 
-/// The sums of an update over a range: F·Δu_n (work behind), F·Δu_{n+1} (work ahead) and the kinetic energy
-/// ½m·u̇_{n−½}·u̇_{n+½} [J], F the external forces plus the steady load.
+/// The sums of an update over a range: F·Δu_n (work behind), F·Δu_{n+1} (work ahead), the kinetic energy
+/// ½m·u̇_{n−½}·u̇_{n+½} [J], F the external forces plus the steady load, and the mass damping's power α·m·u̇²_{n−½} [W].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct UpdateSums {
     pub(super) behind: f64,
     pub(super) ahead: f64,
     pub(super) kinetic: f64,
+    pub(super) damping: f64,
 }
 
 impl UpdateSums {
     /// The sums of two ranges (`self` first).
     pub fn then(self, other: Self) -> Self {
-        Self { behind: self.behind + other.behind, ahead: self.ahead + other.ahead, kinetic: self.kinetic + other.kinetic }
+        Self {
+            behind: self.behind + other.behind,
+            ahead: self.ahead + other.ahead,
+            kinetic: self.kinetic + other.kinetic,
+            damping: self.damping + other.damping,
+        }
     }
 
     /// Sums of consecutive ranges, added in their order.
@@ -139,7 +145,12 @@ impl NodeUpdate {
         #[cfg(not(target_arch = "x86_64"))]
         let sums = self.pass.update_any(&mut s);
         let total = |l: &[f64; LANES]| (l[0] + l[1]) + (l[2] + l[3]);
-        UpdateSums { behind: total(&sums[0]) * self.pass.shift, ahead: total(&sums[1]) * self.pass.dt, kinetic: total(&sums[2]) }
+        UpdateSums {
+            behind: total(&sums[0]) * self.pass.shift,
+            ahead: total(&sums[1]) * self.pass.dt,
+            kinetic: total(&sums[2]),
+            damping: total(&sums[3]) * self.pass.alpha,
+        }
     }
 }
 
@@ -162,6 +173,8 @@ pub(super) struct Pass {
     pub(super) first: bool,
     /// Whether the accelerations are written.
     pub(super) last: bool,
+    /// Mass-proportional damping α [1/s]: ü −= α·u̇_{n−½} ([`super::Structure::mass_damping`]).
+    pub(super) alpha: f64,
 }
 
 /// Lanes of the update's partial sums: element i of a chunk adds to lane i mod 4, the lanes are summed in a fixed
@@ -169,8 +182,9 @@ pub(super) struct Pass {
 /// addition on the one before).
 const LANES: usize = 4;
 
-/// The update's sums over a chunk, per lane: F_n·Δu_n/Δt, F_n·u̇_{n+½}, kinetic energy.
-type LaneSums = [[f64; LANES]; 3];
+/// The update's sums over a chunk, per lane: F_n·Δu_n/Δt, F_n·u̇_{n+½}, kinetic energy, m·u̇²_{n−½} (with mass
+/// damping).
+type LaneSums = [[f64; LANES]; 4];
 
 impl Pass {
     /// [`Self::update_any`] compiled for AVX2 (four lanes in one register).
@@ -183,28 +197,39 @@ impl Pass {
     /// The update with the step's options as constants, so each variant is a branch-free loop.
     #[inline(always)]
     fn update_any(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
-        let (state, forces, steady) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
-        match (!steady.is_empty(), self.account, self.last) {
-            (false, false, false) => self.update::<false, false, false>(state, forces, steady),
-            (false, false, true) => self.update::<false, false, true>(state, forces, steady),
-            (false, true, false) => self.update::<false, true, false>(state, forces, steady),
-            (false, true, true) => self.update::<false, true, true>(state, forces, steady),
-            (true, false, false) => self.update::<true, false, false>(state, forces, steady),
-            (true, false, true) => self.update::<true, false, true>(state, forces, steady),
-            (true, true, false) => self.update::<true, true, false>(state, forces, steady),
-            (true, true, true) => self.update::<true, true, true>(state, forces, steady),
+        if self.alpha != 0.0 {
+            self.update_steady::<true>(s)
+        } else {
+            self.update_steady::<false>(s)
         }
     }
 
-    /// u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½}, the external and internal forces zeroed
+    /// [`Self::update_any`] with the mass damping's choice made.
+    #[inline(always)]
+    fn update_steady<const DAMPED: bool>(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
+        let (state, forces, steady) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
+        match (!steady.is_empty(), self.account, self.last) {
+            (false, false, false) => self.update::<false, false, false, DAMPED>(state, forces, steady),
+            (false, false, true) => self.update::<false, false, true, DAMPED>(state, forces, steady),
+            (false, true, false) => self.update::<false, true, false, DAMPED>(state, forces, steady),
+            (false, true, true) => self.update::<false, true, true, DAMPED>(state, forces, steady),
+            (true, false, false) => self.update::<true, false, false, DAMPED>(state, forces, steady),
+            (true, false, true) => self.update::<true, false, true, DAMPED>(state, forces, steady),
+            (true, true, false) => self.update::<true, true, false, DAMPED>(state, forces, steady),
+            (true, true, true) => self.update::<true, true, true, DAMPED>(state, forces, steady),
+        }
+    }
+
+    /// u̇_{n+½} = u̇_{n−½} + h·(M⁻¹(F − F_int) − α·u̇_{n−½}) (α with `DAMPED` only), u_{n+1} = u_n + Δt·u̇_{n+½}, the
+    /// external and internal forces zeroed
     /// once read (in the same pass, so the internal forces are not streamed a second time) —
     /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
     /// remainder as a shorter group.
     #[inline(always)]
-    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> LaneSums {
+    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const DAMPED: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> LaneSums {
         let len = u.len();
         let whole = len / LANES * LANES;
-        let mut sums: LaneSums = [[0.0; LANES]; 3];
+        let mut sums: LaneSums = [[0.0; LANES]; 4];
         let (u4, u_rest) = u.split_at_mut(whole);
         let (v4, v_rest) = v[..len].split_at_mut(whole);
         let (fe4, fe_rest) = fe[..len].split_at_mut(whole);
@@ -219,7 +244,7 @@ impl Pass {
         for k in 0..u4.len() {
             let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
             let acc = if LAST { Some(&mut a4[k]) } else { None };
-            self.group::<STEADY, ACCOUNT, LAST>(&mut u4[k], &mut v4[k], &mut fe4[k], &mut fi4[k], &w4[k], steady, acc, &mut sums);
+            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(&mut u4[k], &mut v4[k], &mut fe4[k], &mut fi4[k], &w4[k], steady, acc, &mut sums);
         }
         // The remainder (fewer than four) padded to a group: the padding has no mass (w = 0) and no force.
         let rest = len - whole;
@@ -229,7 +254,7 @@ impl Pass {
             let (mut fi, w) = (pad(fi_rest), pad(w_rest));
             let steady = if STEADY { pad(s_rest) } else { [0.0; LANES] };
             let mut a = [0.0; LANES];
-            self.group::<STEADY, ACCOUNT, LAST>(&mut u, &mut v, &mut fe, &mut fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
+            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(&mut u, &mut v, &mut fe, &mut fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
             for l in 0..rest {
                 u_rest[l] = u[l];
                 v_rest[l] = v[l];
@@ -246,7 +271,7 @@ impl Pass {
     /// One group of [`LANES`] degrees of freedom, lane l adding to the sums' lane l.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)] // the state and force lanes of one group, as the update splits them
-    fn group<const STEADY: bool, const ACCOUNT: bool, const LAST: bool>(
+    fn group<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const DAMPED: bool>(
         &self,
         u: &mut [f64; LANES],
         v: &mut [f64; LANES],
@@ -258,15 +283,20 @@ impl Pass {
         sums: &mut LaneSums,
     ) {
         let f: [f64; LANES] = std::array::from_fn(|l| if STEADY { fe[l] + steady[l] } else { fe[l] });
-        let a: [f64; LANES] = std::array::from_fn(|l| (f[l] - fi[l]) * w[l]);
         let old = *v;
+        let a: [f64; LANES] = std::array::from_fn(|l| if DAMPED { (f[l] - fi[l]) * w[l] - self.alpha * old[l] } else { (f[l] - fi[l]) * w[l] });
         let new: [f64; LANES] = std::array::from_fn(|l| old[l] + self.half * a[l]);
         for l in 0..LANES {
             sums[0][l] += f[l] * old[l];
             sums[1][l] += f[l] * new[l];
-            if ACCOUNT {
+            if ACCOUNT || DAMPED {
                 let m = if w[l] > 0.0 { 1.0 / w[l] } else { 0.0 };
-                sums[2][l] += 0.5 * m * if self.first { old[l] * old[l] } else { old[l] * new[l] };
+                if ACCOUNT {
+                    sums[2][l] += 0.5 * m * if self.first { old[l] * old[l] } else { old[l] * new[l] };
+                }
+                if DAMPED {
+                    sums[3][l] += m * old[l] * old[l];
+                }
             }
             fe[l] = 0.0;
             fi[l] = 0.0;

@@ -213,15 +213,15 @@ impl Structure for SlabTrack {
         self.solid.parallel
     }
 
-    /// The links' forces and the fasteners' and mass dampers first (all touch few concrete nodes or run in order
-    /// over all), then the concrete plate unit by plate unit (`track::unit_step`): each unit's contacts' normal,
+    /// The links' forces and the fasteners' dampers first (they touch few concrete nodes), then the concrete plate
+    /// unit by plate unit (`track::unit_step`): each unit's contacts' normal,
     /// friction and dashpot forces in one pass (`track::contact_step`), then its blocks' element loops with each
     /// concrete node updated as soon as its element forces are in ([`crate::solid::Solid::add_block_forces_and_update`]),
     /// then the rails' degrees of freedom.
     fn forces_and_update(&self, mut s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
         let (u, v, f) = s.state_and_forces();
         let mut links = self.add_links(u, f);
-        let dampers = self.add_fastener_damping(v, f) + self.add_mass_damping(v, f);
+        let dampers = self.add_fastener_damping(v, f);
         let (solid, rails) = s.split_at(3 * self.solid.nodes());
         let (concrete, sums, contacts) = if account { self.concrete_step::<true>(solid, history, update) } else { self.concrete_step::<false>(solid, history, update) };
         links.contact = contacts.normal;
@@ -262,10 +262,15 @@ impl Structure for SlabTrack {
     }
 
     fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
-        let mut power = self.add_fastener_damping(v, f);
+        let power = self.add_fastener_damping(v, f);
         let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
-        power += self.contact_damping_pass(u, v, f3);
-        power + self.add_mass_damping(v, f)
+        power + self.contact_damping_pass(u, v, f3)
+    }
+
+    /// The relaxation's mass-proportional damping (the `mass_damping` field), which the integrator applies in its
+    /// node update.
+    fn mass_damping(&self) -> f64 {
+        self.mass_damping
     }
 
     fn history_len(&self) -> usize {
@@ -294,32 +299,6 @@ impl SlabTrack {
             let roll = c[3] * v[rn + 3];
             f[rn + 3] += roll;
             power += roll * v[rn + 3];
-        }
-        power
-    }
-
-    /// The mass-proportional relaxation damping α·m·u̇ (nothing if α = 0) into `f`; returns its power [W].
-    fn add_mass_damping(&self, v: &[f64], f: &mut [f64]) -> f64 {
-        let mut power = 0.0;
-        if self.mass_damping != 0.0 {
-            use rayon::prelude::*;
-            const CHUNK: usize = 8192;
-            let alpha = self.mass_damping;
-            let run = |((f, m), v): ((&mut [f64], &[f64]), &[f64])| {
-                let mut p = 0.0;
-                for k in 0..f.len() {
-                    let force = alpha * m[k] * v[k];
-                    f[k] += force;
-                    p += force * v[k];
-                }
-                p
-            };
-            let parts: Vec<f64> = if self.solid.parallel {
-                f.par_chunks_mut(CHUNK).zip(self.masses.par_chunks(CHUNK)).zip(v.par_chunks(CHUNK)).map(run).collect()
-            } else {
-                f.chunks_mut(CHUNK).zip(self.masses.chunks(CHUNK)).zip(v.chunks(CHUNK)).map(run).collect()
-            };
-            power += parts.iter().sum::<f64>();
         }
         power
     }

@@ -90,7 +90,8 @@ pub struct SlabTrack {
     pub surface: Vec<f64>,
     /// Initial gap of each isolation pair [m] (zero: in contact; Model-B style imports may set it).
     pub isolation_gap: Vec<f64>,
-    /// Mass-proportional damping rate α [1/s] (0 by default), for relaxation to a static state.
+    /// Mass-proportional damping rate α [1/s] (0 by default), for relaxation to a static state; the integrator
+    /// applies it in its node update ([`crate::integrator::Structure::mass_damping`]).
     pub mass_damping: f64,
     /// Contact damping ratio ζ of the closed interface springs (0 by default), for relaxation.
     pub contact_damping: f64,

@@ -10,7 +10,7 @@
 //! (`element::row_avx2::Avx2`), and a row batch's 15 numbers per edge line are moved in and out of them
 //! with AVX2 shuffles; where it also has AVX-512VL, the same code is compiled with its 32 vector registers, and runs
 //! of eight box elements along a row go through the kernel together in 512-bit registers
-//! ([`crate::element::row_avx512`]; bitwise the forces of two four-element batches). (Written on arrays of four, the
+//! (`element::row_avx512`; bitwise the forces of two four-element batches). (Written on arrays of four, the
 //! kernel had been compiled into 128-bit operations whose halves the scatter then read back as one 256-bit load, a
 //! store-forwarding stall: the registers made the element loop ≈ 14% faster, AVX-512VL's registers another ≈ 8%,
 //! the eight-element rows another ≈ 10% (fastest of interleaved runs of a 1e5-element block: 13.5 against 15.0 ns

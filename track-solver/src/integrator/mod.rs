@@ -13,7 +13,8 @@
 //! and an energy blow-up (kinetic + internal larger than `blow_up_factor` × (external work + initial energy)), each
 //! reported with the time, the step and the degree of freedom where it is worst. Damping forces act with the
 //! velocity of the half step before (u̇_{n−½}), as usual in explicit codes; they join the internal forces and their
-//! work Δt·Σf_d·u̇_{n−½} is booked as dissipation.
+//! work Δt·Σf_d·u̇_{n−½} is booked as dissipation. Mass-proportional damping α·m·u̇_{n−½} ([`Structure::mass_damping`],
+//! dynamic relaxation's) is the same force, applied in the node update as the acceleration −α·u̇_{n−½}.
 //!
 //! A step is one call of [`Structure::forces_and_update`] after the external forces: by default all forces, then
 //! the node update ([`NodeUpdate`]) in fixed chunks; the hex8 solid and the slab track instead update each node inside

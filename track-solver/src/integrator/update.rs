@@ -1,4 +1,5 @@
-//! The node update of a central-difference step, u̇_{n+½} = u̇_{n−½} + h·M⁻¹(F − F_int), u_{n+1} = u_n + Δt·u̇_{n+½},
+//! The node update of a central-difference step, u̇_{n+½} = u̇_{n−½} + h·(M⁻¹(F − F_int) − α·u̇_{n−½}),
+//! u_{n+1} = u_n + Δt·u̇_{n+½} (α the structure's mass damping, [`super::Structure::mass_damping`], mostly zero),
 //! over any range of degrees of freedom ([`UpdateSlices`]), with the sums the energy account needs.
 //!
 //! A structure may run it itself inside its force loop ([`super::Structure::forces_and_update`]): a node whose forces
@@ -198,15 +199,15 @@ impl Pass {
     #[inline(always)]
     fn update_any(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
         if self.alpha != 0.0 {
-            self.update_steady::<true>(s)
+            self.update_with_damping::<true>(s)
         } else {
-            self.update_steady::<false>(s)
+            self.update_with_damping::<false>(s)
         }
     }
 
     /// [`Self::update_any`] with the mass damping's choice made.
     #[inline(always)]
-    fn update_steady<const DAMPED: bool>(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
+    fn update_with_damping<const DAMPED: bool>(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
         let (state, forces, steady) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
         match (!steady.is_empty(), self.account, self.last) {
             (false, false, false) => self.update::<false, false, false, DAMPED>(state, forces, steady),
@@ -220,9 +221,9 @@ impl Pass {
         }
     }
 
-    /// u̇_{n+½} = u̇_{n−½} + h·(M⁻¹(F − F_int) − α·u̇_{n−½}) (α with `DAMPED` only), u_{n+1} = u_n + Δt·u̇_{n+½}, the
-    /// external and internal forces zeroed
-    /// once read (in the same pass, so the internal forces are not streamed a second time) —
+    /// u̇_{n+½} = u̇_{n−½} + h·(M⁻¹(F − F_int) − α·u̇_{n−½}) (α with `DAMPED` only), u_{n+1} = u_n + Δt·u̇_{n+½},
+    /// the external and internal forces zeroed once read (in the same pass, so the internal forces are not streamed
+    /// a second time) —
     /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
     /// remainder as a shorter group.
     #[inline(always)]

@@ -437,14 +437,20 @@ fn batch_forces<O: BatchOps, const ENERGY: bool>(o: O, shape: &BoxShape<'_>, nod
     };
     let (r, [strain, hourglass]) = box_forces::<O, ENERGY>(o, shape, w);
     if ENERGY {
-        let (s, h) = (o.store_lanes(strain), o.store_lanes(hourglass));
-        energy.strain += (s[0] + s[1]) + (s[2] + s[3]);
-        energy.hourglass += (h[0] + h[1]) + (h[2] + h[3]);
+        add_batch_energies(energy, &o.store_lanes(strain), &o.store_lanes(hourglass));
     }
     match lines {
         Some(lines) => o.scatter_row(f, base, lines, &r),
         None => scatter_any_in(o, f, base, nodes, &r),
     }
+}
+
+/// A four-element batch's strain and hourglass energies (one per lane) added to `energy`, the lanes summed pairwise
+/// first, so the account adds one number per batch and quantity.
+#[inline(always)]
+fn add_batch_energies(energy: &mut InternalEnergy, s: &[f64; BATCH_LANES], h: &[f64; BATCH_LANES]) {
+    energy.strain += (s[0] + s[1]) + (s[2] + s[3]);
+    energy.hourglass += (h[0] + h[1]) + (h[2] + h[3]);
 }
 
 /// The forces of a wide row batch ([`WIDE_LANES`] consecutive box elements of one shape along x, their edge lines
@@ -457,9 +463,8 @@ fn wide_row_forces<const ENERGY: bool>(o: Avx512, shape: &BoxShape<'_>, lines: c
     let (r, [strain, hourglass]) = box_forces::<Avx512, ENERGY>(o, shape, w);
     if ENERGY {
         let (s, h) = (o.store_lanes(strain), o.store_lanes(hourglass));
-        for half in [0, 4] {
-            energy.strain += (s[half] + s[half + 1]) + (s[half + 2] + s[half + 3]);
-            energy.hourglass += (h[half] + h[half + 1]) + (h[half + 2] + h[half + 3]);
+        for half in [0, BATCH_LANES] {
+            add_batch_energies(energy, s[half..half + BATCH_LANES].try_into().expect("four lanes"), h[half..half + BATCH_LANES].try_into().expect("four lanes"));
         }
     }
     o.scatter_row(f, base, lines, &r);

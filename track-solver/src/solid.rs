@@ -479,9 +479,16 @@ impl Structure for Solid {
         self.mass.iter().flat_map(|m| [*m; 3]).collect()
     }
 
+    /// In parallel on the current pool where the solid steps in parallel.
     fn inverse_masses(&self, out: &mut Vec<f64>) {
+        use rayon::prelude::*;
         out.clear();
-        out.extend(self.mass.iter().flat_map(|m| [1.0 / m; 3]));
+        if self.parallel {
+            out.resize(3 * self.mass.len(), 0.0);
+            out.par_chunks_mut(3).zip(self.mass.par_iter()).for_each(|(w, m)| w.fill(1.0 / m));
+        } else {
+            out.extend(self.mass.iter().flat_map(|m| [1.0 / m; 3]));
+        }
     }
 
     fn fixed_dofs(&self) -> Vec<usize> {

@@ -238,8 +238,8 @@ fn moving_wheel_loads_keep_the_energy_balance() {
     assert!(deflection < -0.3e-3 && deflection > -3e-3, "rail deflection {deflection} m");
 }
 
-/// Two threads give bitwise the same explicit run as one: each slab unit and plate is an independent block whose
-/// forces are summed in a fixed order.
+/// Two and three threads give bitwise the same explicit run and energy account as one: each slab unit and plate is
+/// an independent block whose forces are summed in a fixed order, whichever thread runs it.
 #[test]
 fn two_threads_are_bitwise_identical_to_one() {
     use track_solver::integrator::{Checks, ExplicitState};
@@ -258,9 +258,12 @@ fn two_threads_are_bitwise_identical_to_one() {
     };
     let one = run(&track, 1);
     track.solid.parallel = true;
-    let two = run(&track, 2);
-    assert!(one.displacement.iter().zip(&two.displacement).all(|(a, b)| a.to_bits() == b.to_bits()));
-    assert!(one.velocity.iter().zip(&two.velocity).all(|(a, b)| a.to_bits() == b.to_bits()));
+    for threads in [2, 3] {
+        let many = run(&track, threads);
+        assert!(one.displacement.iter().zip(&many.displacement).all(|(a, b)| a.to_bits() == b.to_bits()), "{threads} threads");
+        assert!(one.velocity.iter().zip(&many.velocity).all(|(a, b)| a.to_bits() == b.to_bits()), "{threads} threads");
+        assert_eq!(one.energy, many.energy, "{threads} threads: the energy account");
+    }
     assert!(one.displacement.iter().any(|u| *u != 0.0));
 }
 

@@ -23,6 +23,7 @@
 
 use crate::error::TrackError;
 
+mod busy;
 mod update;
 pub use update::{NodeUpdate, UpdateSlices, UpdateSums};
 use update::{CHUNK, Pass};
@@ -359,8 +360,18 @@ impl ExplicitState {
         structure: &S,
         steps: u64,
         checks: Checks,
-        mut external: impl FnMut(f64, &mut [f64]),
+        external: impl FnMut(f64, &mut [f64]),
     ) -> Result<(), TrackError> {
+        // A parallel structure's call runs with the pool's other workers kept from sleeping between its regions.
+        if structure.parallel() {
+            busy::with_workers_busy(|| self.advance_on(structure, steps, checks, external))
+        } else {
+            self.advance_on(structure, steps, checks, external)
+        }
+    }
+
+    /// [`Self::advance`] on this thread.
+    fn advance_on<S: Structure>(&mut self, structure: &S, steps: u64, checks: Checks, mut external: impl FnMut(f64, &mut [f64])) -> Result<(), TrackError> {
         let n = structure.dofs();
         if self.displacement.len() != n || self.velocity.len() != n {
             return Err(TrackError::InvalidParameter {

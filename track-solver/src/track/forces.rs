@@ -192,9 +192,16 @@ impl Structure for SlabTrack {
         self.masses.clone()
     }
 
+    /// In parallel on the current pool where the track steps in parallel (the divisions would otherwise be a serial
+    /// stretch of ≈ 1 ms per call on the paper-class track).
     fn inverse_masses(&self, out: &mut Vec<f64>) {
+        use rayon::prelude::*;
         out.clear();
-        out.extend(self.masses.iter().map(|m| 1.0 / m));
+        if self.solid.parallel {
+            out.par_extend(self.masses.par_iter().map(|m| 1.0 / m));
+        } else {
+            out.extend(self.masses.iter().map(|m| 1.0 / m));
+        }
     }
 
     fn fixed_dofs(&self) -> Vec<usize> {

@@ -23,6 +23,7 @@ pub mod probes;
 mod low_rank;
 pub mod statics;
 mod unit_step;
+mod unit_team;
 mod units;
 pub mod variants;
 

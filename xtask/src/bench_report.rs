@@ -63,7 +63,7 @@ const PER_ELEMENT: &[(&str, &str, &str)] = &[
     ),
     (
         "track/paper_class_step_2_threads",
-        "the same on 2 threads (plate units in parallel: each its contacts, then its slab and plate blocks; bitwise identical to 1 thread)",
+        "the same on 2 threads (the plate units' contacts, then their slab and plate blocks, largest first, claimed by both threads, which spin while they wait; bitwise identical to 1 thread)",
         "two-core speed-up ≥ 1.7× on ≥ 1e5 elements",
     ),
 ];

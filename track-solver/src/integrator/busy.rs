@@ -4,8 +4,9 @@
 //! fasteners of the slab track, the integrator's own bookkeeping) and a ragged end where one thread finishes its
 //! last task before the other. An idle rayon worker looks for work for a few tens of microseconds and then sleeps;
 //! waking it costs ≈ 0.15–0.2 ms on the benchmark machine (`machine/join_after_idle` in `docs/benchmarks.md`), and
-//! until it is awake the next region runs on one thread. On the paper-class track (≈ 2.5 ms per step on two
-//! threads) each worker slept about twice per step.
+//! until it is awake the next region runs on one thread. On the paper-class track (≈ 2.1 ms per step on two
+//! threads, `docs/paper-run/paper-5m-10mm.md`) each worker slept about twice per step (its voluntary context
+//! switches, counted over 400 steps).
 //!
 //! [`with_workers_busy`] therefore gives every other worker of the current pool a job that looks for rayon work
 //! ([`rayon::yield_now`]) until the call is over, spinning when there is none, as an OpenMP runtime's threads spin

@@ -10,8 +10,8 @@
 //! Why not rayon's own scheduling (a parallel iterator over units with one over their blocks inside): a rayon
 //! thread that waits for a stolen task sleeps after a few tens of microseconds, and being woken costs ≈ 0.15–0.2 ms
 //! on the benchmark machine (`machine/join_after_idle` in `docs/benchmarks.md`); at the ragged end of the region
-//! that lands on the step's critical path once a step, and with ≈ 2.5 ms per two-thread step on the paper-class
-//! track that is several per cent.
+//! that lands on the step's critical path once a step — several per cent of the paper-class track's ≈ 2.1 ms
+//! two-thread step (`docs/paper-run/paper-5m-10mm.md`).
 //!
 //! The calling thread is one member; every other worker of the pool gets a member job (spawned in a scope): a
 //! worker that is busy elsewhere or asleep joins late or not at all, and the calling thread then runs the tasks

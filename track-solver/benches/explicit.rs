@@ -29,12 +29,20 @@ fn sidecar(id: &str, units: f64, bytes_per_element: f64, dt: f64) {
 /// integrator's internal-force, external-force and inverse-mass vectors, and the structure's own mass vector.
 const STATE_BYTES_PER_DOF: f64 = 7.0 * 8.0;
 
+/// The checks of every benchmarked run: every 1000 steps (once in 100 iterations of [`STEPS`] steps).
+const CHECKS: Checks = Checks { check_interval: 1000, blow_up_factor: 1e12 };
+
+/// A state at rest for `structure` at 0.9 × its stable step, and that step.
+fn rest_state<S: Structure>(structure: &S) -> (ExplicitState, f64) {
+    let n = structure.dofs();
+    let dt = 0.9 * stable_step(structure);
+    (ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap(), dt)
+}
+
 fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements: usize, model_bytes: f64, threads: usize) {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
     let n = structure.dofs();
-    let dt = 0.9 * stable_step(structure);
-    let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
-    let checks = Checks { check_interval: 1000, blow_up_factor: 1e12 };
+    let (mut state, dt) = rest_state(structure);
     let bytes = (model_bytes + STATE_BYTES_PER_DOF * n as f64) / elements as f64;
     sidecar(id, (elements as u64 * STEPS) as f64, bytes, dt);
     let (group, name) = id.split_once('/').unwrap_or(("track", id));
@@ -44,7 +52,7 @@ fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements
         b.iter(|| {
             pool.install(|| {
                 state
-                    .advance(structure, STEPS, checks, |_, f| {
+                    .advance(structure, STEPS, CHECKS, |_, f| {
                         f[2] = -1.0; // f arrives zeroed
                     })
                     .unwrap()
@@ -100,14 +108,11 @@ const PAIRS: usize = 24;
 /// under `target/criterion/track/paper_class_step_pairs` for `cargo xtask bench-report`.
 fn interleaved_pairs(track: &mut SlabTrack) {
     let pools = [1, 2].map(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build().unwrap());
-    let n = track.dofs();
-    let dt = 0.9 * stable_step(&*track);
-    let checks = Checks { check_interval: 1000, blow_up_factor: 1e12 };
-    let mut states = [0, 1].map(|_| ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap());
+    let mut states = [0, 1].map(|_| rest_state(&*track).0);
     let mut time = |track: &mut SlabTrack, k: usize| {
         track.solid.parallel = k == 1;
         let start = std::time::Instant::now();
-        pools[k].install(|| states[k].advance(&*track, STEPS, checks, |_, f| f[2] = -1.0).unwrap());
+        pools[k].install(|| states[k].advance(&*track, STEPS, CHECKS, |_, f| f[2] = -1.0).unwrap());
         start.elapsed().as_secs_f64()
     };
     time(track, 0);

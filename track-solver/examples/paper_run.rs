@@ -11,14 +11,20 @@
 //! (defaults: paper, 5, 0.010, 0.8; `PLATE_DEPTH` [m] overrides the foundation plate's 0.10 m of Table 2, and the
 //! output names then carry it). The loads enter with a smooth 0.05 s ramp so that their sudden appearance
 //! does not shake the track; the leading axle starts 25 m from the model's start.
+//!
+//! `MODEL=B` runs the paper's Model-B instead ([`track_solver::track::variants`]): the gravity state G with the
+//! plate–subgrade gaps of the implicit preload imported as voids, the structure unstressed by the heave, settled
+//! under gravity before the loads ([`track_solver::track::preload::settle`]: the plate over the voids sinks into
+//! them); the output names then end in `-model-b`. (Model-A differs from no frost only by the rail irregularity,
+//! which constant wheel loads do not feel.)
 
 use plotters::prelude::BLUE;
 use std::fmt::Write as _;
 use std::time::Instant;
-use track_solver::integrator::Checks;
+use track_solver::integrator::{Checks, ExplicitState, Structure, stable_step};
 use track_solver::rail::RailLoad;
 use track_solver::track::preload::{self, ExplicitControls};
-use track_solver::track::{SlabTrack, TrackParameters};
+use track_solver::track::{SlabTrack, TrackParameters, variants};
 use wheel_rail::heave::CosineHeave;
 
 /// Static wheel load of the CRH3 (64 t on 8 wheels) [N] (railway-data.md §2).
@@ -71,9 +77,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         return Err(format!("the car must stay on the model: axles from {:.1} m to {end:.1} m on a {:.1} m track", START - AXLES[3], track.layout.length).into());
     }
     let built = wall.elapsed().as_secs_f64();
+    let model_b = match std::env::var("MODEL").as_deref() {
+        Ok("B") => true,
+        Ok("C") | Err(_) => false,
+        Ok(other) => return Err(format!("MODEL must be B or C, not {other}").into()),
+    };
     let preload_start = Instant::now();
     let controls = ExplicitControls::default();
-    let (mut state, report) = preload::explicit(&mut track, &heave, &controls)?;
+    // (state, the start phase's row label, its steps, kinetic/stored and out-of-balance/load at its end)
+    let (mut state, start_phase, start_steps, (kinetic_ratio, residual_ratio)) = if model_b {
+        let states = variants::variants(&mut track, &heave, 2, 1e-6)?;
+        let b = &states[2];
+        b.apply_surface(&mut track);
+        let n = track.dofs();
+        let mut state = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, controls.safety * stable_step(&track))?;
+        state.steady_load = track.gravity_loads();
+        state.history.clone_from(&b.history);
+        let (steps, ratios) = preload::settle(&mut track, &mut state, &controls)?;
+        (state, "implicit preload, Model-B voids under the gravity state, settled under gravity".to_string(), steps, ratios)
+    } else {
+        let (state, report) = preload::explicit(&mut track, &heave, &controls)?;
+        (state, format!("explicit preload (gravity, {} s heave ramp, relaxation)", controls.ramp_time), report.steps[0] + report.steps[1], (report.kinetic_ratio, report.residual_ratio))
+    };
     let t_preload = preload_start.elapsed().as_secs_f64();
     let preload_time = state.time();
     let a_node = track.position_a(crest);
@@ -155,6 +180,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if let Some(d) = plate_depth {
         name.push_str(&format!("-plate-{:.0}mm", d * 1e3));
     }
+    if model_b {
+        name.push_str("-model-b");
+    }
     let mut csv = csv::Writer::from_path(dir.join(format!("{name}.csv")))?;
     csv.write_record([
         "time since the loads started [s]",
@@ -184,7 +212,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let range = |c: usize| col(c).iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
     let simulated = state.time();
     let mut md = String::new();
-    writeln!(md, "# Paper-class run {name}: Model-C preload, then one CRH3 car at 300 km/h\n")?;
+    writeln!(md, "# Paper-class run {name}: {}, then one CRH3 car at 300 km/h\n", if model_b { "Model-B" } else { "Model-C preload" })?;
     writeln!(
         md,
         "Model: {:.2} m, {hex} hex8 + {beams} rail elements, {} degrees of freedom, foundation plate {:.2} m deep, built in {built:.1} s. Heave {:.0} mm over {wavelength} m, crest at x = {crest:.3} m.\n",
@@ -194,11 +222,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         amplitude * 1e3
     )?;
     writeln!(md, "| phase | simulated [s] | steps | wall clock [s] |\n|---|---|---|---|")?;
-    writeln!(md, "| explicit preload (gravity, {} s heave ramp, relaxation) | {preload_time:.4} | {} | {t_preload:.1} |", controls.ramp_time, report.steps[0] + report.steps[1])?;
+    writeln!(md, "| {start_phase} | {preload_time:.4} | {start_steps} | {t_preload:.1} |")?;
     writeln!(md, "| moving loads | {:.4} | {taken} | {t_run:.1} |", simulated - preload_time)?;
     writeln!(md, "| total (incl. building) | {simulated:.4} | {} | {total:.1} |\n", state.step)?;
     writeln!(md, "Δt = {:.4e} s (0.9 × the stable step), 2 threads; {:.1} µs per step, {:.1} ns per hex8 element-cycle in the moving-load phase.\n", state.dt, t_run / taken.max(1) as f64 * 1e6, t_run / (taken.max(1) as f64 * hex as f64) * 1e9)?;
-    writeln!(md, "Preload end: kinetic/stored {:.1e}, out-of-balance/load {:.1e}.", report.kinetic_ratio, report.residual_ratio)?;
+    writeln!(md, "{} end: kinetic/stored {kinetic_ratio:.1e}, out-of-balance/load {residual_ratio:.1e}.", if model_b { "Settling" } else { "Preload" })?;
     let (a_lo, a_hi) = range(1);
     let (acc_lo, acc_hi) = range(2);
     let (p_lo, p_hi) = range(3);
@@ -250,9 +278,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         writeln!(
             md,
-            "After the last axle has passed Position A (from t = {passed:.3} s on) the slab end moves between {:.3} and {:.3} mm (preloaded: {:.3} mm): {reading}.\n",
+            "After the last axle has passed Position A (from t = {passed:.3} s on) the slab end moves between {:.3} and {:.3} mm ({}: {:.3} mm): {reading}.\n",
             lo * 1e3,
             hi * 1e3,
+            if model_b { "settled" } else { "preloaded" },
             preloaded * 1e3
         )?;
     }
@@ -260,7 +289,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         writeln!(md, "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n")?;
     }
     writeln!(md, "Files: `{name}.csv` (every {record_every} steps), `{name}-position-a-displacement.svg`, `{name}-position-a-acceleration.svg`, `{name}-position-b-pressure.svg`.\n")?;
-    let env = plate_depth.map_or(String::new(), |d| format!("PLATE_DEPTH={d} "));
+    let mut env = plate_depth.map_or(String::new(), |d| format!("PLATE_DEPTH={d} "));
+    if model_b {
+        env.push_str("MODEL=B ");
+    }
     writeln!(md, "Produced by `{env}cargo run --release -p track-solver --example paper_run -- {mesh} {wavelength} {amplitude} {run_time}`.")?;
     std::fs::write(dir.join(format!("{name}.md")), &md)?;
     println!("{md}");

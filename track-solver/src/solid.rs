@@ -13,8 +13,9 @@
 //! (`element::row_avx512`; bitwise the forces of two four-element batches). (Written on arrays of four, the
 //! kernel had been compiled into 128-bit operations whose halves the scatter then read back as one 256-bit load, a
 //! store-forwarding stall: the registers made the element loop ≈ 14% faster, AVX-512VL's registers another ≈ 8%,
-//! the eight-element rows another ≈ 10% (fastest of interleaved runs of a 1e5-element block: 13.5 against 15.0 ns
-//! per element).)
+//! the eight-element rows another ≈ 10%, each measured when it was made by running the old and the new build
+//! alternately on a 1e5-element block. The committed benches compare the kernels as they are now:
+//! `track/hex8_element_cycle_block_1e5` against its `_avx2` and `_scalar` variants in `docs/benchmarks.md`.)
 //!
 //! In an explicit step the node update is fused into the element loop ([`Solid::add_forces_and_update`]): every
 //! [`CHECKPOINT_ELEMENTS`] elements, the nodes that no later element of the block touches are updated while their

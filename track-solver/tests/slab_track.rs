@@ -185,6 +185,45 @@ fn variants_differ_only_where_the_paper_says() {
     }
 }
 
+/// Model-B's start settled explicitly ([`track_solver::track::preload::settle`]) reaches the static equilibrium the
+/// implicit solver finds from the same state on the same voided surface: the plate over the voids sinks into them
+/// and the vertical displacements of the plate's support nodes agree within 2% of the largest sag (the Figure 8
+/// criterion); both convergence criteria are met, and a state without the gravity loads is refused.
+#[test]
+fn model_b_settles_to_the_static_equilibrium() {
+    use track_solver::integrator::{ExplicitState, stable_step};
+    use track_solver::track::preload::{ExplicitControls, settle};
+    use track_solver::track::variants::variants;
+    let mut track = short_track(3);
+    let crest = track.layout.slabs[2].0 + 0.5 * track.parameters.slab.length;
+    let heave = wheel_rail::heave::CosineHeave::new(0.010, 5.0, crest).unwrap();
+    let states = variants(&mut track, &heave, 2, 1e-6).unwrap();
+    let b = &states[2];
+    b.apply_surface(&mut track);
+    let n = track.dofs();
+    let loads = track.gravity_loads();
+    let controls = ExplicitControls::default();
+    let dt = controls.safety * stable_step(&track);
+    let mut bare = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, dt).unwrap();
+    let refused = settle(&mut track, &mut bare, &controls).unwrap_err().to_string();
+    assert!(refused.contains("steady load length"), "{refused}");
+    let mut state = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, dt).unwrap();
+    state.steady_load.clone_from(&loads);
+    state.history.clone_from(&b.history);
+    let (steps, (kinetic, residual)) = settle(&mut track, &mut state, &controls).unwrap();
+    assert!(kinetic <= controls.kinetic_tolerance && residual <= controls.residual_tolerance, "{kinetic} {residual}");
+    let from = Equilibrium { displacement: b.displacement.clone(), history: b.history.clone(), iterations: 0, factorisations: 0 };
+    let implicit = StaticSolver::new(&track).unwrap().solve(&track, &loads, &from, 1e-6).unwrap();
+    let sag = |u: &[f64]| track.support.iter().map(|s| u[3 * s.node + 2] - b.displacement[3 * s.node + 2]).collect::<Vec<f64>>();
+    let (explicit_sag, implicit_sag) = (sag(&state.displacement), sag(&implicit.displacement));
+    let largest = implicit_sag.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let worst = explicit_sag.iter().zip(&implicit_sag).fold(0.0f64, |m, (e, i)| m.max((e - i).abs()));
+    let void = (0..track.support.len()).map(|i| track.support_gap_of(&b.displacement, i)).fold(0.0f64, f64::max);
+    println!("settled in {steps} steps; largest sag into the voids {:.3} mm (deepest void {:.3} mm); explicit vs implicit {:.2}% of it", largest * 1e3, void * 1e3, 100.0 * worst / largest);
+    assert!(largest > 1e-5 && largest < void, "the plate sinks into the voids, not through them: {largest} of {void}");
+    assert!(worst <= 0.02 * largest, "explicit vs implicit: {worst} m of {largest} m");
+}
+
 /// A dynamic case: from the gravity equilibrium, a 100 kN wheel load on each rail runs at 300 km/h over the
 /// undamped track (fasteners' and subgrade's dampers off, friction on) for 0.05 s. The energy account balances —
 /// kinetic + strain + hourglass + contact + dissipated − external work stays within 1% of the largest of the stored

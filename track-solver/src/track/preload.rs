@@ -272,6 +272,49 @@ pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &Explic
     Ok((state, ExplicitReport { dt, steps, kinetic_ratio: ratios.0, residual_ratio: ratios.1 }))
 }
 
+/// Relaxes `state` under its steady load ([`ExplicitState::steady_load`], gravity) on the track's present subgrade
+/// surface to equilibrium, with the controls' damping (`mass_damping`, `contact_damping`) and both convergence
+/// criteria of the explicit preload (`kinetic_tolerance` and `residual_tolerance`, checked every `check_interval`
+/// steps, at most `max_steps`). For a start that is not in equilibrium before a run: Model-B's state G over the
+/// imported voids ([`super::variants`]), where gravity settles the unsupported plate into them. Returns the steps
+/// taken and the two ratios reached; leaves the damping settings as they were.
+pub fn settle(track: &mut SlabTrack, state: &mut ExplicitState, controls: &ExplicitControls) -> Result<(u64, (f64, f64)), TrackError> {
+    let n = track.dofs();
+    if state.steady_load.len() != n || state.displacement.len() != n {
+        return Err(TrackError::InvalidParameter {
+            name: "settled state's steady load length",
+            value: state.steady_load.len() as f64,
+            range: "the track's number of degrees of freedom (the gravity loads)",
+        });
+    }
+    let (alpha, zeta) = (track.mass_damping, track.contact_damping);
+    track.mass_damping = controls.mass_damping;
+    track.contact_damping = controls.contact_damping;
+    let loads = state.steady_load.clone();
+    let checks = Checks { check_interval: controls.check_interval, blow_up_factor: 1e6 };
+    let mut scratch = vec![0.0; n];
+    let start = state.step;
+    let track_ref: &SlabTrack = track;
+    let result = (|| loop {
+        state.advance(track_ref, controls.check_interval, checks, |_, _| {})?;
+        let ratios = convergence(track_ref, state, &loads, &mut scratch);
+        if ratios.0 <= controls.kinetic_tolerance && ratios.1 <= controls.residual_tolerance {
+            return Ok((state.step - start, ratios));
+        }
+        if state.step - start > controls.max_steps {
+            return Err(TrackError::Diverged {
+                time: state.time(),
+                step: state.step,
+                dof: 0,
+                why: format!("settling did not converge in {} steps: kinetic/stored {:e}, residual/load {:e}", controls.max_steps, ratios.0, ratios.1),
+            });
+        }
+    })();
+    track.mass_damping = alpha;
+    track.contact_damping = zeta;
+    result
+}
+
 /// Profiles along the track of a (preloaded) state.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Profiles {

@@ -6,7 +6,7 @@
 //! grooves and dampers are added before it). So a unit's contacts' forces ([`SlabTrack::group_step`]), which read the
 //! displacements and velocities before this step's update, are added first, and then its blocks' element loops run
 //! with their fused node updates ([`crate::solid::Solid::add_block_forces_and_update`]). In parallel the units'
-//! contacts and then all blocks are shared out by two threads that spin instead of sleeping while they wait
+//! contacts and then all blocks are shared out by the pool's threads, which spin instead of sleeping while they wait
 //! ([`super::unit_team`]).
 //!
 //! Why one region: a parallel region costs a wake-up of the idle worker each time (≈ 0.1–0.3 ms on the benchmark

@@ -15,9 +15,10 @@
 //!
 //! The calling thread is one member; every other worker of the pool gets a member job (spawned in a scope): a
 //! worker that is busy elsewhere or asleep joins late or not at all, and the calling thread then runs the tasks
-//! left itself. Results are stored per unit and per block and added in unit and block
-//! order by the caller, so they are bitwise those of the one-thread loop. A task that panics raises a flag that ends
-//! both waits, and the panic reaches the caller through the join.
+//! left itself. Results are stored per unit and per block and added in unit and block order by the caller, so they
+//! are bitwise those of the one-thread loop. A task that panics raises a flag that ends every wait, and the panic
+//! reaches the caller through the scope. The tasks start no rayon work of their own: a thread waiting inside one
+//! could otherwise pick up a member job of this team and spin on top of its own unfinished task.
 
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};

@@ -8,9 +8,10 @@
 //! - **Model-B** (irregularity and contact loss): state G — the structure unstressed by the heave — with P's
 //!   plate–subgrade gaps g_P = max(0, u_z,P − h) imported as voids: the subgrade surface under every node where
 //!   g_P > 0 is set to u_z,G − g_P (elsewhere it stays flat, where G is in equilibrium); rail irregularity r_A.
-//!   Over the voids B is not in equilibrium: once a run starts, gravity settles the unsupported plate into them
-//!   (on the paper's 0.10 m plate by about half the gap over a 5 m heave), as in the literature's Model-B, where
-//!   the contact loss is an initial gap under an otherwise unchanged track.
+//!   Over the voids B is not in equilibrium: gravity settles the unsupported plate into them
+//!   ([`super::preload::settle`] before a run; on the coarse mesh's 0.10 m plate over a 5 m / 10 mm heave by up
+//!   to 4.6 mm into voids up to 5.7 mm deep, `tests/slab_track.rs`), as in the literature's Model-B, where the
+//!   contact loss is an initial gap under an otherwise unchanged track.
 //! - **Model-C**: state P (displacements, friction history) on the heave surface, no imported irregularity.
 //!
 //! The rail geometry the wheels see — the rail's displacement plus the imported irregularity — is therefore the same

@@ -306,6 +306,39 @@ fn two_threads_are_bitwise_identical_to_one() {
     assert!(one.displacement.iter().any(|u| *u != 0.0));
 }
 
+/// Two parallel runs side by side on one two-thread pool (cases swept together) finish, each bitwise the run it gives
+/// alone: the keepers and the unit team of one call may run on the thread of the other without waiting for it.
+#[test]
+fn parallel_runs_side_by_side_finish_with_their_own_results() {
+    use track_solver::integrator::{Checks, ExplicitState};
+    let (send, receive) = std::sync::mpsc::channel();
+    // On a thread of its own, so that a hang fails the test by the timeout below instead of blocking it.
+    std::thread::spawn(move || {
+        let mut track = short_track(2);
+        track.solid.parallel = true;
+        let n = track.dofs();
+        let dt = 0.9 * track_solver::integrator::stable_step(&track);
+        let gravity = track.gravity_loads();
+        let run = |scale: f64| {
+            let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
+            for _ in 0..20 {
+                state.advance(&track, 15, Checks::default(), |_, f| f.iter_mut().zip(&gravity).for_each(|(f, g)| *f = scale * g)).unwrap();
+            }
+            state
+        };
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+        let alone = [1.0, 2.0].map(|scale| pool.install(|| run(scale)));
+        let (a, b) = pool.install(|| rayon::join(|| run(1.0), || run(2.0)));
+        let _ = send.send((alone, [a, b]));
+    });
+    let (alone, together) = receive.recv_timeout(std::time::Duration::from_secs(120)).expect("the two runs finish within 120 s");
+    for (k, (t, a)) in together.iter().zip(&alone).enumerate() {
+        assert!(t.displacement.iter().zip(&a.displacement).all(|(x, y)| x.to_bits() == y.to_bits()), "run {k}");
+        assert_eq!(t.energy, a.energy, "run {k}");
+        assert!(t.displacement.iter().any(|u| *u != 0.0));
+    }
+}
+
 /// Bad input is refused before anything is built or stepped, with the parameter, its value and the accepted range.
 #[test]
 fn bad_track_input_is_refused_with_clear_messages() {

@@ -280,7 +280,7 @@ pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &Explic
 /// taken and the two ratios reached; leaves the damping settings as they were.
 pub fn settle(track: &mut SlabTrack, state: &mut ExplicitState, controls: &ExplicitControls) -> Result<(u64, (f64, f64)), TrackError> {
     let n = track.dofs();
-    if state.steady_load.len() != n || state.displacement.len() != n {
+    if state.steady_load.len() != n {
         return Err(TrackError::InvalidParameter {
             name: "settled state's steady load length",
             value: state.steady_load.len() as f64,

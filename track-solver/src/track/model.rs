@@ -102,6 +102,8 @@ pub struct SlabTrack {
     pub(crate) contact_groups: Vec<super::contacts::ContactGroup>,
     /// The plate units of the explicit step's parallel region ([`super::unit_step`]).
     pub(crate) plate_units: Vec<super::unit_step::PlateUnit>,
+    /// The order in which the region's threads claim the units' blocks ([`super::unit_team::block_order`]).
+    pub(crate) block_order: Vec<(usize, usize)>,
 }
 
 /// Bytes the model needs per element and per node (measured layout: connectivity and shape index per element;
@@ -280,6 +282,7 @@ impl SlabTrack {
         let (nisolation, nsupport) = (isolation.len(), support.len());
         let contact_groups = super::contacts::groups_of(&isolation, &support, &component)?;
         let plate_units = super::unit_step::units_of(&solid.blocks, &contact_groups)?;
+        let block_order = super::unit_team::block_order(&plate_units, &solid.blocks);
         Ok(Self {
             parameters: p.clone(),
             layout,
@@ -298,6 +301,7 @@ impl SlabTrack {
             masses,
             contact_groups,
             plate_units,
+            block_order,
         })
     }
 

@@ -25,8 +25,23 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use super::contact_step::ContactStep;
 use super::model::SlabTrack;
-use super::unit_step::{BlockResult, BlockWork, UnitWork};
+use super::unit_step::{BlockResult, BlockWork, PlateUnit, UnitWork};
 use crate::integrator::NodeUpdate;
+use crate::solid::Block;
+
+/// The block tasks of the region in the order they are claimed: (unit, position among the unit's blocks — its slab
+/// units' blocks, then its plate's), largest block first, ties in unit and block order so the order is fixed.
+/// Formed once with the track ([`SlabTrack::block_order`]).
+pub(crate) fn block_order(units: &[PlateUnit], blocks: &[Block]) -> Vec<(usize, usize)> {
+    let mut order: Vec<(usize, usize, usize)> = Vec::new();
+    for (k, unit) in units.iter().enumerate() {
+        for (j, b) in unit.upper_blocks.clone().chain([unit.lower_block]).enumerate() {
+            order.push((k, j, blocks[b].elements.len()));
+        }
+    }
+    order.sort_by_key(|&(k, j, elements)| (std::cmp::Reverse(elements), k, j));
+    order.into_iter().map(|(k, j, _)| (k, j)).collect()
+}
 
 /// What a unit's slot holds as the region goes on.
 #[allow(clippy::large_enum_variant)] // one slot per unit and step; boxing the work would allocate each
@@ -45,8 +60,8 @@ pub(super) struct UnitTeam<'t, 's, 'a> {
     contacts: Vec<Mutex<ContactStep>>,
     /// Each block's results.
     blocks: Vec<Mutex<BlockResult>>,
-    /// The block tasks, largest block first: (unit, position among the unit's blocks).
-    order: Vec<(usize, usize)>,
+    /// The block tasks in claiming order ([`block_order`]).
+    order: &'t [(usize, usize)],
     /// The next task number to claim (contacts 0..units, then blocks).
     next: AtomicUsize,
     /// Units whose contacts are done.
@@ -76,20 +91,12 @@ impl Drop for PanicFlag<'_> {
 impl<'t, 's, 'a> UnitTeam<'t, 's, 'a> {
     /// The team for the units' `work` (in unit order).
     pub(super) fn new(track: &'t SlabTrack, work: Vec<UnitWork<'s, 'a>>) -> Self {
-        let mut order: Vec<(usize, usize, usize)> = Vec::new();
-        for (k, (unit, ..)) in work.iter().enumerate() {
-            for (j, b) in unit.upper_blocks.clone().chain([unit.lower_block]).enumerate() {
-                order.push((k, j, track.solid.blocks[b].elements.len()));
-            }
-        }
-        // Largest first; ties in unit and block order, so the order is fixed.
-        order.sort_by_key(|&(k, j, elements)| (std::cmp::Reverse(elements), k, j));
         Self {
             track,
             contacts: work.iter().map(|_| Mutex::new(ContactStep::default())).collect(),
             slots: work.into_iter().map(|w| Mutex::new(Slot::Unit(w))).collect(),
             blocks: (0..track.solid.blocks.len()).map(|_| Mutex::new(BlockResult::default())).collect(),
-            order: order.into_iter().map(|(k, j, _)| (k, j)).collect(),
+            order: &track.block_order,
             next: AtomicUsize::new(0),
             contacts_done: AtomicUsize::new(0),
             finished: AtomicUsize::new(0),

@@ -615,7 +615,12 @@ const TIME_TOLERANCE: f64 = 1e-9;
 ///
 /// # Safety
 /// `c` must be NULL or a live instance.
-pub unsafe fn do_step<M: CoSimulation>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_prior: fmi2Boolean) -> fmi2Status {
+pub unsafe fn do_step<M: CoSimulation>(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_prior: fmi2Boolean,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         enter::<M>(c, Call::DoStep, |inst| {
@@ -654,7 +659,11 @@ pub unsafe fn cancel_step<M: CoSimulation>(c: fmi2Component) -> fmi2Status {
 ///
 /// # Safety
 /// `status` must be valid for writing.
-pub unsafe fn get_status<M: CoSimulation>(c: fmi2Component, kind: fmi2StatusKind, status: *mut fmi2Status) -> fmi2Status {
+pub unsafe fn get_status<M: CoSimulation>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    status: *mut fmi2Status,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         enter::<M>(c, Call::GetStatus, |inst| {
@@ -671,7 +680,11 @@ pub unsafe fn get_status<M: CoSimulation>(c: fmi2Component, kind: fmi2StatusKind
 ///
 /// # Safety
 /// `value` must be valid for writing.
-pub unsafe fn get_real_status<M: CoSimulation>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe fn get_real_status<M: CoSimulation>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         enter::<M>(c, Call::GetRealStatus, |inst| {
@@ -682,7 +695,11 @@ pub unsafe fn get_real_status<M: CoSimulation>(c: fmi2Component, kind: fmi2Statu
                 *value = inst.time;
                 Ok(FMI2_OK)
             } else {
-                inst.log(FMI2_DISCARD, Category::Discard, &format!("fmi2GetRealStatus: status kind {kind} is not a real status"));
+                inst.log(
+                    FMI2_DISCARD,
+                    Category::Discard,
+                    &format!("fmi2GetRealStatus: status kind {kind} is not a real status"),
+                );
                 Ok(FMI2_DISCARD)
             }
         })
@@ -704,7 +721,11 @@ pub unsafe fn get_integer_status<M: CoSimulation>(
             if value.is_null() {
                 return reject("value is NULL");
             }
-            inst.log(FMI2_DISCARD, Category::Discard, &format!("fmi2GetIntegerStatus: status kind {kind} is not available"));
+            inst.log(
+                FMI2_DISCARD,
+                Category::Discard,
+                &format!("fmi2GetIntegerStatus: status kind {kind} is not available"),
+            );
             Ok(FMI2_DISCARD)
         })
     }
@@ -729,7 +750,11 @@ pub unsafe fn get_boolean_status<M: CoSimulation>(
                 *value = if inst.terminated { FMI2_TRUE } else { FMI2_FALSE };
                 Ok(FMI2_OK)
             } else {
-                inst.log(FMI2_DISCARD, Category::Discard, &format!("fmi2GetBooleanStatus: status kind {kind} is not a boolean status"));
+                inst.log(
+                    FMI2_DISCARD,
+                    Category::Discard,
+                    &format!("fmi2GetBooleanStatus: status kind {kind} is not a boolean status"),
+                );
                 Ok(FMI2_DISCARD)
             }
         })
@@ -751,13 +776,16 @@ pub unsafe fn get_string_status<M: CoSimulation>(
             if value.is_null() {
                 return reject("value is NULL");
             }
-            inst.log(FMI2_DISCARD, Category::Discard, &format!("fmi2GetStringStatus: status kind {kind} is not available"));
+            inst.log(
+                FMI2_DISCARD,
+                Category::Discard,
+                &format!("fmi2GetStringStatus: status kind {kind} is not available"),
+            );
             Ok(FMI2_DISCARD)
         })
     }
 }
 
 pub use fmu_state::{
-    deserialize_fmu_state, free_fmu_state, get_fmu_state, serialize_fmu_state, serialized_fmu_state_size,
-    set_fmu_state,
+    deserialize_fmu_state, free_fmu_state, get_fmu_state, serialize_fmu_state, serialized_fmu_state_size, set_fmu_state,
 };

@@ -53,7 +53,10 @@ fn capture<M: CoSimulation>(inst: &Instance<M>) -> Snapshot<M> {
 ///
 /// # Safety
 /// `s` must be NULL or a pointer this layer returned as an `fmi2FMUstate` and not yet freed.
-unsafe fn snapshot_ref<'a, M: CoSimulation>(inst: &Instance<M>, s: fmi2FMUstate) -> Result<&'a mut Snapshot<M>, Failure> {
+unsafe fn snapshot_ref<'a, M: CoSimulation>(
+    inst: &Instance<M>,
+    s: fmi2FMUstate,
+) -> Result<&'a mut Snapshot<M>, Failure> {
     if s.is_null() {
         return reject("FMUstate is NULL");
     }
@@ -140,7 +143,11 @@ fn encode<M: CoSimulation>(snap: &Snapshot<M>) -> Result<Vec<u8>, Failure> {
 ///
 /// # Safety
 /// `state` must be a live state of this FMU; `size` valid for writing.
-pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe fn serialized_fmu_state_size<M: CoSimulation>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     // SAFETY: forwarded contract.
     unsafe {
         enter::<M>(c, Call::SerializedFmuStateSize, |inst| {

@@ -128,18 +128,22 @@ impl<M: CoSimulation> Instance<M> {
     pub(crate) fn variable(&self, vr: fmi2ValueReference, ty: BaseType) -> Result<&'static Variable, Failure> {
         match M::variables().get(vr as usize) {
             Some(v) if v.kind.base_type() == ty => Ok(v),
-            Some(v) => reject(format!(
-                "value reference {vr} ({}) is of type {:?}, not {ty:?}",
-                v.name,
-                v.kind.base_type()
-            )),
+            Some(v) => {
+                reject(format!("value reference {vr} ({}) is of type {:?}, not {ty:?}", v.name, v.kind.base_type()))
+            }
             None => reject(format!("unknown value reference {vr} (the model has {} variables)", M::variables().len())),
         }
     }
 }
 
 /// Deliver one message through the master's logger with the format "%s".
-pub(crate) fn send_log(callbacks: &fmi2CallbackFunctions, name: &CString, status: fmi2Status, category: &str, message: &str) {
+pub(crate) fn send_log(
+    callbacks: &fmi2CallbackFunctions,
+    name: &CString,
+    status: fmi2Status,
+    category: &str,
+    message: &str,
+) {
     let Some(logger) = callbacks.logger else { return };
     let category = c_string(category);
     let message = c_string(message);
@@ -193,7 +197,11 @@ pub unsafe fn enter<M: CoSimulation>(
             return FMI2_ERROR;
         }
         if inst.logs(Category::Calls) {
-            inst.log(FMI2_OK, Category::Calls, &format!("{} (state {:?}, t = {} s)", call.c_name(), inst.state, inst.time));
+            inst.log(
+                FMI2_OK,
+                Category::Calls,
+                &format!("{} (state {:?}, t = {} s)", call.c_name(), inst.state, inst.time),
+            );
         }
         match body(inst) {
             Ok(status) => status,

@@ -119,7 +119,8 @@ canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
     out.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
     for v in vars.iter().filter(|v| v.causality == Causality::Output) {
         let deps: Vec<String> = v.dependencies.iter().map(|d| (d + 1).to_string()).collect();
-        let _ = writeln!(out, "      <Unknown index=\"{}\" dependencies=\"{}\"/>", v.value_reference + 1, deps.join(" "));
+        let _ =
+            writeln!(out, "      <Unknown index=\"{}\" dependencies=\"{}\"/>", v.value_reference + 1, deps.join(" "));
     }
     out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for v in vars.iter().filter(|v| {

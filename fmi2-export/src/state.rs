@@ -134,9 +134,11 @@ pub const fn allowed_states(call: Call) -> u16 {
         Call::GetRealOutputDerivatives => DONE | FAIL | CANC | TERM | ERR,
         Call::DoStep => DONE,
         Call::CancelStep => BUSY,
-        Call::GetStatus | Call::GetRealStatus | Call::GetIntegerStatus | Call::GetBooleanStatus | Call::GetStringStatus => {
-            DONE | BUSY | FAIL | TERM
-        }
+        Call::GetStatus
+        | Call::GetRealStatus
+        | Call::GetIntegerStatus
+        | Call::GetBooleanStatus
+        | Call::GetStringStatus => DONE | BUSY | FAIL | TERM,
     }
 }
 

@@ -75,12 +75,16 @@ unsafe extern "C" fn record(
 
 /// Callbacks whose logger records into `book`.
 pub fn callbacks(book: &LogBook) -> fmi2CallbackFunctions {
-    type Six = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+    type Six =
+        unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
     let six: Six = record;
     // SAFETY: see the module documentation: on the supported targets a call through the variadic type with one
     // variadic pointer argument passes it where this six-argument function reads its last parameter.
     let logger = unsafe {
-        std::mem::transmute::<Six, unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>(six)
+        std::mem::transmute::<
+            Six,
+            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...),
+        >(six)
     };
     fmi2CallbackFunctions {
         logger: Some(logger),

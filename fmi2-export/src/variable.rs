@@ -165,8 +165,14 @@ pub struct Variable {
 
 impl Variable {
     /// A real parameter with a unit, a start value and an inclusive range.
-    pub fn real_parameter(name: impl Into<String>, unit: &'static str, start: f64, min: f64, max: f64,
-        description: impl Into<String>) -> Self {
+    pub fn real_parameter(
+        name: impl Into<String>,
+        unit: &'static str,
+        start: f64,
+        min: f64,
+        max: f64,
+        description: impl Into<String>,
+    ) -> Self {
         Self {
             name: name.into(),
             value_reference: 0,
@@ -180,7 +186,13 @@ impl Variable {
     }
 
     /// An integer parameter with a start value and an inclusive range.
-    pub fn integer_parameter(name: impl Into<String>, start: i32, min: i32, max: i32, description: impl Into<String>) -> Self {
+    pub fn integer_parameter(
+        name: impl Into<String>,
+        start: i32,
+        min: i32,
+        max: i32,
+        description: impl Into<String>,
+    ) -> Self {
         Self {
             name: name.into(),
             value_reference: 0,

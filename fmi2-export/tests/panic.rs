@@ -30,7 +30,12 @@ impl CoSimulation for Fragile {
     }
     fn variables() -> &'static [Variable] {
         static V: OnceLock<Vec<Variable>> = OnceLock::new();
-        V.get_or_init(|| number(vec![Variable::real_input("trigger", "1", "panic when > 0"), Variable::real_output("x", "1", "state")]))
+        V.get_or_init(|| {
+            number(vec![
+                Variable::real_input("trigger", "1", "panic when > 0"),
+                Variable::real_output("x", "1", "state"),
+            ])
+        })
     }
     fn instantiate(_: &InstanceContext) -> Result<Self, CallError> {
         Ok(Self { trigger: 0.0, x: 0.0 })
@@ -66,7 +71,8 @@ fn a_panic_becomes_fatal_and_the_process_survives() {
     // SAFETY: valid arguments; the book outlives the instances.
     unsafe {
         let c = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
-        let other = fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let other =
+            fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
         for i in [c, other] {
             assert_eq!(fmi2SetupExperiment(i, 0, 0.0, 0.0, 0, 0.0), FMI2_OK);
             assert_eq!(fmi2EnterInitializationMode(i), FMI2_OK);

@@ -58,7 +58,8 @@ impl Description {
         let mut current_type: Option<String> = None;
         let mut current: Option<VariableInfo> = None;
         loop {
-            let event = reader.read_event().map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
+            let event =
+                reader.read_event().map_err(|e| format!("XML error at byte {}: {e}", reader.buffer_position()))?;
             let (start, empty) = match &event {
                 Event::Start(e) => (Some(e.clone()), false),
                 Event::Empty(e) => (Some(e.clone()), true),
@@ -75,13 +76,19 @@ impl Description {
             };
             let Some(e) = start else { continue };
             let attr = |key: &str| -> Option<String> {
-                e.attributes().flatten().find(|a| a.key.as_ref() == key.as_bytes()).and_then(|a| a.unescape_value().ok()).map(|v| v.into_owned())
+                e.attributes()
+                    .flatten()
+                    .find(|a| a.key.as_ref() == key.as_bytes())
+                    .and_then(|a| a.unescape_value().ok())
+                    .map(|v| v.into_owned())
             };
             match e.name().as_ref() {
                 b"fmiModelDescription" => model_name = attr("modelName").unwrap_or_default(),
                 b"SimpleType" => current_type = attr("name"),
                 b"ScalarVariable" => {
-                    let vr = attr("valueReference").and_then(|v| v.parse().ok()).ok_or("ScalarVariable without valueReference")?;
+                    let vr = attr("valueReference")
+                        .and_then(|v| v.parse().ok())
+                        .ok_or("ScalarVariable without valueReference")?;
                     let v = VariableInfo {
                         name: attr("name").ok_or("ScalarVariable without name")?,
                         value_reference: vr,

@@ -51,8 +51,12 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             let report = run_single(&mut slave, &case)?;
             let wall = started.elapsed().as_secs_f64();
             let simulated = report.steps as f64 * case.step_size;
-            println!("{} steps, {simulated} s simulated in {wall:.3} s wall ({:.0}× real time); {}",
-                report.steps, simulated / wall, report.summary);
+            println!(
+                "{} steps, {simulated} s simulated in {wall:.3} s wall ({:.0}× real time); {}",
+                report.steps,
+                simulated / wall,
+                report.summary
+            );
             Ok(())
         }
     }

@@ -38,7 +38,9 @@ pub fn run_single(slave: &mut dyn Slave, case: &SingleCase) -> Result<RunReport,
                 inputs.0.push(v.value_reference);
                 inputs.1.push(*value);
             }
-            other => return Err(var_error(format!("{name} has causality {other}; only parameters and inputs can be set"))),
+            other => {
+                return Err(var_error(format!("{name} has causality {other}; only parameters and inputs can be set")));
+            }
         }
     }
     let columns: Vec<(String, String, u32)> = if case.outputs.is_empty() {
@@ -47,7 +49,10 @@ pub fn run_single(slave: &mut dyn Slave, case: &SingleCase) -> Result<RunReport,
         case.outputs
             .iter()
             .map(|n| {
-                slave.description().variable(n).map(|v| (v.name.clone(), v.unit.clone(), v.value_reference))
+                slave
+                    .description()
+                    .variable(n)
+                    .map(|v| (v.name.clone(), v.unit.clone(), v.value_reference))
                     .ok_or_else(|| var_error(format!("no output named {n:?}")))
             })
             .collect::<Result<_, _>>()?

@@ -1,12 +1,16 @@
 //! The packaged vehicle FMU imported and run through the `fmi` crate (rust-fmi), as any FMI master would.
 
 use fmi::fmi2::import::Fmi2Import;
-use fmi::traits::FmiImport;
 use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
 use system_tests::packaged_fmu;
 
 fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import.model_description().model_variable_by_name(name).unwrap_or_else(|_| panic!("no variable {name}")).value_reference
+    import
+        .model_description()
+        .model_variable_by_name(name)
+        .unwrap_or_else(|_| panic!("no variable {name}"))
+        .value_reference
 }
 
 /// Static wheel loads through the real importer: 2 s at 1e-4 s, every body at rest within 1e-6 m/s².
@@ -19,8 +23,18 @@ fn the_fmi_crate_runs_the_vehicle_fmu_in_static_equilibrium() {
     let fz: Vec<u32> = (1..=4).map(|k| vr(&import, &format!("wheelset{k}.Fz"))).collect();
     Common::set_real(&mut inst, &fz, &[156_960.0; 4]).unwrap();
     Common::exit_initialization_mode(&mut inst).unwrap();
-    let names = ["carbody.az_centre", "carbody.az_front", "carbody.az_rear", "carbody.ay_centre", "bogie1.az", "bogie2.az",
-        "bogie1.ay", "wheelset1.az", "wheelset4.az", "wheelset2.ay"];
+    let names = [
+        "carbody.az_centre",
+        "carbody.az_front",
+        "carbody.az_rear",
+        "carbody.ay_centre",
+        "bogie1.az",
+        "bogie2.az",
+        "bogie1.ay",
+        "wheelset1.az",
+        "wheelset4.az",
+        "wheelset2.ay",
+    ];
     let vrs: Vec<u32> = names.iter().map(|n| vr(&import, n)).collect();
     let mut a = vec![0.0; vrs.len()];
     let h = 1e-4;

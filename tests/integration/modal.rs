@@ -20,8 +20,8 @@ use crh3_vehicle::linearise::linearise;
 use crh3_vehicle::modal::{Mode, add_ground_support, modes};
 use crh3_vehicle::{Vehicle, VehicleParams};
 use fmi::fmi2::import::Fmi2Import;
-use fmi::traits::FmiImport;
 use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
 use nalgebra::{Matrix2, Vector2};
 use system_tests::{packaged_fmu, root};
 
@@ -95,7 +95,8 @@ fn free_decay(import: &Fmi2Import, vehicle: &Vehicle, mode: &Mode, dofs: &[Dof],
     for (k, d) in dofs.iter().enumerate() {
         let (q0, v0) = (scale * mode.initial_displacement[k], scale * mode.initial_rate[k]);
         let name = d.name();
-        Common::set_real(&mut inst, &[vr(&format!("initial.{name}")), vr(&format!("initial.{name}_rate"))], &[q0, v0]).unwrap();
+        Common::set_real(&mut inst, &[vr(&format!("initial.{name}")), vr(&format!("initial.{name}_rate"))], &[q0, v0])
+            .unwrap();
     }
     Common::exit_initialization_mode(&mut inst).unwrap();
     // Support through the inputs.
@@ -107,7 +108,12 @@ fn free_decay(import: &Fmi2Import, vehicle: &Vehicle, mode: &Mode, dofs: &[Dof],
         let n = w.name();
         for (d, k, c) in support(w, p.wheelset_mass, p.wheelset_ixx) {
             let s = d.axis.name_on(w);
-            let input = match d.axis { Axis::Y => "Fy", Axis::Z => "Fz", Axis::Roll => "Mx", _ => "Mz" };
+            let input = match d.axis {
+                Axis::Y => "Fy",
+                Axis::Z => "Fz",
+                Axis::Roll => "Mx",
+                _ => "Mz",
+            };
             loop_vrs.push((vr(&format!("{n}.{s}")), vr(&format!("{n}.v{s}")), vr(&format!("{n}.{input}"))));
             springs.push((k, c, if d.axis == Axis::Z { load } else { 0.0 }));
         }
@@ -121,7 +127,11 @@ fn free_decay(import: &Fmi2Import, vehicle: &Vehicle, mode: &Mode, dofs: &[Dof],
     // constants of the slowest root, at most six periods.
     let rates: Vec<f64> = mode.eigenvalues.iter().map(|(re, _)| -re).collect();
     let (fast, slow) = (rates[0].max(rates[1]), rates[0].min(rates[1]));
-    let period = if mode.eigenvalues[0].1 != 0.0 { 2.0 * std::f64::consts::PI / mode.eigenvalues[0].1.abs() } else { f64::INFINITY };
+    let period = if mode.eigenvalues[0].1 != 0.0 {
+        2.0 * std::f64::consts::PI / mode.eigenvalues[0].1.abs()
+    } else {
+        f64::INFINITY
+    };
     let sample_dt = (period / 40.0).min(0.3 / fast);
     let sample_every = (sample_dt / H).round().max(1.0) as usize;
     let duration = (3.0 / slow).min(6.0 * period).max(1.5 * period.min(3.0 / slow));
@@ -157,8 +167,12 @@ fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
     }
     let all = modes(&lin);
     let import: Fmi2Import = fmi::import::from_path(packaged_fmu("CRH3Vehicle")).expect("import");
-    let mut eigen_table = String::from("| mode | natural frequency [Hz] | damping ratio [1] | dominant DOF (share of kinetic energy) | eigenvalues, real parts [1/s] |\n|---|---|---|---|---|\n");
-    let mut decay_table = String::from("| mode | eigen f [Hz] | free-decay f [Hz] | Δf | eigen ζ | free-decay ζ | Δζ |\n|---|---|---|---|---|---|---|\n");
+    let mut eigen_table = String::from(
+        "| mode | natural frequency [Hz] | damping ratio [1] | dominant DOF (share of kinetic energy) | eigenvalues, real parts [1/s] |\n|---|---|---|---|---|\n",
+    );
+    let mut decay_table = String::from(
+        "| mode | eigen f [Hz] | free-decay f [Hz] | Δf | eigen ζ | free-decay ζ | Δζ |\n|---|---|---|---|---|---|---|\n",
+    );
     let mut failures = Vec::new();
     for t in &TARGETS {
         let mode = all
@@ -166,12 +180,28 @@ fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
             .find(|m| t.bodies.contains(&m.dominant.body) && m.dominant.axis == t.axis)
             .unwrap_or_else(|| panic!("no {} mode among {} modes", t.label, all.len()));
         let kind = if mode.eigenvalues[0].1 == 0.0 { "overdamped: two real eigenvalues" } else { "complex pair" };
-        eigen_table += &format!("| {} | {:.4} | {:.4} | {} ({:.0}%) | {kind} {:.4e}, {:.4e} |\n", t.label, mode.frequency,
-            mode.damping_ratio, mode.dominant.name(), 100.0 * mode.dominance, mode.eigenvalues[0].0, mode.eigenvalues[1].0);
+        eigen_table += &format!(
+            "| {} | {:.4} | {:.4} | {} ({:.0}%) | {kind} {:.4e}, {:.4e} |\n",
+            t.label,
+            mode.frequency,
+            mode.damping_ratio,
+            mode.dominant.name(),
+            100.0 * mode.dominance,
+            mode.eigenvalues[0].0,
+            mode.eigenvalues[1].0
+        );
         let (f, z) = free_decay(&import, &vehicle, mode, &lin.dofs, mode.dominant);
         let (df, dz) = ((f - mode.frequency) / mode.frequency, (z - mode.damping_ratio) / mode.damping_ratio);
-        decay_table += &format!("| {} | {:.4} | {:.4} | {:+.3}% | {:.4} | {:.4} | {:+.3}% |\n", t.label, mode.frequency, f,
-            100.0 * df, mode.damping_ratio, z, 100.0 * dz);
+        decay_table += &format!(
+            "| {} | {:.4} | {:.4} | {:+.3}% | {:.4} | {:.4} | {:+.3}% |\n",
+            t.label,
+            mode.frequency,
+            f,
+            100.0 * df,
+            mode.damping_ratio,
+            z,
+            100.0 * dz
+        );
         if df.abs() > 0.01 || dz.abs() > 0.01 {
             failures.push(format!("{}: f {f} vs {}, ζ {z} vs {}", t.label, mode.frequency, mode.damping_ratio));
         }
@@ -187,14 +217,21 @@ fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
         }
     }
     let printed_modes = modes(&printed_lin);
-    let mut inertia_table = String::from("| mode | Iyy = Izz = 2.70e6 kg·m² (default) | 2.70e5 kg·m² (as printed) |\n|---|---|---|\n");
+    let mut inertia_table =
+        String::from("| mode | Iyy = Izz = 2.70e6 kg·m² (default) | 2.70e5 kg·m² (as printed) |\n|---|---|---|\n");
     for axis in [Axis::Pitch, Axis::Yaw] {
         let find = |m: &[Mode]| {
             m.iter().find(|m| m.dominant == Dof { body: Body::CarBody, axis }).map(|m| (m.frequency, m.damping_ratio))
         };
         if let (Some(a), Some(b)) = (find(&all), find(&printed_modes)) {
-            inertia_table += &format!("| car-body {} | {:.3} Hz, ζ = {:.3} | {:.3} Hz, ζ = {:.3} |\n",
-                axis.name_on(Body::CarBody), a.0, a.1, b.0, b.1);
+            inertia_table += &format!(
+                "| car-body {} | {:.3} Hz, ζ = {:.3} | {:.3} Hz, ζ = {:.3} |\n",
+                axis.name_on(Body::CarBody),
+                a.0,
+                a.1,
+                b.0,
+                b.1
+            );
         }
     }
     let report = format!(

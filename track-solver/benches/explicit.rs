@@ -39,7 +39,14 @@ fn rest_state<S: Structure>(structure: &S) -> (ExplicitState, f64) {
     (ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap(), dt)
 }
 
-fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements: usize, model_bytes: f64, threads: usize) {
+fn run<S: Structure + Sync>(
+    c: &mut Criterion,
+    id: &str,
+    structure: &S,
+    elements: usize,
+    model_bytes: f64,
+    threads: usize,
+) {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
     let n = structure.dofs();
     let (mut state, dt) = rest_state(structure);
@@ -63,7 +70,8 @@ fn run<S: Structure + Sync>(c: &mut Criterion, id: &str, structure: &S, elements
 }
 
 fn solid_bytes(s: &Solid) -> f64 {
-    (s.connectivity.len() * (32 + 4) + s.nodes() * (24 + 8)) as f64 + s.shapes.len() as f64 * std::mem::size_of::<track_solver::element::hex8::Hex8>() as f64
+    (s.connectivity.len() * (32 + 4) + s.nodes() * (24 + 8)) as f64
+        + s.shapes.len() as f64 * std::mem::size_of::<track_solver::element::hex8::Hex8>() as f64
 }
 
 fn block(c: &mut Criterion) {
@@ -74,12 +82,13 @@ fn block(c: &mut Criterion) {
     let elements = solid.connectivity.len();
     run(c, "track/hex8_element_cycle_block_1e5", &solid, elements, bytes, 1);
     // The element loop alone (no node update), under a displacement field that strains every element.
-    let u: Vec<[f64; 3]> = (0..solid.nodes()).map(|i| std::array::from_fn(|k| 1e-7 * ((i * 7919 + k * 131) % 1000) as f64)).collect();
+    let u: Vec<[f64; 3]> =
+        (0..solid.nodes()).map(|i| std::array::from_fn(|k| 1e-7 * ((i * 7919 + k * 131) % 1000) as f64)).collect();
     let mut f = vec![[0.0; 3]; solid.nodes()];
     sidecar("track/hex8_forces_block_1e5", (elements as u64 * STEPS) as f64, bytes / elements as f64, 0.0);
-    c.benchmark_group("track").sample_size(10).bench_function("hex8_forces_block_1e5", |b| {
-        b.iter(|| (0..STEPS).for_each(|_| solid.forces(&u, &mut f)))
-    });
+    c.benchmark_group("track")
+        .sample_size(10)
+        .bench_function("hex8_forces_block_1e5", |b| b.iter(|| (0..STEPS).for_each(|_| solid.forces(&u, &mut f))));
     solid.kernel = Kernel::Avx2;
     run(c, "track/hex8_element_cycle_block_1e5_avx2", &solid, elements, bytes, 1);
     solid.kernel = Kernel::Scalar;

@@ -60,7 +60,13 @@ type Record = (Vec<[f64; 3]>, f64, f64);
 
 /// One run: the record (time, rail 0 vertical displacement change at the two observation points [m]), the model
 /// length and the wall-clock time.
-fn run(plates: usize, absorbing: bool, window: f64, case: &Case, shift: usize) -> Result<Record, Box<dyn std::error::Error>> {
+fn run(
+    plates: usize,
+    absorbing: bool,
+    window: f64,
+    case: &Case,
+    shift: usize,
+) -> Result<Record, Box<dyn std::error::Error>> {
     let wall = Instant::now();
     let mut p = TrackParameters::default();
     let plate_length = p.slab_period() * p.slabs_per_plate as f64;
@@ -104,8 +110,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let short = 11.0 * defaults.slab_period() * defaults.slabs_per_plate as f64;
     let middle = 0.5 * short;
     let cases = [
-        Case { name: "middle", blow: middle, observe: [middle, middle + AWAY], observe_names: ["at the blow", "10 m away"], shift_plates: 6 },
-        Case { name: "near-start", blow: 15.0, observe: [15.0, middle], observe_names: ["at the blow", "at the middle"], shift_plates: 12 },
+        Case {
+            name: "middle",
+            blow: middle,
+            observe: [middle, middle + AWAY],
+            observe_names: ["at the blow", "10 m away"],
+            shift_plates: 6,
+        },
+        Case {
+            name: "near-start",
+            blow: 15.0,
+            observe: [15.0, middle],
+            observe_names: ["at the blow", "at the middle"],
+            shift_plates: 12,
+        },
     ];
     let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../docs/end-reflection");
     std::fs::create_dir_all(&dir)?;
@@ -144,10 +162,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let t: Vec<f64> = reference.iter().map(|r| r[0]).collect();
         for (c, point) in [(1, p1), (2, p2)] {
             let mm = |rows: &[[f64; 3]]| rows.iter().map(|r| r[c] * 1e3).collect::<Vec<f64>>();
-            let series = [("absorbing ends", mm(absorbing), BLUE), ("free ends", mm(free), RED), ("reference, 23 plates", mm(reference), BLACK)];
+            let series = [
+                ("absorbing ends", mm(absorbing), BLUE),
+                ("free ends", mm(free), RED),
+                ("reference, 23 plates", mm(reference), BLACK),
+            ];
             let title = format!("{}: rail vertical displacement change {point}", case.name);
             let file = format!("{}-{}.svg", case.name, point.replace(' ', "-"));
-            plot::lines(&dir.join(file), &title, "time [s]", "w [mm]", &t, &series, &plot::Style { size: (1000, 420), stroke: 1, legend: true })?;
+            plot::lines(
+                &dir.join(file),
+                &title,
+                "time [s]",
+                "w [mm]",
+                &t,
+                &series,
+                &plot::Style { size: (1000, 420), stroke: 1, legend: true },
+            )?;
         }
         let [a1, a2] = deviation(absorbing, reference);
         let [f1, f2] = deviation(free, reference);
@@ -159,8 +189,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         worst_absorbing = worst_absorbing.max(a1.max(a2) / scale);
         worst_free = worst_free.max(f1.max(f2) / scale);
-        let blow_at = if case.name == "middle" { format!("blow at the middle ({:.2} m)", case.blow) } else { format!("blow {:.0} m from the start", case.blow) };
-        writeln!(md, "| {blow_at}; point 1 {p1}, point 2 {p2} | {length:.2} m, absorbing ends | {} | {} |", cell(a1), cell(a2))?;
+        let blow_at = if case.name == "middle" {
+            format!("blow at the middle ({:.2} m)", case.blow)
+        } else {
+            format!("blow {:.0} m from the start", case.blow)
+        };
+        writeln!(
+            md,
+            "| {blow_at}; point 1 {p1}, point 2 {p2} | {length:.2} m, absorbing ends | {} | {} |",
+            cell(a1),
+            cell(a2)
+        )?;
         writeln!(md, "| | {length:.2} m, free ends | {} | {} |", cell(f1), cell(f2))?;
         writeln!(md, "| | reference {long:.2} m: peak | {:.2} µm | {:.4} µm |", peaks[0] * 1e6, peaks[1] * 1e6)?;
         eprintln!("{}: wall clock {t_abs:.1} s, {t_free:.1} s, {t_ref:.1} s", case.name);

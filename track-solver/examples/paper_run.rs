@@ -43,9 +43,23 @@ const AVERAGE_INTERVALS: usize = 10;
 #[path = "common/plot.rs"]
 mod plot;
 
-fn plot(path: &std::path::Path, title: &str, y_label: &str, t: &[f64], y: &[f64]) -> Result<(), Box<dyn std::error::Error>> {
+fn plot(
+    path: &std::path::Path,
+    title: &str,
+    y_label: &str,
+    t: &[f64],
+    y: &[f64],
+) -> Result<(), Box<dyn std::error::Error>> {
     let series = [("", y.to_vec(), BLUE)];
-    plot::lines(path, title, "time since the loads started [s]", y_label, t, &series, &plot::Style { size: (1000, 380), stroke: 1, legend: false })
+    plot::lines(
+        path,
+        title,
+        "time since the loads started [s]",
+        y_label,
+        t,
+        &series,
+        &plot::Style { size: (1000, 380), stroke: 1, legend: false },
+    )
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -74,7 +88,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let heave = CosineHeave::new(amplitude, wavelength, crest)?;
     let end = START + SPEED * run_time;
     if START - AXLES[3] < 1.0 || end > track.layout.length - 1.0 {
-        return Err(format!("the car must stay on the model: axles from {:.1} m to {end:.1} m on a {:.1} m track", START - AXLES[3], track.layout.length).into());
+        return Err(format!(
+            "the car must stay on the model: axles from {:.1} m to {end:.1} m on a {:.1} m track",
+            START - AXLES[3],
+            track.layout.length
+        )
+        .into());
     }
     let built = wall.elapsed().as_secs_f64();
     let model_b = match std::env::var("MODEL").as_deref() {
@@ -90,14 +109,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let b = &states[2];
         b.apply_surface(&mut track);
         let n = track.dofs();
-        let mut state = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, controls.safety * stable_step(&track))?;
+        let mut state =
+            ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, controls.safety * stable_step(&track))?;
         state.steady_load = track.gravity_loads();
         state.history.clone_from(&b.history);
         let (steps, ratios) = preload::settle(&mut track, &mut state, &controls)?;
-        (state, "implicit preload, Model-B voids under the gravity state, settled under gravity".to_string(), steps, ratios)
+        (
+            state,
+            "implicit preload, Model-B voids under the gravity state, settled under gravity".to_string(),
+            steps,
+            ratios,
+        )
     } else {
         let (state, report) = preload::explicit(&mut track, &heave, &controls)?;
-        (state, format!("explicit preload (gravity, {} s heave ramp, relaxation)", controls.ramp_time), report.steps[0] + report.steps[1], (report.kinetic_ratio, report.residual_ratio))
+        (
+            state,
+            format!("explicit preload (gravity, {} s heave ramp, relaxation)", controls.ramp_time),
+            report.steps[0] + report.steps[1],
+            (report.kinetic_ratio, report.residual_ratio),
+        )
     };
     let t_preload = preload_start.elapsed().as_secs_f64();
     let preload_time = state.time();
@@ -108,8 +138,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let plan = |n: usize| [track.solid.coordinates[n][0], track.solid.coordinates[n][1]];
     let near = |n: usize, at: [f64; 2]| (plan(n)[0] - at[0]).powi(2) + (plan(n)[1] - at[1]).powi(2);
     let a_plan = plan(a_node);
-    let a_pair = (0..track.isolation.len()).min_by(|&i, &j| near(track.isolation[i].upper, a_plan).total_cmp(&near(track.isolation[j].upper, a_plan))).unwrap_or(0);
-    let a_support = (0..track.support.len()).min_by(|&i, &j| near(track.support[i].node, a_plan).total_cmp(&near(track.support[j].node, a_plan))).unwrap_or(0);
+    let a_pair = (0..track.isolation.len())
+        .min_by(|&i, &j| near(track.isolation[i].upper, a_plan).total_cmp(&near(track.isolation[j].upper, a_plan)))
+        .unwrap_or(0);
+    let a_support = (0..track.support.len())
+        .min_by(|&i, &j| near(track.support[i].node, a_plan).total_cmp(&near(track.support[j].node, a_plan)))
+        .unwrap_or(0);
     let t0 = state.time();
     let steps = (run_time / state.dt).ceil() as u64;
     let record_every = ((0.5e-3 / state.dt).round() as u64).max(1);
@@ -144,7 +178,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             for offset in AXLES {
                 for rail in 0..2 {
                     // On the model by construction (checked above); a failure here would be a bug, so it panics.
-                    track.add_rail_load(rail, lead - offset, &RailLoad { force: [0.0, 0.0, -weight * WHEEL_LOAD], torque: 0.0 }, f).expect("wheel on the rail");
+                    track
+                        .add_rail_load(
+                            rail,
+                            lead - offset,
+                            &RailLoad { force: [0.0, 0.0, -weight * WHEEL_LOAD], torque: 0.0 },
+                            f,
+                        )
+                        .expect("wheel on the rail");
                 }
             }
         });
@@ -163,7 +204,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             t,
             state.displacement[3 * a_node + 2],
             state.acceleration[3 * a_node + 2],
-            pressure, rail.displacement[2],
+            pressure,
+            rail.displacement[2],
             (e.balance() - balance0) / (e.external_work - work0).abs().max(f64::MIN_POSITIVE),
             track.isolation_gap_of(&state.displacement, a_pair),
             track.support_gap_of(&state.displacement, a_support),
@@ -204,15 +246,37 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let col = |c: usize| rows.iter().map(|r| r[c]).collect::<Vec<f64>>();
     let t = col(0);
     if t.len() > 1 {
-        plot(&dir.join(format!("{name}-position-a-displacement.svg")), &format!("Position A slab vertical displacement, {name}"), "w [mm]", &t, &col(1).iter().map(|v| v * 1e3).collect::<Vec<_>>())?;
-        plot(&dir.join(format!("{name}-position-a-acceleration.svg")), &format!("Position A slab vertical acceleration, {name}"), "a [m/s²]", &t, &col(2))?;
-        plot(&dir.join(format!("{name}-position-b-pressure.svg")), &format!("Position B plate–subgrade contact pressure, {name}"), "p [kPa]", &t, &col(3).iter().map(|v| v * 1e-3).collect::<Vec<_>>())?;
+        plot(
+            &dir.join(format!("{name}-position-a-displacement.svg")),
+            &format!("Position A slab vertical displacement, {name}"),
+            "w [mm]",
+            &t,
+            &col(1).iter().map(|v| v * 1e3).collect::<Vec<_>>(),
+        )?;
+        plot(
+            &dir.join(format!("{name}-position-a-acceleration.svg")),
+            &format!("Position A slab vertical acceleration, {name}"),
+            "a [m/s²]",
+            &t,
+            &col(2),
+        )?;
+        plot(
+            &dir.join(format!("{name}-position-b-pressure.svg")),
+            &format!("Position B plate–subgrade contact pressure, {name}"),
+            "p [kPa]",
+            &t,
+            &col(3).iter().map(|v| v * 1e-3).collect::<Vec<_>>(),
+        )?;
     }
     // NaN (the averages' first rows) is skipped: f64::min and max return the other operand.
     let range = |c: usize| col(c).iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
     let simulated = state.time();
     let mut md = String::new();
-    writeln!(md, "# Paper-class run {name}: {}, then one CRH3 car at 300 km/h\n", if model_b { "Model-B" } else { "Model-C preload" })?;
+    writeln!(
+        md,
+        "# Paper-class run {name}: {}, then one CRH3 car at 300 km/h\n",
+        if model_b { "Model-B" } else { "Model-C preload" }
+    )?;
     writeln!(
         md,
         "Model: {:.2} m, {hex} hex8 + {beams} rail elements, {} degrees of freedom, foundation plate {:.2} m deep, built in {built:.1} s. Heave {:.0} mm over {wavelength} m, crest at x = {crest:.3} m.\n",
@@ -225,8 +289,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     writeln!(md, "| {start_phase} | {preload_time:.4} | {start_steps} | {t_preload:.1} |")?;
     writeln!(md, "| moving loads | {:.4} | {taken} | {t_run:.1} |", simulated - preload_time)?;
     writeln!(md, "| total (incl. building) | {simulated:.4} | {} | {total:.1} |\n", state.step)?;
-    writeln!(md, "Δt = {:.4e} s (0.9 × the stable step), 2 threads; {:.1} µs per step, {:.1} ns per hex8 element-cycle in the moving-load phase.\n", state.dt, t_run / taken.max(1) as f64 * 1e6, t_run / (taken.max(1) as f64 * hex as f64) * 1e9)?;
-    writeln!(md, "{} end: kinetic/stored {kinetic_ratio:.1e}, out-of-balance/load {residual_ratio:.1e}.", if model_b { "Settling" } else { "Preload" })?;
+    writeln!(
+        md,
+        "Δt = {:.4e} s (0.9 × the stable step), 2 threads; {:.1} µs per step, {:.1} ns per hex8 element-cycle in the moving-load phase.\n",
+        state.dt,
+        t_run / taken.max(1) as f64 * 1e6,
+        t_run / (taken.max(1) as f64 * hex as f64) * 1e9
+    )?;
+    writeln!(
+        md,
+        "{} end: kinetic/stored {kinetic_ratio:.1e}, out-of-balance/load {residual_ratio:.1e}.",
+        if model_b { "Settling" } else { "Preload" }
+    )?;
     let (a_lo, a_hi) = range(1);
     let (acc_lo, acc_hi) = range(2);
     let (p_lo, p_hi) = range(3);
@@ -244,7 +318,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         a_lo * 1e3,
         a_hi * 1e3,
         match b_support {
-            Some(i) => format!("support node at x = {:.3} m, contact pressure {:.1} to {:.1} kPa", track.solid.coordinates[track.support[i].node][0], p_lo * 1e-3, p_hi * 1e-3),
+            Some(i) => format!(
+                "support node at x = {:.3} m, contact pressure {:.1} to {:.1} kPa",
+                track.solid.coordinates[track.support[i].node][0],
+                p_lo * 1e-3,
+                p_hi * 1e-3
+            ),
             None => "no contact loss".into(),
         },
         w_lo * 1e3,
@@ -257,8 +336,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         interval * 1e3,
         AVERAGE_INTERVALS as f64 * interval * 1e3
     )?;
-    let off = if iso_hi > 1e-6 { " (slab unit off the plate)" } else { " (slab unit on the plate throughout: gap ≤ 1 µm)" };
-    writeln!(md, "Under Position A: isolation-layer gap up to {:.3} mm{off}, plate–subgrade gap {:.3} to {:.3} mm.\n", iso_hi * 1e3, sub_lo * 1e3, sub_hi * 1e3)?;
+    let off = if iso_hi > 1e-6 {
+        " (slab unit off the plate)"
+    } else {
+        " (slab unit on the plate throughout: gap ≤ 1 µm)"
+    };
+    writeln!(
+        md,
+        "Under Position A: isolation-layer gap up to {:.3} mm{off}, plate–subgrade gap {:.3} to {:.3} mm.\n",
+        iso_hi * 1e3,
+        sub_lo * 1e3,
+        sub_hi * 1e3
+    )?;
     writeln!(
         md,
         "Hourglass share of the stored strain energy (assumed-strain stabilisation: the physical bending part of the one-point element): {:.2}% to {:.2}%.\n",
@@ -286,14 +375,23 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         )?;
     }
     if let Some(e) = &failure {
-        writeln!(md, "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n")?;
+        writeln!(
+            md,
+            "**The run stopped early** after {taken} of {steps} moving-load steps: {e}. The rows above are what it wrote.\n"
+        )?;
     }
-    writeln!(md, "Files: `{name}.csv` (every {record_every} steps), `{name}-position-a-displacement.svg`, `{name}-position-a-acceleration.svg`, `{name}-position-b-pressure.svg`.\n")?;
+    writeln!(
+        md,
+        "Files: `{name}.csv` (every {record_every} steps), `{name}-position-a-displacement.svg`, `{name}-position-a-acceleration.svg`, `{name}-position-b-pressure.svg`.\n"
+    )?;
     let mut env = plate_depth.map_or(String::new(), |d| format!("PLATE_DEPTH={d} "));
     if model_b {
         env.push_str("MODEL=B ");
     }
-    writeln!(md, "Produced by `{env}cargo run --release -p track-solver --example paper_run -- {mesh} {wavelength} {amplitude} {run_time}`.")?;
+    writeln!(
+        md,
+        "Produced by `{env}cargo run --release -p track-solver --example paper_run -- {mesh} {wavelength} {amplitude} {run_time}`."
+    )?;
     std::fs::write(dir.join(format!("{name}.md")), &md)?;
     println!("{md}");
     match failure {

@@ -17,8 +17,22 @@ use wheel_rail::heave::CosineHeave;
 #[path = "common/plot.rs"]
 mod plot;
 
-fn plot(path: &std::path::Path, title: &str, y_label: &str, x: &[f64], series: &[(&str, Vec<f64>, RGBColor)]) -> Result<(), Box<dyn std::error::Error>> {
-    plot::lines(path, title, "x along the track [m]", y_label, x, series, &plot::Style { size: (1000, 420), stroke: 2, legend: true })
+fn plot(
+    path: &std::path::Path,
+    title: &str,
+    y_label: &str,
+    x: &[f64],
+    series: &[(&str, Vec<f64>, RGBColor)],
+) -> Result<(), Box<dyn std::error::Error>> {
+    plot::lines(
+        path,
+        title,
+        "x along the track [m]",
+        y_label,
+        x,
+        series,
+        &plot::Style { size: (1000, 420), stroke: 2, legend: true },
+    )
 }
 
 fn worst(a: &[f64], b: &[f64]) -> f64 {
@@ -72,7 +86,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let start = Instant::now();
     let (_, implicit) = preload::implicit(&mut track, &heave, increments, 1e-6)?;
     let t_implicit = start.elapsed().as_secs_f64();
-    writeln!(summary, "- implicit: {increments} heave increments, out-of-balance ≤ 1e-6 of the largest load, {} iterations, {} factorisations, {t_implicit:.1} s", implicit.iterations, implicit.factorisations)?;
+    writeln!(
+        summary,
+        "- implicit: {increments} heave increments, out-of-balance ≤ 1e-6 of the largest load, {} iterations, {} factorisations, {t_implicit:.1} s",
+        implicit.iterations, implicit.factorisations
+    )?;
     println!("implicit {t_implicit:.1} s");
     let a = track.profiles(&implicit.displacement);
     let b: Option<Profiles> = if implicit_only {
@@ -85,7 +103,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         writeln!(
             summary,
             "- explicit: Δt = {:.3e} s, {} + {} steps (gravity, heave with a {} s ramp), kinetic/stored {:.1e}, out-of-balance/load {:.1e}, {t:.1} s on 2 threads",
-            report.dt, report.steps[0], report.steps[1], controls.ramp_time, report.kinetic_ratio, report.residual_ratio
+            report.dt,
+            report.steps[0],
+            report.steps[1],
+            controls.ramp_time,
+            report.kinetic_ratio,
+            report.residual_ratio
         )?;
         println!("explicit {t:.1} s");
         Some(track.profiles(&state.displacement))
@@ -94,7 +117,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     std::fs::create_dir_all(&dir)?;
     if let Some(b) = &b {
         let (rail, stress) = (worst(&a.rail_vertical, &b.rail_vertical), worst(&a.plate_stress, &b.plate_stress));
-        writeln!(summary, "\nLargest difference along the whole track, relative to the peak: rail vertical deformation {:.2}%, plate longitudinal top-surface stress {:.2}% (criterion: 2%).", rail * 100.0, stress * 100.0)?;
+        writeln!(
+            summary,
+            "\nLargest difference along the whole track, relative to the peak: rail vertical deformation {:.2}%, plate longitudinal top-surface stress {:.2}% (criterion: 2%).",
+            rail * 100.0,
+            stress * 100.0
+        )?;
     }
     let peak = a.rail_vertical.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     let gaps: Vec<f64> = a.gap_x.iter().zip(&a.gap).filter(|(_, g)| **g > 1e-6).map(|(x, _)| *x).collect();
@@ -108,26 +136,44 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         a.plate_stress.iter().cloned().fold(f64::INFINITY, f64::min) * 1e-6,
         a.plate_stress.iter().cloned().fold(f64::NEG_INFINITY, f64::max) * 1e-6
     )?;
-    writeln!(summary, "Profiles: `{name}-rail.csv`, `{name}-plate.csv`, `{name}-gap.csv`; plots: `{name}-rail.svg`, `{name}-stress.svg`, `{name}-gap.svg`.\n")?;
+    writeln!(
+        summary,
+        "Profiles: `{name}-rail.csv`, `{name}-plate.csv`, `{name}-gap.csv`; plots: `{name}-rail.svg`, `{name}-stress.svg`, `{name}-gap.svg`.\n"
+    )?;
     let env = match plate_depth {
         Some(d) => format!("PLATE_DEPTH={d} "),
         None => String::new(),
     };
-    writeln!(summary, "Produced by `{env}cargo run --release -p track-solver --example preload_study -- {mesh} {wavelength} {amplitude}`.")?;
+    writeln!(
+        summary,
+        "Produced by `{env}cargo run --release -p track-solver --example preload_study -- {mesh} {wavelength} {amplitude}`."
+    )?;
     let mut csv = csv::Writer::from_path(dir.join(format!("{name}-rail.csv")))?;
     csv.write_record(["x [m]", "rail vertical implicit [m]", "rail vertical explicit [m]"])?;
     for i in 0..a.rail_x.len() {
-        csv.write_record([a.rail_x[i].to_string(), a.rail_vertical[i].to_string(), b.as_ref().map_or(String::new(), |b| b.rail_vertical[i].to_string())])?;
+        csv.write_record([
+            a.rail_x[i].to_string(),
+            a.rail_vertical[i].to_string(),
+            b.as_ref().map_or(String::new(), |b| b.rail_vertical[i].to_string()),
+        ])?;
     }
     let mut csv = csv::Writer::from_path(dir.join(format!("{name}-plate.csv")))?;
     csv.write_record(["x [m]", "plate longitudinal stress implicit [Pa]", "plate longitudinal stress explicit [Pa]"])?;
     for i in 0..a.plate_x.len() {
-        csv.write_record([a.plate_x[i].to_string(), a.plate_stress[i].to_string(), b.as_ref().map_or(String::new(), |b| b.plate_stress[i].to_string())])?;
+        csv.write_record([
+            a.plate_x[i].to_string(),
+            a.plate_stress[i].to_string(),
+            b.as_ref().map_or(String::new(), |b| b.plate_stress[i].to_string()),
+        ])?;
     }
     let mut csv = csv::Writer::from_path(dir.join(format!("{name}-gap.csv")))?;
     csv.write_record(["x [m]", "plate-subgrade gap implicit [m]", "subgrade surface [m]"])?;
     for i in 0..a.gap_x.len() {
-        csv.write_record([a.gap_x[i].to_string(), a.gap[i].to_string(), wheel_rail::heave::HeaveShape::elevation(&heave, a.gap_x[i]).to_string()])?;
+        csv.write_record([
+            a.gap_x[i].to_string(),
+            a.gap[i].to_string(),
+            wheel_rail::heave::HeaveShape::elevation(&heave, a.gap_x[i]).to_string(),
+        ])?;
     }
     let mm = |v: &[f64]| v.iter().map(|x| x * 1e3).collect::<Vec<f64>>();
     let mpa = |v: &[f64]| v.iter().map(|x| x * 1e-6).collect::<Vec<f64>>();
@@ -137,11 +183,30 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         rail.push(("explicit", mm(&b.rail_vertical), RED));
         stress.push(("explicit", mpa(&b.plate_stress), RED));
     }
-    plot(&dir.join(format!("{name}-rail.svg")), &format!("Rail vertical deformation, {name}"), "w [mm]", &a.rail_x, &rail)?;
-    plot(&dir.join(format!("{name}-stress.svg")), &format!("Foundation-plate longitudinal stress (top surface, centre line), {name}"), "σxx [MPa]", &a.plate_x, &stress)?;
-    let surface: Vec<f64> = a.gap_x.iter().map(|x| wheel_rail::heave::HeaveShape::elevation(&heave, *x) * 1e3).collect();
+    plot(
+        &dir.join(format!("{name}-rail.svg")),
+        &format!("Rail vertical deformation, {name}"),
+        "w [mm]",
+        &a.rail_x,
+        &rail,
+    )?;
+    plot(
+        &dir.join(format!("{name}-stress.svg")),
+        &format!("Foundation-plate longitudinal stress (top surface, centre line), {name}"),
+        "σxx [MPa]",
+        &a.plate_x,
+        &stress,
+    )?;
+    let surface: Vec<f64> =
+        a.gap_x.iter().map(|x| wheel_rail::heave::HeaveShape::elevation(&heave, *x) * 1e3).collect();
     let bottom: Vec<f64> = a.gap.iter().zip(&surface).map(|(g, s)| g * 1e3 + s).collect();
-    plot(&dir.join(format!("{name}-gap.svg")), &format!("Subgrade surface and plate bottom (centre line), {name}"), "z [mm]", &a.gap_x, &[("subgrade surface (heave)", surface, BLACK), ("plate bottom", bottom, BLUE)])?;
+    plot(
+        &dir.join(format!("{name}-gap.svg")),
+        &format!("Subgrade surface and plate bottom (centre line), {name}"),
+        "z [mm]",
+        &a.gap_x,
+        &[("subgrade surface (heave)", surface, BLACK), ("plate bottom", bottom, BLUE)],
+    )?;
     std::fs::write(dir.join(format!("{name}.md")), &summary)?;
     println!("{summary}");
     Ok(())

@@ -48,11 +48,24 @@ pub struct BeamOnFoundation {
 
 impl BeamOnFoundation {
     /// A beam of `elements` elements of length `spacing` on `foundation` (surface zero).
-    pub fn new(elements: usize, spacing: f64, bending_stiffness: f64, mass_per_length: f64, stiffness: f64, damping: f64,
-        tensionless: bool) -> Result<Self, TrackError> {
+    pub fn new(
+        elements: usize,
+        spacing: f64,
+        bending_stiffness: f64,
+        mass_per_length: f64,
+        stiffness: f64,
+        damping: f64,
+        tensionless: bool,
+    ) -> Result<Self, TrackError> {
         let check = |name: &'static str, v: f64, zero_ok: bool| {
-            if v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0)) { Ok(v) } else {
-                Err(TrackError::InvalidParameter { name, value: v, range: if zero_ok { "finite and ≥ 0" } else { "finite and > 0" } })
+            if v.is_finite() && (v > 0.0 || (zero_ok && v == 0.0)) {
+                Ok(v)
+            } else {
+                Err(TrackError::InvalidParameter {
+                    name,
+                    value: v,
+                    range: if zero_ok { "finite and ≥ 0" } else { "finite and > 0" },
+                })
             }
         };
         if elements == 0 {
@@ -91,7 +104,12 @@ impl BeamOnFoundation {
         let l = self.spacing;
         let e = ((x / l).floor().max(0.0) as usize).min(self.nodes - 2);
         let s = ((x - e as f64 * l) / l).clamp(0.0, 1.0);
-        let n = [1.0 - 3.0 * s * s + 2.0 * s * s * s, l * (s - 2.0 * s * s + s * s * s), 3.0 * s * s - 2.0 * s * s * s, l * (-s * s + s * s * s)];
+        let n = [
+            1.0 - 3.0 * s * s + 2.0 * s * s * s,
+            l * (s - 2.0 * s * s + s * s * s),
+            3.0 * s * s - 2.0 * s * s * s,
+            l * (-s * s + s * s * s),
+        ];
         for k in 0..4 {
             f[2 * e + k] += p * n[k];
         }
@@ -102,7 +120,12 @@ impl BeamOnFoundation {
         let l = self.spacing;
         let e = ((x / l).floor().max(0.0) as usize).min(self.nodes - 2);
         let s = ((x - e as f64 * l) / l).clamp(0.0, 1.0);
-        let n = [1.0 - 3.0 * s * s + 2.0 * s * s * s, l * (s - 2.0 * s * s + s * s * s), 3.0 * s * s - 2.0 * s * s * s, l * (-s * s + s * s * s)];
+        let n = [
+            1.0 - 3.0 * s * s + 2.0 * s * s * s,
+            l * (s - 2.0 * s * s + s * s * s),
+            3.0 * s * s - 2.0 * s * s * s,
+            l * (-s * s + s * s * s),
+        ];
         (0..4).map(|k| n[k] * u[2 * e + k]).sum()
     }
 }

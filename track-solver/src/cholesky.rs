@@ -45,12 +45,20 @@ impl SymbolicFactor {
             Ordering::MinimumDegree => None,
             Ordering::Given(order) => {
                 if order.len() != n {
-                    return Err(TrackError::InvalidParameter { name: "ordering length", value: order.len() as f64, range: "the matrix dimension" });
+                    return Err(TrackError::InvalidParameter {
+                        name: "ordering length",
+                        value: order.len() as f64,
+                        range: "the matrix dimension",
+                    });
                 }
                 let mut inverse = vec![usize::MAX; n];
                 for (k, &d) in order.iter().enumerate() {
                     if d >= n || inverse[d] != usize::MAX {
-                        return Err(TrackError::InvalidParameter { name: "ordering entry", value: d as f64, range: "each index below the dimension exactly once" });
+                        return Err(TrackError::InvalidParameter {
+                            name: "ordering entry",
+                            value: d as f64,
+                            range: "each index below the dimension exactly once",
+                        });
                     }
                     inverse[d] = k;
                 }
@@ -85,7 +93,12 @@ impl SymbolicFactor {
     }
 
     /// [`Self::refactorise`] with the parallelism `par` (sequential where the caller factorises several in parallel).
-    pub fn refactorise_in(&self, old: Option<Factor>, matrix: SparseColMatRef<'_, usize, f64>, par: faer::Par) -> Result<Factor, String> {
+    pub fn refactorise_in(
+        &self,
+        old: Option<Factor>,
+        matrix: SparseColMatRef<'_, usize, f64>,
+        par: faer::Par,
+    ) -> Result<Factor, String> {
         let len = self.inner.len_val();
         let mut values = match old {
             Some(f) if Arc::ptr_eq(&f.symbolic, &self.inner) => f.values,
@@ -99,7 +112,15 @@ impl SymbolicFactor {
         let mut buffer = MemBuffer::try_new(self.inner.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
             .map_err(|_| "out of memory for the factorisation's workspace".to_string())?;
         self.inner
-            .factorize_numeric_llt::<f64>(&mut values, matrix, Side::Lower, Default::default(), par, MemStack::new(&mut buffer), Default::default())
+            .factorize_numeric_llt::<f64>(
+                &mut values,
+                matrix,
+                Side::Lower,
+                Default::default(),
+                par,
+                MemStack::new(&mut buffer),
+                Default::default(),
+            )
             .map_err(|e| format!("{e:?}"))?;
         Ok(Factor { symbolic: self.inner.clone(), values })
     }
@@ -126,7 +147,12 @@ impl Factor {
     pub fn solve_in(&self, b: MatRef<'_, f64>, par: faer::Par) -> Mat<f64> {
         let mut x = b.to_owned();
         let mut buffer = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(x.ncols(), par));
-        LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(Conj::No, x.as_mut(), par, MemStack::new(&mut buffer));
+        LltRef::new(&self.symbolic, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            x.as_mut(),
+            par,
+            MemStack::new(&mut buffer),
+        );
         x
     }
 
@@ -151,7 +177,9 @@ mod tests {
                 for k in 0..nz {
                     let a = id(i, j, k);
                     t.push(Triplet::new(a, a, 6.0 + 0.01 * (a % 7) as f64));
-                    for (b, ok) in [(i + 1, j, k), (i, j + 1, k), (i, j, k + 1)].map(|(p, q, r)| (id(p.min(nx - 1), q.min(ny - 1), r.min(nz - 1)), p < nx && q < ny && r < nz)) {
+                    for (b, ok) in [(i + 1, j, k), (i, j + 1, k), (i, j, k + 1)]
+                        .map(|(p, q, r)| (id(p.min(nx - 1), q.min(ny - 1), r.min(nz - 1)), p < nx && q < ny && r < nz))
+                    {
                         if ok && b != a {
                             t.push(Triplet::new(a.max(b), a.min(b), -1.0));
                         }
@@ -168,9 +196,15 @@ mod tests {
     fn every_order_solves_the_same_system() {
         let k = grid(12, 9, 4);
         let n = k.nrows();
-        let order = crate::ordering::nested_dissection(n, (0..n).flat_map(|c| k.row_idx_of_col(c).map(move |r| (r, c))), |d| d).unwrap();
+        let order =
+            crate::ordering::nested_dissection(n, (0..n).flat_map(|c| k.row_idx_of_col(c).map(move |r| (r, c))), |d| d)
+                .unwrap();
         let b: Vec<f64> = (0..n).map(|i| ((i * 31 % 17) as f64 - 8.0) * 0.5).collect();
-        let amd = SymbolicFactor::new(k.symbolic(), &Ordering::MinimumDegree).unwrap().factorise(k.as_ref()).unwrap().solve_vector(&b);
+        let amd = SymbolicFactor::new(k.symbolic(), &Ordering::MinimumDegree)
+            .unwrap()
+            .factorise(k.as_ref())
+            .unwrap()
+            .solve_vector(&b);
         let nd_symbolic = SymbolicFactor::new(k.symbolic(), &Ordering::Given(order)).unwrap();
         let nd = nd_symbolic.factorise(k.as_ref()).unwrap().solve_vector(&b);
         let scale = amd.iter().fold(0.0f64, |m, v| m.max(v.abs()));

@@ -19,13 +19,25 @@ impl Elastic {
     /// Check the values: E > 0, −1 < ν < 0.5, ρ > 0.
     pub fn new(young: f64, poisson: f64, density: f64) -> Result<Self, TrackError> {
         if !(young.is_finite() && young > 0.0) {
-            return Err(TrackError::InvalidParameter { name: "Young's modulus [Pa]", value: young, range: "finite and > 0" });
+            return Err(TrackError::InvalidParameter {
+                name: "Young's modulus [Pa]",
+                value: young,
+                range: "finite and > 0",
+            });
         }
         if !(poisson > -1.0 && poisson < 0.5) {
-            return Err(TrackError::InvalidParameter { name: "Poisson's ratio", value: poisson, range: "in (−1, 0.5)" });
+            return Err(TrackError::InvalidParameter {
+                name: "Poisson's ratio",
+                value: poisson,
+                range: "in (−1, 0.5)",
+            });
         }
         if !(density.is_finite() && density > 0.0) {
-            return Err(TrackError::InvalidParameter { name: "density [kg/m³]", value: density, range: "finite and > 0" });
+            return Err(TrackError::InvalidParameter {
+                name: "density [kg/m³]",
+                value: density,
+                range: "finite and > 0",
+            });
         }
         Ok(Self { young, poisson, density })
     }

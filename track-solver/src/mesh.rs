@@ -16,10 +16,18 @@ impl Mesh {
     pub fn block(origin: [f64; 3], size: [f64; 3], divisions: [usize; 3]) -> Result<Self, TrackError> {
         for k in 0..3 {
             if !(size[k].is_finite() && size[k] > 0.0) {
-                return Err(TrackError::InvalidParameter { name: "block edge length [m]", value: size[k], range: "finite and > 0" });
+                return Err(TrackError::InvalidParameter {
+                    name: "block edge length [m]",
+                    value: size[k],
+                    range: "finite and > 0",
+                });
             }
             if divisions[k] == 0 {
-                return Err(TrackError::InvalidParameter { name: "block divisions", value: 0.0, range: "≥ 1 per direction" });
+                return Err(TrackError::InvalidParameter {
+                    name: "block divisions",
+                    value: 0.0,
+                    range: "≥ 1 per direction",
+                });
             }
         }
         let [nx, ny, nz] = divisions;

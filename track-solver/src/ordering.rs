@@ -13,14 +13,22 @@ use crate::error::TrackError;
 /// The nested-dissection order of the `n` degrees of freedom coupled by `entries` ((row, column) of the pattern,
 /// one triangle or both), with `node_of(d)` the node of degree of freedom `d` (nodes numbered from 0 up, the
 /// degrees of freedom of a node in increasing order).
-pub fn nested_dissection(n: usize, entries: impl Iterator<Item = (usize, usize)>, node_of: impl Fn(usize) -> usize) -> Result<Vec<usize>, TrackError> {
+pub fn nested_dissection(
+    n: usize,
+    entries: impl Iterator<Item = (usize, usize)>,
+    node_of: impl Fn(usize) -> usize,
+) -> Result<Vec<usize>, TrackError> {
     let node: Vec<usize> = (0..n).map(&node_of).collect();
     let nodes = node.iter().max().map_or(0, |m| m + 1);
     if nodes == 0 {
         return Ok(Vec::new());
     }
     if nodes > i32::MAX as usize {
-        return Err(TrackError::InvalidParameter { name: "nodes to order", value: nodes as f64, range: "at most 2³¹ − 1 (METIS's index type)" });
+        return Err(TrackError::InvalidParameter {
+            name: "nodes to order",
+            value: nodes as f64,
+            range: "at most 2³¹ − 1 (METIS's index type)",
+        });
     }
     // Node adjacency, both directions, without self loops or repeats.
     let mut edges: Vec<(u32, u32)> = entries
@@ -68,7 +76,10 @@ pub fn nested_dissection(n: usize, entries: impl Iterator<Item = (usize, usize)>
         )
     };
     if status != metis_sys::rstatus_et_METIS_OK {
-        return Err(TrackError::Solver { what: "nested-dissection ordering (METIS_NodeND)", why: format!("METIS returned status {status}") });
+        return Err(TrackError::Solver {
+            what: "nested-dissection ordering (METIS_NodeND)",
+            why: format!("METIS returned status {status}"),
+        });
     }
     // Each node's degrees of freedom in the node's place.
     let mut first = vec![0usize; nodes + 1];

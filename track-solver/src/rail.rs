@@ -122,8 +122,14 @@ impl Rail {
         if x.len() < 2 {
             return Err(TrackError::InvalidParameter { name: "rail nodes", value: x.len() as f64, range: "≥ 2" });
         }
-        if let Some(w) = x.windows(2).find(|w| w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) || !w[0].is_finite() || !w[1].is_finite()) {
-            return Err(TrackError::InvalidParameter { name: "rail element length [m]", value: w[1] - w[0], range: "finite and > 0 (nodes strictly increasing)" });
+        if let Some(w) = x.windows(2).find(|w| {
+            w[1].partial_cmp(&w[0]) != Some(std::cmp::Ordering::Greater) || !w[0].is_finite() || !w[1].is_finite()
+        }) {
+            return Err(TrackError::InvalidParameter {
+                name: "rail element length [m]",
+                value: w[1] - w[0],
+                range: "finite and > 0 (nodes strictly increasing)",
+            });
         }
         Ok(Self { x, y, z, section })
     }
@@ -167,7 +173,8 @@ impl Rail {
     /// strain energy [J].
     fn add_element_forces(&self, l: f64, u: &[f64], f: &mut [f64]) -> f64 {
         let s = &self.section;
-        let (ea, gk, eiy, eiz) = (s.young * s.area, s.torsional_rigidity, s.young * s.vertical_inertia, s.young * s.lateral_inertia);
+        let (ea, gk, eiy, eiz) =
+            (s.young * s.area, s.torsional_rigidity, s.young * s.vertical_inertia, s.young * s.lateral_inertia);
         let (a, b) = (0, RAIL_DOFS);
         let mut energy = 0.0;
         // axial and torsion
@@ -204,7 +211,11 @@ impl Rail {
     /// The element at `x` as (first degrees of freedom of its two nodes, local coordinate, length); outside the rail
     /// an error naming `what`.
     fn element_at(&self, x: f64, what: &'static str) -> Result<((usize, usize), f64, f64), TrackError> {
-        let (e, s) = self.locate(x).ok_or(TrackError::InvalidParameter { name: what, value: x, range: "within the rail's extent" })?;
+        let (e, s) = self.locate(x).ok_or(TrackError::InvalidParameter {
+            name: what,
+            value: x,
+            range: "within the rail's extent",
+        })?;
         Ok(((RAIL_DOFS * e, RAIL_DOFS * (e + 1)), s, self.x[e + 1] - self.x[e]))
     }
 
@@ -284,7 +295,14 @@ impl Rail {
         };
         let (vw, vt) = bending(s.vertical_inertia);
         let (lw, lt) = bending(s.lateral_inertia);
-        [rho_a * (s.young / s.density).sqrt(), lw, vw, (s.torsional_rigidity * s.density * s.polar_inertia).sqrt(), vt, lt]
+        [
+            rho_a * (s.young / s.density).sqrt(),
+            lw,
+            vw,
+            (s.torsional_rigidity * s.density * s.polar_inertia).sqrt(),
+            vt,
+            lt,
+        ]
     }
 }
 
@@ -303,7 +321,12 @@ fn bending(ei: f64, l: f64, q: &[f64; 4]) -> [f64; 4] {
 
 /// Cubic Hermite shape functions (w₁, w₁', w₂, w₂') at local coordinate s of an element of length l.
 fn hermite(s: f64, l: f64) -> [f64; 4] {
-    [1.0 - 3.0 * s * s + 2.0 * s * s * s, l * (s - 2.0 * s * s + s * s * s), 3.0 * s * s - 2.0 * s * s * s, l * (-s * s + s * s * s)]
+    [
+        1.0 - 3.0 * s * s + 2.0 * s * s * s,
+        l * (s - 2.0 * s * s + s * s * s),
+        3.0 * s * s - 2.0 * s * s * s,
+        l * (-s * s + s * s * s),
+    ]
 }
 
 /// d/dx of [`hermite`].
@@ -337,7 +360,10 @@ mod tests {
         fn grounded_dashpots(&self) -> Vec<(usize, f64)> {
             let Some((frequency, motions)) = self.1 else { return Vec::new() };
             let c = self.0.end_dashpots(frequency);
-            [0, self.0.nodes() - 1].iter().flat_map(|node| (0..motions).map(move |k| (RAIL_DOFS * node + k, c[k]))).collect()
+            [0, self.0.nodes() - 1]
+                .iter()
+                .flat_map(|node| (0..motions).map(move |k| (RAIL_DOFS * node + k, c[k])))
+                .collect()
         }
     }
 
@@ -378,7 +404,11 @@ mod tests {
         for (direction, limit) in [(2, 0.02), (1, 0.03), (0, 0.01)] {
             let open = left(None, direction);
             let (four, six) = (left(Some((500.0, 4)), direction), left(Some((500.0, 6)), direction));
-            println!("direction {direction}: energy left {:.2}% with six dashpots, {:.2}% with four", 100.0 * six / open, 100.0 * four / open);
+            println!(
+                "direction {direction}: energy left {:.2}% with six dashpots, {:.2}% with four",
+                100.0 * six / open,
+                100.0 * four / open
+            );
             assert!(six <= limit * open, "direction {direction}: {six} vs {open}");
             if direction > 0 {
                 assert!(six < four, "the rotational dashpots absorb: {six} vs {four}");
@@ -445,12 +475,22 @@ mod tests {
         let x0 = 0.4;
         rail.add_load(x0, &load, &mut f).unwrap();
         let sum = |c: usize| (0..n).map(|i| f[RAIL_DOFS * i + c]).sum::<f64>();
-        assert!((sum(0) - 1.0).abs() < 1e-12 && (sum(1) - 2.0).abs() < 1e-12 && (sum(2) + 3.0).abs() < 1e-12 && (sum(3) - 0.5).abs() < 1e-12);
+        assert!(
+            (sum(0) - 1.0).abs() < 1e-12
+                && (sum(1) - 2.0).abs() < 1e-12
+                && (sum(2) + 3.0).abs() < 1e-12
+                && (sum(3) - 0.5).abs() < 1e-12
+        );
         // moments about the origin: M_y = −Σ x·F_z + Σ M_y, M_z = Σ x·F_y + Σ M_z
         let my: f64 = (0..n).map(|i| -rail.x[i] * f[RAIL_DOFS * i + 2] + f[RAIL_DOFS * i + 4]).sum();
         let mz: f64 = (0..n).map(|i| rail.x[i] * f[RAIL_DOFS * i + 1] + f[RAIL_DOFS * i + 5]).sum();
         assert!((my - 3.0 * x0).abs() < 1e-12 && (mz - 2.0 * x0).abs() < 1e-12, "{my} {mz}");
         assert!(rail.add_load(5.0, &load, &mut f).unwrap_err().to_string().contains("rail load position"));
-        assert!(Rail::new(vec![0.0, 0.0], 0.0, 0.0, RailSection::chn60()).unwrap_err().to_string().contains("element length"));
+        assert!(
+            Rail::new(vec![0.0, 0.0], 0.0, 0.0, RailSection::chn60())
+                .unwrap_err()
+                .to_string()
+                .contains("element length")
+        );
     }
 }

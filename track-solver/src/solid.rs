@@ -27,20 +27,19 @@
 //! L_e/c_d with L_e = V/A_max (the element volume over its largest face area, LS-DYNA's choice) and c_d the
 //! dilatational speed; the exact limit of the assembled model, 2/ω_max, comes from power iteration on M⁻¹K.
 
-pub use crate::element::hex8::InternalEnergy;
 pub use crate::element::box_batch::BATCH_LANES;
 use crate::element::box_batch::{BatchOps, gather_any_in, row_lines, scatter_any_in};
 use crate::element::box_kernel::{BoxShape, Portable, box_forces};
+pub use crate::element::hex8::InternalEnergy;
+use crate::element::hex8::{Hex8, Stabilisation};
 #[cfg(target_arch = "x86_64")]
 use crate::element::row_avx2::Avx2;
 #[cfg(target_arch = "x86_64")]
 use crate::element::row_avx512::{Avx512, WIDE_LANES};
-use crate::element::hex8::{Hex8, Stabilisation};
 use crate::error::TrackError;
 use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices, UpdateSums};
 use crate::material::Elastic;
 use crate::mesh::Mesh;
-
 
 /// A hex8 solid.
 #[derive(Debug, Clone)]
@@ -162,7 +161,8 @@ fn blocks_of(connectivity: &[[u32; 8]]) -> Vec<Block> {
         lo = lo.min(low[e]);
         hi = hi.max(high[e]);
         if hi < suffix_min[e + 1] {
-            let complete = (start + CHECKPOINT_ELEMENTS..e + 1).step_by(CHECKPOINT_ELEMENTS).map(|c| (c, suffix_min[c])).collect();
+            let complete =
+                (start + CHECKPOINT_ELEMENTS..e + 1).step_by(CHECKPOINT_ELEMENTS).map(|c| (c, suffix_min[c])).collect();
             blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1, complete });
             start = e + 1;
             lo = usize::MAX;
@@ -179,7 +179,12 @@ impl Solid {
     }
 
     /// Element `e` of `mesh` made of `materials[material_of[e]]`.
-    pub fn with_materials(mesh: &Mesh, materials: &[Elastic], material_of: &[usize], stabilisation: Stabilisation) -> Result<Self, TrackError> {
+    pub fn with_materials(
+        mesh: &Mesh,
+        materials: &[Elastic],
+        material_of: &[usize],
+        stabilisation: Stabilisation,
+    ) -> Result<Self, TrackError> {
         if material_of.len() != mesh.elements.len() {
             return Err(TrackError::InvalidParameter {
                 name: "number of element materials",
@@ -188,7 +193,11 @@ impl Solid {
             });
         }
         if mesh.nodes.len() > u32::MAX as usize {
-            return Err(TrackError::InvalidParameter { name: "number of nodes", value: mesh.nodes.len() as f64, range: "≤ 2³² − 1" });
+            return Err(TrackError::InvalidParameter {
+                name: "number of nodes",
+                value: mesh.nodes.len() as f64,
+                range: "≤ 2³² − 1",
+            });
         }
         let mut mass = vec![0.0; mesh.nodes.len()];
         let mut shapes = Vec::new();
@@ -201,7 +210,9 @@ impl Solid {
                 return Err(TrackError::BadElement { element: e, why: format!("node {bad} does not exist") });
             }
             let m = material_of[e];
-            let material = materials.get(m).ok_or(TrackError::BadElement { element: e, why: format!("material {m} does not exist") })?;
+            let material = materials
+                .get(m)
+                .ok_or(TrackError::BadElement { element: e, why: format!("material {m} does not exist") })?;
             let x = nodes.map(|n| mesh.nodes[n]);
             let key: [i64; 21] = std::array::from_fn(|k| ((x[1 + k / 3][k % 3] - x[0][k % 3]) * 1e9).round() as i64);
             let shape = match index.get(&(m, key)) {
@@ -222,7 +233,18 @@ impl Solid {
             shape_of.push(shape);
         }
         let blocks = blocks_of(&connectivity);
-        Ok(Self { coordinates: mesh.nodes.clone(), shapes, connectivity, shape_of, mass, fixed: Vec::new(), blocks, parallel: false, kernel: Kernel::default(), element_step })
+        Ok(Self {
+            coordinates: mesh.nodes.clone(),
+            shapes,
+            connectivity,
+            shape_of,
+            mass,
+            fixed: Vec::new(),
+            blocks,
+            parallel: false,
+            kernel: Kernel::default(),
+            element_step,
+        })
     }
 
     /// Number of nodes.
@@ -266,7 +288,8 @@ impl Solid {
             f.iter_mut().for_each(|x| *x = [0.0; 3]);
             self.block_forces::<ENERGY>(b, BlockTarget::Forces { u: &u[b.nodes.clone()], f, node: b.nodes.start }).0
         };
-        let energies: Vec<InternalEnergy> = if self.parallel { parts.par_iter_mut().map(run).collect() } else { parts.iter_mut().map(run).collect() };
+        let energies: Vec<InternalEnergy> =
+            if self.parallel { parts.par_iter_mut().map(run).collect() } else { parts.iter_mut().map(run).collect() };
         energies.iter().fold(InternalEnergy::default(), |s, e| s.then(*e))
     }
 
@@ -275,16 +298,22 @@ impl Solid {
     /// ([`Block::complete`]): nodes outside every block first, each block's after its elements (blocks in parallel if
     /// [`Solid::parallel`]). Returns the stored energies (with `ENERGY`; zero otherwise) and the update's sums (the
     /// gaps' first, then the blocks' in order: the same for any number of threads).
-    pub fn add_forces_and_update<const ENERGY: bool>(&self, s: UpdateSlices<'_>, update: &NodeUpdate) -> (InternalEnergy, UpdateSums) {
+    pub fn add_forces_and_update<const ENERGY: bool>(
+        &self,
+        s: UpdateSlices<'_>,
+        update: &NodeUpdate,
+    ) -> (InternalEnergy, UpdateSums) {
         use rayon::prelude::*;
         let (gaps, pieces) = s.cut_at_nodes(self.blocks.iter().map(|b| &b.nodes));
-        let mut parts: Vec<(&Block, Option<UpdateSlices<'_>>)> = self.blocks.iter().zip(pieces.into_iter().map(Some)).collect();
+        let mut parts: Vec<(&Block, Option<UpdateSlices<'_>>)> =
+            self.blocks.iter().zip(pieces.into_iter().map(Some)).collect();
         let gap_sums = UpdateSums::total(gaps.into_iter().map(|g| update.apply(g)));
         let run = |(b, s): &mut (&Block, Option<UpdateSlices<'_>>)| match s.take() {
             Some(s) => self.block_forces::<ENERGY>(b, BlockTarget::Fused { s, node: b.nodes.start, update }),
             None => Default::default(),
         };
-        let results: Vec<(InternalEnergy, UpdateSums)> = if self.parallel { parts.par_iter_mut().map(run).collect() } else { parts.iter_mut().map(run).collect() };
+        let results: Vec<(InternalEnergy, UpdateSums)> =
+            if self.parallel { parts.par_iter_mut().map(run).collect() } else { parts.iter_mut().map(run).collect() };
         results.iter().fold((InternalEnergy::default(), gap_sums), |(e, s), (be, bs)| (e.then(*be), s.then(*bs)))
     }
 
@@ -292,7 +321,12 @@ impl Solid {
     /// yet updated; they may already hold other forces), each node updated by `update` as soon as its element forces
     /// are complete ([`Block::complete`]), as [`Self::add_forces_and_update`] runs each block. Returns the block's stored
     /// energies (with `ENERGY`; zero otherwise) and the update's sums.
-    pub fn add_block_forces_and_update<const ENERGY: bool>(&self, b: usize, s: UpdateSlices<'_>, update: &NodeUpdate) -> (InternalEnergy, UpdateSums) {
+    pub fn add_block_forces_and_update<const ENERGY: bool>(
+        &self,
+        b: usize,
+        s: UpdateSlices<'_>,
+        update: &NodeUpdate,
+    ) -> (InternalEnergy, UpdateSums) {
         let block = &self.blocks[b];
         assert_eq!(s.len(), 3 * block.nodes.len(), "block {b}'s update covers its nodes exactly");
         self.block_forces::<ENERGY>(block, BlockTarget::Fused { s, node: block.nodes.start, update })
@@ -304,7 +338,10 @@ impl Solid {
             Kernel::Batched => self.block_body::<ENERGY, true, false, false>(b, target),
             Kernel::Native => {
                 #[cfg(target_arch = "x86_64")]
-                if std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl") && std::is_x86_feature_detected!("avx2") {
+                if std::is_x86_feature_detected!("avx512f")
+                    && std::is_x86_feature_detected!("avx512vl")
+                    && std::is_x86_feature_detected!("avx2")
+                {
                     // SAFETY: the CPU has AVX2, AVX-512F and AVX-512VL, the features `block_body_avx512` is compiled for.
                     return unsafe { self.block_body_avx512::<ENERGY>(b, target) };
                 }
@@ -315,7 +352,11 @@ impl Solid {
     }
 
     /// The block in AVX2 where the CPU has it, otherwise batched in baseline instructions.
-    fn block_forces_avx2<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+    fn block_forces_avx2<const ENERGY: bool>(
+        &self,
+        b: &Block,
+        target: BlockTarget<'_, '_>,
+    ) -> (InternalEnergy, UpdateSums) {
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU has AVX2, the only feature `block_body_avx2` is compiled for.
@@ -327,7 +368,11 @@ impl Solid {
     /// [`Self::block_body`] batched, compiled for AVX2 (the lanes of a batch in one 256-bit register).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn block_body_avx2<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+    fn block_body_avx2<const ENERGY: bool>(
+        &self,
+        b: &Block,
+        target: BlockTarget<'_, '_>,
+    ) -> (InternalEnergy, UpdateSums) {
         self.block_body::<ENERGY, true, true, false>(b, target)
     }
 
@@ -337,7 +382,11 @@ impl Solid {
     /// through the kernel in 512-bit registers (`WIDE`, bitwise the same results again).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f,avx512vl")]
-    fn block_body_avx512<const ENERGY: bool>(&self, b: &Block, target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+    fn block_body_avx512<const ENERGY: bool>(
+        &self,
+        b: &Block,
+        target: BlockTarget<'_, '_>,
+    ) -> (InternalEnergy, UpdateSums) {
         self.block_body::<ENERGY, true, true, true>(b, target)
     }
 
@@ -348,7 +397,11 @@ impl Solid {
     /// shuffles ([`crate::element::row_avx2`]); `WIDE` (set only where the CPU has AVX-512F) first tries a row of
     /// [`WIDE_LANES`] box elements in AVX-512 ([`crate::element::row_avx512`]).
     #[inline(always)]
-    fn block_body<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(&self, b: &Block, mut target: BlockTarget<'_, '_>) -> (InternalEnergy, UpdateSums) {
+    fn block_body<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(
+        &self,
+        b: &Block,
+        mut target: BlockTarget<'_, '_>,
+    ) -> (InternalEnergy, UpdateSums) {
         let mut energy = InternalEnergy::default();
         let mut sums = UpdateSums::default();
         let mut e = b.elements.start;
@@ -369,14 +422,24 @@ impl Solid {
     /// they are all left before `end` and share a box shape), or else of element `e` alone, added to `f` (node n at
     /// `f[n − base]`, its displacement at `u[n − base]`); returns the next element.
     #[inline(always)]
-    fn element_step<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(&self, e: usize, end: usize, u: &[[f64; 3]], f: &mut [[f64; 3]], base: usize, energy: &mut InternalEnergy) -> usize {
+    fn element_step<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(
+        &self,
+        e: usize,
+        end: usize,
+        u: &[[f64; 3]],
+        f: &mut [[f64; 3]],
+        base: usize,
+        energy: &mut InternalEnergy,
+    ) -> usize {
         let shape = &self.shapes[self.shape_of[e] as usize];
         #[cfg(target_arch = "x86_64")]
         if WIDE
             && e + WIDE_LANES <= end
             && self.shape_of[e..e + WIDE_LANES].iter().all(|&s| s == self.shape_of[e])
             && let Some(box_shape) = shape.box_shape()
-            && let Some(lines) = row_lines::<WIDE_LANES>(self.connectivity[e..e + WIDE_LANES].try_into().expect("a wide batch of elements"))
+            && let Some(lines) = row_lines::<WIDE_LANES>(
+                self.connectivity[e..e + WIDE_LANES].try_into().expect("a wide batch of elements"),
+            )
         {
             // SAFETY: `WIDE` is set only by `block_body_avx512`, which runs only where the CPU has AVX-512F.
             let o = unsafe { Avx512::new_unchecked() };
@@ -389,7 +452,8 @@ impl Solid {
             && self.shape_of[e..e + batch].iter().all(|&s| s == self.shape_of[e])
             && let Some(box_shape) = shape.box_shape()
         {
-            let nodes: &[[u32; 8]; BATCH_LANES] = self.connectivity[e..e + batch].try_into().expect("a batch of elements");
+            let nodes: &[[u32; 8]; BATCH_LANES] =
+                self.connectivity[e..e + batch].try_into().expect("a batch of elements");
             #[cfg(target_arch = "x86_64")]
             if AVX2 {
                 // SAFETY: `AVX2` is set only by `block_body_avx2` and `block_body_avx512`, which run only where the CPU has AVX2.
@@ -430,7 +494,13 @@ impl Solid {
 /// node by node; with `ENERGY` the batch's energies added to `energy` (the lanes summed pairwise first, so the
 /// account adds one number per batch and quantity).
 #[inline(always)]
-fn batch_forces<O: BatchOps, const ENERGY: bool>(o: O, shape: &BoxShape<'_>, nodes: &[[u32; 8]; BATCH_LANES], (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize), energy: &mut InternalEnergy) {
+fn batch_forces<O: BatchOps, const ENERGY: bool>(
+    o: O,
+    shape: &BoxShape<'_>,
+    nodes: &[[u32; 8]; BATCH_LANES],
+    (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
+    energy: &mut InternalEnergy,
+) {
     let lines = row_lines(nodes);
     let w = match lines {
         Some(lines) => o.gather_row(u, base, lines),
@@ -459,13 +529,23 @@ fn add_batch_energies(energy: &mut InternalEnergy, s: &[f64; BATCH_LANES], h: &[
 /// batch's energies added to `energy` half by half, as two four-element batches add them.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
-fn wide_row_forces<const ENERGY: bool>(o: Avx512, shape: &BoxShape<'_>, lines: crate::element::box_batch::Lines, (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize), energy: &mut InternalEnergy) {
+fn wide_row_forces<const ENERGY: bool>(
+    o: Avx512,
+    shape: &BoxShape<'_>,
+    lines: crate::element::box_batch::Lines,
+    (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
+    energy: &mut InternalEnergy,
+) {
     let w = o.gather_row(u, base, lines);
     let (r, [strain, hourglass]) = box_forces::<Avx512, ENERGY>(o, shape, w);
     if ENERGY {
         let (s, h) = (o.store_lanes(strain), o.store_lanes(hourglass));
         for half in [0, BATCH_LANES] {
-            add_batch_energies(energy, s[half..half + BATCH_LANES].try_into().expect("four lanes"), h[half..half + BATCH_LANES].try_into().expect("four lanes"));
+            add_batch_energies(
+                energy,
+                s[half..half + BATCH_LANES].try_into().expect("four lanes"),
+                h[half..half + BATCH_LANES].try_into().expect("four lanes"),
+            );
         }
     }
     o.scatter_row(f, base, lines, &r);
@@ -513,7 +593,13 @@ impl Structure for Solid {
         Solid::forces(self, u3, f3);
     }
 
-    fn forces_and_update(&self, s: UpdateSlices<'_>, _history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
+    fn forces_and_update(
+        &self,
+        s: UpdateSlices<'_>,
+        _history: &mut [f64],
+        update: &NodeUpdate,
+        account: bool,
+    ) -> StepForces {
         let (elastic, sums) = if account {
             let (e, sums) = self.add_forces_and_update::<true>(s, update);
             (Some(StoredEnergy { strain: e.strain, hourglass: e.hourglass, contact: 0.0 }), sums)

@@ -30,7 +30,11 @@ pub struct StaticSolution {
 pub fn solve(beam: &BeamOnFoundation, loads: &[f64]) -> Result<StaticSolution, TrackError> {
     let n = beam.dofs();
     if loads.len() != n {
-        return Err(TrackError::InvalidParameter { name: "load vector length", value: loads.len() as f64, range: "the beam's DOFs" });
+        return Err(TrackError::InvalidParameter {
+            name: "load vector length",
+            value: loads.len() as f64,
+            range: "the beam's DOFs",
+        });
     }
     // Beam stiffness by columns of the internal-force operator on a flat, bonded copy (exact: it is linear).
     let mut probe = beam.clone();
@@ -57,7 +61,8 @@ pub fn solve(beam: &BeamOnFoundation, loads: &[f64]) -> Result<StaticSolution, T
         for i in 0..beam.nodes {
             *entries.entry((2 * i, 2 * i)).or_insert(0.0) += if active[i] { spring[i] } else { 0.0 };
         }
-        let triplets: Vec<Triplet<usize, usize, f64>> = entries.iter().map(|(&(r, c), &v)| Triplet::new(r, c, v)).collect();
+        let triplets: Vec<Triplet<usize, usize, f64>> =
+            entries.iter().map(|(&(r, c), &v)| Triplet::new(r, c, v)).collect();
         SparseColMat::try_new_from_triplets(n, n, &triplets)
             .map_err(|e| TrackError::Solver { what: "assembling the stiffness matrix", why: format!("{e:?}") })
     };
@@ -97,7 +102,10 @@ pub fn solve(beam: &BeamOnFoundation, loads: &[f64]) -> Result<StaticSolution, T
             return Ok(StaticSolution { displacement, in_contact: active, iterations: iteration });
         }
     }
-    Err(TrackError::Solver { what: "active set", why: "no convergence in 200 iterations: the contact set keeps changing".into() })
+    Err(TrackError::Solver {
+        what: "active set",
+        why: "no convergence in 200 iterations: the contact set keeps changing".into(),
+    })
 }
 
 /// A sparse symmetric positive definite system K·u = f assembled from triplets, with prescribed-zero degrees of
@@ -141,7 +149,9 @@ impl LinearSystem {
         )
         .map_err(|e| TrackError::Solver {
             what: "numeric Cholesky factorisation",
-            why: format!("{e:?}: the stiffness is not positive definite (is the structure held against every rigid motion?)"),
+            why: format!(
+                "{e:?}: the stiffness is not positive definite (is the structure held against every rigid motion?)"
+            ),
         })?;
         Ok(Self { dofs, free, llt })
     }

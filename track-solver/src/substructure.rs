@@ -104,9 +104,19 @@ impl SubstructuredPattern {
     /// summed), with `part_of[d]` the part of degree of freedom `d` (parts numbered from 0 up; `None`: interface)
     /// and `node_of(d)` its node (as [`crate::ordering::nested_dissection`] takes it). Each part is ordered by nested
     /// dissection (`nested_dissection`) or faer's minimum degree. An entry between two different parts is refused.
-    pub fn new(n: usize, entries: &[Pair<usize, usize>], part_of: &[Option<usize>], node_of: impl Fn(usize) -> usize + Sync, nested_dissection: bool) -> Result<Self, TrackError> {
+    pub fn new(
+        n: usize,
+        entries: &[Pair<usize, usize>],
+        part_of: &[Option<usize>],
+        node_of: impl Fn(usize) -> usize + Sync,
+        nested_dissection: bool,
+    ) -> Result<Self, TrackError> {
         if part_of.len() != n {
-            return Err(TrackError::InvalidParameter { name: "partition length", value: part_of.len() as f64, range: "the matrix dimension" });
+            return Err(TrackError::InvalidParameter {
+                name: "partition length",
+                value: part_of.len() as f64,
+                range: "the matrix dimension",
+            });
         }
         let parts = part_of.iter().flatten().max().map_or(0, |m| m + 1);
         let mut dofs: Vec<Vec<usize>> = vec![Vec::new(); parts];
@@ -125,7 +135,11 @@ impl SubstructuredPattern {
             }
         }
         if let Some(empty) = dofs.iter().position(|d| d.is_empty()) {
-            return Err(TrackError::InvalidParameter { name: "empty part of the partition", value: empty as f64, range: "parts numbered 0.. without gaps" });
+            return Err(TrackError::InvalidParameter {
+                name: "empty part of the partition",
+                value: empty as f64,
+                range: "parts numbered 0.. without gaps",
+            });
         }
         let mut part_entries: Vec<Vec<(usize, usize, usize)>> = vec![Vec::new(); parts];
         let mut coupling: Vec<Vec<(usize, usize, usize)>> = vec![Vec::new(); parts];
@@ -133,15 +147,21 @@ impl SubstructuredPattern {
         for (e, p) in entries.iter().enumerate() {
             let (r, c) = (p.row, p.col);
             if r >= n || c > r {
-                return Err(TrackError::InvalidParameter { name: "pattern entry row", value: r as f64, range: "below the dimension and not above its column (lower triangle)" });
+                return Err(TrackError::InvalidParameter {
+                    name: "pattern entry row",
+                    value: r as f64,
+                    range: "below the dimension and not above its column (lower triangle)",
+                });
             }
             match (part_of[r], part_of[c]) {
                 (Some(a), Some(b)) if a == b => part_entries[a].push((local[r], local[c], e)),
                 (Some(a), Some(b)) => {
                     return Err(TrackError::Solver {
                         what: "substructuring the stiffness",
-                        why: format!("entry ({r}, {c}) couples part {a} with part {b}; parts may couple only through the interface"),
-                    })
+                        why: format!(
+                            "entry ({r}, {c}) couples part {a} with part {b}; parts may couple only through the interface"
+                        ),
+                    });
                 }
                 (Some(a), None) => coupling[a].push((local[r], local[c], e)),
                 (None, Some(b)) => coupling[b].push((local[c], local[r], e)),
@@ -162,7 +182,8 @@ impl SubstructuredPattern {
             .zip(&part_entries)
             .map(|(dofs, part_entries)| {
                 let m = dofs.len();
-                let indices: Vec<Pair<usize, usize>> = part_entries.iter().map(|&(r, c, _)| Pair { row: r, col: c }).collect();
+                let indices: Vec<Pair<usize, usize>> =
+                    part_entries.iter().map(|&(r, c, _)| Pair { row: r, col: c }).collect();
                 let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(m, m, &indices)
                     .map_err(|e| TrackError::Solver { what: "assembling a part's pattern", why: format!("{e:?}") })?;
                 // The part's nodes renumbered from 0 up in the order of its (increasing) degrees of freedom.
@@ -194,13 +215,18 @@ impl SubstructuredPattern {
                 let mut coupled: Vec<usize> = coupling.iter().map(|&(_, i, _)| i).collect();
                 coupled.sort_unstable();
                 coupled.dedup();
-                let coupling = coupling.iter().map(|&(r, i, e)| (r, coupled.binary_search(&i).expect("collected above"), e)).collect();
+                let coupling = coupling
+                    .iter()
+                    .map(|&(r, i, e)| (r, coupled.binary_search(&i).expect("collected above"), e))
+                    .collect();
                 (coupled, coupling)
             })
             .collect();
         // One pass classifies the parts: the analysis is shared by parts of the same pattern and numbering (its
         // first such part analyses it), the class also needs the same coupling structure.
-        let structure = |(coupled, coupling): &PartCoupling| (coupled.len(), coupling.iter().map(|&(r, i, _)| (r, i)).collect::<Vec<_>>());
+        let structure = |(coupled, coupling): &PartCoupling| {
+            (coupled.len(), coupling.iter().map(|&(r, i, _)| (r, i)).collect::<Vec<_>>())
+        };
         let structures: Vec<_> = couplings.iter().map(structure).collect();
         let mut first_alike = Vec::with_capacity(locals.len());
         let mut class = Vec::with_capacity(locals.len());
@@ -216,7 +242,11 @@ impl SubstructuredPattern {
                 let local = &locals[j];
                 let ordering = if nested_dissection {
                     let m = local.dofs.len();
-                    Ordering::Given(crate::ordering::nested_dissection(m, local.indices.iter().map(|p| (p.row, p.col)), |k| local.nodes[k])?)
+                    Ordering::Given(crate::ordering::nested_dissection(
+                        m,
+                        local.indices.iter().map(|p| (p.row, p.col)),
+                        |k| local.nodes[k],
+                    )?)
                 } else {
                     Ordering::MinimumDegree
                 };
@@ -229,9 +259,20 @@ impl SubstructuredPattern {
             .zip(couplings)
             .enumerate()
             .map(|(j, ((local, part_entries), (coupled, coupling)))| {
-                let llt = analysed[distinct.binary_search(&first_alike[j]).expect("every part's representative is analysed")].clone();
+                let llt = analysed
+                    [distinct.binary_search(&first_alike[j]).expect("every part's representative is analysed")]
+                .clone();
                 let Local { dofs, symbolic, argsort, .. } = local;
-                PartPattern { dofs, symbolic, argsort, llt, entries: part_entries.iter().map(|&(_, _, e)| e).collect(), coupled, coupling, class: class[j] }
+                PartPattern {
+                    dofs,
+                    symbolic,
+                    argsort,
+                    llt,
+                    entries: part_entries.iter().map(|&(_, _, e)| e).collect(),
+                    coupled,
+                    coupling,
+                    class: class[j],
+                }
             })
             .collect();
         Ok(Self { inner: Arc::new(Pattern { n, parts, interface, interface_entries, analyses: distinct.len() }) })
@@ -272,9 +313,17 @@ impl SubstructuredPattern {
             .parts
             .iter()
             .zip(old_parts.iter_mut())
-            .map(|(part, old)| (part.entries.iter().map(|&e| values[e]).collect(), part.coupling.iter().map(|&(_, _, e)| values[e]).collect(), old.take()))
+            .map(|(part, old)| {
+                (
+                    part.entries.iter().map(|&e| values[e]).collect(),
+                    part.coupling.iter().map(|&(_, _, e)| values[e]).collect(),
+                    old.take(),
+                )
+            })
             .collect();
-        let unchanged = |(own, coupling, old): &PartInput| old.as_ref().is_some_and(|o| o.values == *own && o.coupling_values == *coupling);
+        let unchanged = |(own, coupling, old): &PartInput| {
+            old.as_ref().is_some_and(|o| o.values == *own && o.coupling_values == *coupling)
+        };
         let (kept, changed): (Vec<_>, Vec<_>) = inputs.into_iter().enumerate().partition(|(_, i)| unchanged(i));
         let refactorised = changed.len();
         // A changed part equal to an earlier changed one — the same class (analysis and coupling structure), and
@@ -282,20 +331,28 @@ impl SubstructuredPattern {
         // `ALIKE` relative, entry by entry, as the repeated plate units are under the same contact status (they differ
         // by the rounding of their translated coordinates: ≈ 3e-13 on the paper-class track) — copies its factor
         // instead of factorising again.
-        let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= ALIKE * x.abs().max(y.abs()));
+        let close = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= ALIKE * x.abs().max(y.abs()))
+        };
         let alike = |a: &(usize, PartInput), b: &(usize, PartInput)| {
-            p.parts[a.0].class == p.parts[b.0].class && close(&a.1 .0, &b.1 .0) && close(&a.1 .1, &b.1 .1)
+            p.parts[a.0].class == p.parts[b.0].class && close(&a.1.0, &b.1.0) && close(&a.1.1, &b.1.1)
         };
         // Each copy's source: the first alike changed part (by part index).
-        let copy_of: Vec<Option<usize>> = (0..changed.len()).map(|k| (0..k).find(|&i| alike(&changed[i], &changed[k])).map(|i| changed[i].0)).collect();
+        let copy_of: Vec<Option<usize>> = (0..changed.len())
+            .map(|k| (0..k).find(|&i| alike(&changed[i], &changed[k])).map(|i| changed[i].0))
+            .collect();
         let (originals, copies): (Vec<_>, Vec<_>) = changed.into_iter().zip(copy_of).partition(|(_, of)| of.is_none());
         let factorised = originals.len();
         let fresh: Vec<(usize, PartFactor)> = originals
             .into_par_iter()
             .map(|((j, (own, coupling_values, old)), _)| {
                 let part = &p.parts[j];
-                let k = SparseColMat::new_from_argsort(part.symbolic.clone(), &part.argsort, &own).map_err(|e| format!("part {j}: {e:?}"))?;
-                let factor = part.llt.refactorise_in(old.map(|o| o.factor), k.as_ref(), Par::Seq).map_err(|e| format!("part {j} of {}: {e}", p.parts.len()))?;
+                let k = SparseColMat::new_from_argsort(part.symbolic.clone(), &part.argsort, &own)
+                    .map_err(|e| format!("part {j}: {e:?}"))?;
+                let factor = part
+                    .llt
+                    .refactorise_in(old.map(|o| o.factor), k.as_ref(), Par::Seq)
+                    .map_err(|e| format!("part {j} of {}: {e}", p.parts.len()))?;
                 let mut b = Mat::<f64>::zeros(part.dofs.len(), part.coupled.len());
                 for (&(r, i, _), v) in part.coupling.iter().zip(&coupling_values) {
                     b[(r, i)] += v;
@@ -316,9 +373,20 @@ impl SubstructuredPattern {
             .into_par_iter()
             .map(|((j, (own, coupling_values, old)), of)| {
                 let source_part = of.expect("partitioned as a copy");
-                let source = &fresh[fresh.binary_search_by_key(&source_part, |(i, _)| *i).expect("a copy's original is factorised")].1;
+                let source = &fresh
+                    [fresh.binary_search_by_key(&source_part, |(i, _)| *i).expect("a copy's original is factorised")]
+                .1;
                 let factor = source.factor.copy_into(old.map(|o| o.factor));
-                (j, PartFactor { values: own, coupling_values, factor, z: source.z.clone(), contribution: source.contribution.clone() })
+                (
+                    j,
+                    PartFactor {
+                        values: own,
+                        coupling_values,
+                        factor,
+                        z: source.z.clone(),
+                        contribution: source.contribution.clone(),
+                    },
+                )
             })
             .collect();
         let fresh: Vec<(usize, PartFactor)> = fresh.into_iter().chain(copied).collect();
@@ -345,8 +413,16 @@ impl SubstructuredPattern {
                 }
             }
         }
-        let schur = nalgebra::Cholesky::new(s).ok_or_else(|| format!("the interface's Schur complement ({m} unknowns) is not positive definite"))?;
-        Ok(SubstructuredFactor { pattern: self.inner.clone(), parts, schur, refactorised, factorised, part_solves: Default::default() })
+        let schur = nalgebra::Cholesky::new(s)
+            .ok_or_else(|| format!("the interface's Schur complement ({m} unknowns) is not positive definite"))?;
+        Ok(SubstructuredFactor {
+            pattern: self.inner.clone(),
+            parts,
+            schur,
+            refactorised,
+            factorised,
+            part_solves: Default::default(),
+        })
     }
 }
 
@@ -461,7 +537,13 @@ mod tests {
     /// Columns `cols` × `ny` of springs: to ground (`ground(i, j)` at node (i, j) = i·ny + j), along the track
     /// (3 + j mod 3 between columns i and i + 1) and across (`across(i)` between rows j and j + 1); column i's
     /// nodes belong to part `part_of_column(i)`.
-    fn spring_columns(cols: usize, ny: usize, ground: impl Fn(usize, usize) -> f64, across: impl Fn(usize) -> f64, part_of_column: impl Fn(usize) -> Option<usize>) -> Partitioned {
+    fn spring_columns(
+        cols: usize,
+        ny: usize,
+        ground: impl Fn(usize, usize) -> f64,
+        across: impl Fn(usize) -> f64,
+        part_of_column: impl Fn(usize) -> Option<usize>,
+    ) -> Partitioned {
         let n = cols * ny;
         let id = |i: usize, j: usize| i * ny + j;
         let (mut e, mut v) = (Vec::new(), Vec::new());
@@ -492,14 +574,22 @@ mod tests {
     /// Two 2-D grids of springs (parts) joined through a column of interface unknowns, plus springs to ground:
     /// columns 0..nx (part 0), column nx (interface), columns nx+1..=2nx (part 1).
     fn two_grids(nx: usize, ny: usize) -> Partitioned {
-        let part = |i: usize| match i { i if i < nx => Some(0), i if i == nx => None, _ => Some(1) };
+        let part = |i: usize| match i {
+            i if i < nx => Some(0),
+            i if i == nx => None,
+            _ => Some(1),
+        };
         spring_columns(2 * nx + 1, ny, |i, j| 0.1 + 0.01 * ((i * 7 + j) % 5) as f64, |i| 2.0 + (i % 4) as f64, part)
     }
 
     fn global_solve(n: usize, e: &[Pair<usize, usize>], v: &[f64], b: &[f64]) -> Vec<f64> {
         let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, e).unwrap();
         let k = SparseColMat::new_from_argsort(symbolic, &argsort, v).unwrap();
-        SymbolicFactor::new(k.symbolic(), &Ordering::MinimumDegree).unwrap().factorise(k.as_ref()).unwrap().solve_vector(b)
+        SymbolicFactor::new(k.symbolic(), &Ordering::MinimumDegree)
+            .unwrap()
+            .factorise(k.as_ref())
+            .unwrap()
+            .solve_vector(b)
     }
 
     fn assert_close(a: &[f64], b: &[f64], tolerance: f64) {
@@ -589,7 +679,11 @@ mod tests {
         let (n, e, v, part) = alike_columns(4, 5, &[4, 9]);
         let pattern = SubstructuredPattern::new(n, &e, &part, |d| d, true).unwrap();
         assert_eq!((pattern.parts(), pattern.distinct_parts(), pattern.interface_len()), (2, 1, 10));
-        assert_eq!(pattern.inner.parts.iter().map(|q| q.class).collect::<Vec<_>>(), [0, 1], "same analysis, other coupling");
+        assert_eq!(
+            pattern.inner.parts.iter().map(|q| q.class).collect::<Vec<_>>(),
+            [0, 1],
+            "same analysis, other coupling"
+        );
         let f = pattern.factorise(&v, None).unwrap();
         assert_eq!(f.factorised(), 2, "one part coupled at both sides, the other at one");
         let b: Vec<f64> = (0..n).map(|i| ((i * 31 % 17) as f64 - 8.0) * 0.5).collect();

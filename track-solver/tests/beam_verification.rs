@@ -30,7 +30,8 @@ fn run(alpha: f64) -> (f64, f64, f64, f64) {
         state
             .advance(&beam, 1, Checks::default(), |t, f| {
                 let travelled = speed * t;
-                let scale = if travelled < ramp { 0.5 - 0.5 * (std::f64::consts::PI * travelled / ramp).cos() } else { 1.0 };
+                let scale =
+                    if travelled < ramp { 0.5 - 0.5 * (std::f64::consts::PI * travelled / ramp).cos() } else { 1.0 };
                 beam.add_point_load(position(t), -p * scale, f);
             })
             .unwrap();
@@ -56,7 +57,12 @@ fn run(alpha: f64) -> (f64, f64, f64, f64) {
     };
     let wavelength = spacing(1.0) + spacing(-1.0);
     let w0 = p * beta / (2.0 * K);
-    (under, w0 / (1.0 - alpha * alpha).sqrt(), wavelength, 2.0 * std::f64::consts::PI / (beta * (1.0 + alpha * alpha).sqrt()))
+    (
+        under,
+        w0 / (1.0 - alpha * alpha).sqrt(),
+        wavelength,
+        2.0 * std::f64::consts::PI / (beta * (1.0 + alpha * alpha).sqrt()),
+    )
 }
 
 #[test]
@@ -65,6 +71,9 @@ fn moving_load_on_a_winkler_beam_matches_the_closed_form() {
         let (w, w_exact, wavelength, wavelength_exact) = run(alpha);
         println!("α = {alpha}: w(0) {w:e} vs {w_exact:e}; wavelength {wavelength} vs {wavelength_exact}");
         assert!((w / w_exact - 1.0).abs() < 0.01, "α = {alpha}: w(0) = {w} vs {w_exact}");
-        assert!((wavelength / wavelength_exact - 1.0).abs() < 0.01, "α = {alpha}: wavelength {wavelength} vs {wavelength_exact}");
+        assert!(
+            (wavelength / wavelength_exact - 1.0).abs() < 0.01,
+            "α = {alpha}: wavelength {wavelength} vs {wavelength_exact}"
+        );
     }
 }

@@ -53,7 +53,11 @@ fn run<S: Structure>(structure: &S, steps: u64, calls: u64, dt: f64, load: &[f64
     let n = structure.dofs();
     let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
     for _ in 0..calls {
-        state.advance(structure, steps, Checks { check_interval: 7, blow_up_factor: 1e12 }, |_, f| f.copy_from_slice(load)).unwrap();
+        state
+            .advance(structure, steps, Checks { check_interval: 7, blow_up_factor: 1e12 }, |_, f| {
+                f.copy_from_slice(load)
+            })
+            .unwrap();
     }
     state
 }
@@ -65,23 +69,41 @@ fn relative(a: f64, b: f64) -> f64 {
 #[test]
 fn the_fused_solid_update_is_bitwise_the_plain_one() {
     let mesh = Mesh::block([0.0; 3], [2.0, 1.0, 0.4], [20, 10, 4]).unwrap();
-    let mut solid = Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
-    solid.fixed = (0..solid.nodes()).filter(|&i| solid.coordinates[i][0] < 1e-9).flat_map(|i| [(i, 0), (i, 1), (i, 2)]).collect();
+    let mut solid =
+        Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
+    solid.fixed =
+        (0..solid.nodes()).filter(|&i| solid.coordinates[i][0] < 1e-9).flat_map(|i| [(i, 0), (i, 1), (i, 2)]).collect();
     assert_eq!(solid.blocks.len(), 1);
-    assert!(solid.blocks[0].complete.len() >= 3, "the block has {} checkpoints ({} elements each)", solid.blocks[0].complete.len(), CHECKPOINT_ELEMENTS);
+    assert!(
+        solid.blocks[0].complete.len() >= 3,
+        "the block has {} checkpoints ({} elements each)",
+        solid.blocks[0].complete.len(),
+        CHECKPOINT_ELEMENTS
+    );
     let n = solid.dofs();
     // A tip load down and sideways, on the far face.
-    let load: Vec<f64> = (0..n).map(|d| if solid.coordinates[d / 3][0] > 1.999 { [0.0, 1e3, -2e3][d % 3] } else { 0.0 }).collect();
+    let load: Vec<f64> =
+        (0..n).map(|d| if solid.coordinates[d / 3][0] > 1.999 { [0.0, 1e3, -2e3][d % 3] } else { 0.0 }).collect();
     let dt = 0.9 * solid.stable_step();
     // Several calls of a few steps each: the work vectors are reused from call to call.
     let fused = run(&solid, 25, 4, dt, &load);
     let plain = run(&Unfused(&solid), 25, 4, dt, &load);
     assert!(fused.displacement.iter().any(|u| u.abs() > 1e-9));
-    assert!(fused.displacement.iter().zip(&plain.displacement).all(|(a, b)| a.to_bits() == b.to_bits()), "displacements");
+    assert!(
+        fused.displacement.iter().zip(&plain.displacement).all(|(a, b)| a.to_bits() == b.to_bits()),
+        "displacements"
+    );
     assert!(fused.velocity.iter().zip(&plain.velocity).all(|(a, b)| a.to_bits() == b.to_bits()), "velocities");
-    assert!(fused.acceleration.iter().zip(&plain.acceleration).all(|(a, b)| a.to_bits() == b.to_bits()), "accelerations");
+    assert!(
+        fused.acceleration.iter().zip(&plain.acceleration).all(|(a, b)| a.to_bits() == b.to_bits()),
+        "accelerations"
+    );
     let (a, b) = (fused.energy, plain.energy);
-    for (what, x, y) in [("kinetic", a.kinetic, b.kinetic), ("strain", a.strain, b.strain), ("external work", a.external_work, b.external_work)] {
+    for (what, x, y) in [
+        ("kinetic", a.kinetic, b.kinetic),
+        ("strain", a.strain, b.strain),
+        ("external work", a.external_work, b.external_work),
+    ] {
         assert!(relative(x, y) <= 1e-12, "{what}: {x} fused, {y} plain");
     }
 }

@@ -20,7 +20,9 @@ fn case(rows: usize) -> (Solid, Vec<[f64; 3]>) {
         }
     }
     let solid = Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
-    let u = (0..solid.nodes()).map(|i| std::array::from_fn(|c| 1e-4 * (((i * 7919 + c * 104_729) % 1000) as f64 / 500.0 - 1.0))).collect();
+    let u = (0..solid.nodes())
+        .map(|i| std::array::from_fn(|c| 1e-4 * (((i * 7919 + c * 104_729) % 1000) as f64 / 500.0 - 1.0)))
+        .collect();
     (solid, u)
 }
 
@@ -43,7 +45,11 @@ fn batched_avx2_and_native_kernels_are_bitwise_identical() {
         for kernel in [Kernel::Avx2, Kernel::Native] {
             let (b, eb) = forces(&mut solid, kernel, &u);
             assert_eq!(bits(&a), bits(&b), "{kernel:?}, rows of {rows}");
-            assert_eq!((ea.strain.to_bits(), ea.hourglass.to_bits()), (eb.strain.to_bits(), eb.hourglass.to_bits()), "{kernel:?}, rows of {rows}");
+            assert_eq!(
+                (ea.strain.to_bits(), ea.hourglass.to_bits()),
+                (eb.strain.to_bits(), eb.hourglass.to_bits()),
+                "{kernel:?}, rows of {rows}"
+            );
         }
     }
 }

@@ -99,7 +99,10 @@ fn a_damped_oscillator_decays_as_the_closed_form() {
     let initial: f64 = s.masses.iter().map(|_| 0.5 * s.k * x0 * x0).sum();
     let left = e.kinetic + e.strain + e.dissipated;
     assert!(e.dissipated > 0.5 * initial, "most of the energy is dissipated by 0.2 s: {e:?}");
-    assert!((left - initial).abs() <= 1e-2 * e.dissipated, "kinetic + strain + dissipated {left} J, initial {initial} J ({e:?})");
+    assert!(
+        (left - initial).abs() <= 1e-2 * e.dissipated,
+        "kinetic + strain + dissipated {left} J, initial {initial} J ({e:?})"
+    );
 }
 
 /// A negative, non-finite or too large α (α·Δt ≥ 1) is refused before any step, naming the parameter.

@@ -17,15 +17,31 @@ fn gravity_is_carried_by_the_subgrade() {
     println!("{} hex8, {} rail elements, {} dofs, {} shapes", hex, beams, track.dofs(), track.solid.shapes.len());
     for parameters in [TrackParameters::default(), TrackParameters::paper_class()] {
         let t = SlabTrack::new(&parameters).unwrap();
-        assert!(t.solid.shapes.iter().all(|h| h.box_scale.is_some()), "every element shape of the track runs the box kernel");
+        assert!(
+            t.solid.shapes.iter().all(|h| h.box_scale.is_some()),
+            "every element shape of the track runs the box kernel"
+        );
     }
     let solver = StaticSolver::new(&track).unwrap();
     let loads = track.gravity_loads();
-    let weight: f64 = -loads.iter().step_by(1).enumerate().filter(|(i, _)| *i < 3 * track.solid.nodes() && i % 3 == 2).map(|(_, v)| v).sum::<f64>()
-        - (0..2).map(|r| (0..track.rails[r].nodes()).map(|n| loads[track.rail_offset(r) + 6 * n + 2]).sum::<f64>()).sum::<f64>();
+    let weight: f64 = -loads
+        .iter()
+        .step_by(1)
+        .enumerate()
+        .filter(|(i, _)| *i < 3 * track.solid.nodes() && i % 3 == 2)
+        .map(|(_, v)| v)
+        .sum::<f64>()
+        - (0..2)
+            .map(|r| (0..track.rails[r].nodes()).map(|n| loads[track.rail_offset(r) + 6 * n + 2]).sum::<f64>())
+            .sum::<f64>();
     let s = solver.solve(&track, &loads, &Equilibrium::at_rest(&track), 1e-9).unwrap();
     let k = track.parameters.subgrade.stiffness;
-    let reaction: f64 = track.support.iter().enumerate().map(|(i, n)| -k * n.area * track.support_gap_of(&s.displacement, i).min(0.0)).sum();
+    let reaction: f64 = track
+        .support
+        .iter()
+        .enumerate()
+        .map(|(i, n)| -k * n.area * track.support_gap_of(&s.displacement, i).min(0.0))
+        .sum();
     println!("weight {weight:.1} N, subgrade reaction {reaction:.1} N, {} iterations", s.iterations);
     assert!((reaction / weight - 1.0).abs() < 1e-6, "reaction {reaction} vs weight {weight}");
     let open = (0..track.isolation.len()).filter(|&i| track.isolation_gap_of(&s.displacement, i) >= 0.0).count()
@@ -36,8 +52,10 @@ fn gravity_is_carried_by_the_subgrade() {
     let settlement: Vec<f64> = track.support.iter().map(|n| s.displacement[3 * n.node + 2]).collect();
     let (low, high) = settlement.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &w| (a.min(w), b.max(w)));
     println!("settlement {low:e} … {high:e} m, mean {expected:e} m");
-    assert!(high < 0.0 && low / expected < 1.5 && high / expected > 0.5, "settlement {low} … {high} vs mean {expected}");
-
+    assert!(
+        high < 0.0 && low / expected < 1.5 && high / expected > 0.5,
+        "settlement {low} … {high} vs mean {expected}"
+    );
 }
 
 /// The static solver orders each plate unit of the coarse track by nested dissection of its node graph: the factors
@@ -52,7 +70,10 @@ fn nested_dissection_fills_less_than_minimum_degree() {
     assert!((nd.factor_len() as f64) < 0.95 * amd.factor_len() as f64, "{} vs {}", nd.factor_len(), amd.factor_len());
     let closed = vec![true; track.isolation.len() + track.support.len()];
     let load = track.gravity_loads();
-    let (a, b) = (nd.factorise_status(&track, &closed, None).unwrap().solve_vector(&load), amd.factorise_status(&track, &closed, None).unwrap().solve_vector(&load));
+    let (a, b) = (
+        nd.factorise_status(&track, &closed, None).unwrap().solve_vector(&load),
+        amd.factorise_status(&track, &closed, None).unwrap().solve_vector(&load),
+    );
     let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(a.iter().zip(&b).all(|(p, q)| (p - q).abs() <= 1e-9 * scale));
 }
@@ -103,7 +124,12 @@ fn implicit_heave_preload_lifts_the_track_and_opens_gaps() {
     let heave = wheel_rail::heave::CosineHeave::new(0.010, 10.0, crest).unwrap();
     let start = std::time::Instant::now();
     let (_, heaved) = track_solver::track::preload::implicit(&mut track, &heave, 10, 1e-6).unwrap();
-    println!("implicit preload {:?}, {} iterations, {} factorisations", start.elapsed(), heaved.iterations, heaved.factorisations);
+    println!(
+        "implicit preload {:?}, {} iterations, {} factorisations",
+        start.elapsed(),
+        heaved.iterations,
+        heaved.factorisations
+    );
     let p = track.profiles(&heaved.displacement);
     let peak = p.rail_vertical.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
     let at = p.rail_x[p.rail_vertical.iter().position(|w| *w == peak).unwrap()];
@@ -169,10 +195,14 @@ fn variants_differ_only_where_the_paper_says() {
         println!("{:?}: largest gap {:.3} mm, largest plate stress {:.3} MPa", s.variant, max_gap * 1e3, stress * 1e-6);
         peaks.insert(s.variant, (max_gap, stress));
     }
-    let (none, a, b, c) = (peaks[&Variant::NoFrost], peaks[&Variant::ModelA], peaks[&Variant::ModelB], peaks[&Variant::ModelC]);
+    let (none, a, b, c) =
+        (peaks[&Variant::NoFrost], peaks[&Variant::ModelA], peaks[&Variant::ModelB], peaks[&Variant::ModelC]);
     assert!(none.0 < 1e-6 && a.0 < 1e-6, "no gaps without contact loss: {none:?} {a:?}");
     assert!(b.0 > 1e-4 && (b.0 - c.0).abs() < 1e-9, "gaps in B as in C: {b:?} {c:?}");
-    assert!((a.1 / none.1 - 1.0).abs() < 0.05 && (b.1 / none.1 - 1.0).abs() < 0.05, "A, B unstressed: {none:?} {a:?} {b:?}");
+    assert!(
+        (a.1 / none.1 - 1.0).abs() < 0.05 && (b.1 / none.1 - 1.0).abs() < 0.05,
+        "A, B unstressed: {none:?} {a:?} {b:?}"
+    );
     assert!(c.1 > 3.0 * none.1, "C carries the heave's bending: {c:?} vs {none:?}");
     for r in 0..2 {
         let geometry: Vec<Vec<f64>> = states[1..].iter().map(|s| s.rail_geometry(&track, r)).collect();
@@ -212,14 +242,26 @@ fn model_b_settles_to_the_static_equilibrium() {
     state.history.clone_from(&b.history);
     let (steps, (kinetic, residual)) = settle(&mut track, &mut state, &controls).unwrap();
     assert!(kinetic <= controls.kinetic_tolerance && residual <= controls.residual_tolerance, "{kinetic} {residual}");
-    let from = Equilibrium { displacement: b.displacement.clone(), history: b.history.clone(), iterations: 0, factorisations: 0 };
+    let from = Equilibrium {
+        displacement: b.displacement.clone(),
+        history: b.history.clone(),
+        iterations: 0,
+        factorisations: 0,
+    };
     let implicit = StaticSolver::new(&track).unwrap().solve(&track, &loads, &from, 1e-6).unwrap();
-    let sag = |u: &[f64]| track.support.iter().map(|s| u[3 * s.node + 2] - b.displacement[3 * s.node + 2]).collect::<Vec<f64>>();
+    let sag = |u: &[f64]| {
+        track.support.iter().map(|s| u[3 * s.node + 2] - b.displacement[3 * s.node + 2]).collect::<Vec<f64>>()
+    };
     let (explicit_sag, implicit_sag) = (sag(&state.displacement), sag(&implicit.displacement));
     let largest = implicit_sag.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let worst = explicit_sag.iter().zip(&implicit_sag).fold(0.0f64, |m, (e, i)| m.max((e - i).abs()));
     let void = (0..track.support.len()).map(|i| track.support_gap_of(&b.displacement, i)).fold(0.0f64, f64::max);
-    println!("settled in {steps} steps; largest sag into the voids {:.3} mm (deepest void {:.3} mm); explicit vs implicit {:.2}% of it", largest * 1e3, void * 1e3, 100.0 * worst / largest);
+    println!(
+        "settled in {steps} steps; largest sag into the voids {:.3} mm (deepest void {:.3} mm); explicit vs implicit {:.2}% of it",
+        largest * 1e3,
+        void * 1e3,
+        100.0 * worst / largest
+    );
     assert!(largest > 1e-5 && largest < void, "the plate sinks into the voids, not through them: {largest} of {void}");
     assert!(worst <= 0.02 * largest, "explicit vs implicit: {worst} m of {largest} m");
 }
@@ -259,7 +301,9 @@ fn moving_wheel_loads_keep_the_energy_balance() {
             .advance(&track, 20, Checks::default(), |t, f| {
                 f.copy_from_slice(&gravity);
                 for r in 0..2 {
-                    track.add_rail_load(r, x0 + speed * t, &RailLoad { force: [0.0, 0.0, -load], torque: 0.0 }, f).unwrap();
+                    track
+                        .add_rail_load(r, x0 + speed * t, &RailLoad { force: [0.0, 0.0, -load], torque: 0.0 }, f)
+                        .unwrap();
                 }
             })
             .unwrap();
@@ -272,7 +316,12 @@ fn moving_wheel_loads_keep_the_energy_balance() {
             - track.rail_point(0, x, &rest.displacement, &rest.displacement).unwrap().displacement[2];
         deflection = deflection.min(w);
     }
-    println!("energy drift {:.2e} of {scale:e} J; rail deflection under the load {:.3} mm; {} steps of {dt:e} s", worst / scale, deflection * 1e3, state.step);
+    println!(
+        "energy drift {:.2e} of {scale:e} J; rail deflection under the load {:.3} mm; {} steps of {dt:e} s",
+        worst / scale,
+        deflection * 1e3,
+        state.step
+    );
     assert!(worst <= 0.01 * scale, "energy drift {worst} J of {scale} J");
     assert!(deflection < -0.3e-3 && deflection > -3e-3, "rail deflection {deflection} m");
 }
@@ -299,7 +348,10 @@ fn two_threads_are_bitwise_identical_to_one() {
     track.solid.parallel = true;
     for threads in [2, 3] {
         let many = run(&track, threads);
-        assert!(one.displacement.iter().zip(&many.displacement).all(|(a, b)| a.to_bits() == b.to_bits()), "{threads} threads");
+        assert!(
+            one.displacement.iter().zip(&many.displacement).all(|(a, b)| a.to_bits() == b.to_bits()),
+            "{threads} threads"
+        );
         assert!(one.velocity.iter().zip(&many.velocity).all(|(a, b)| a.to_bits() == b.to_bits()), "{threads} threads");
         assert_eq!(one.energy, many.energy, "{threads} threads: the energy account");
     }
@@ -322,7 +374,11 @@ fn parallel_runs_side_by_side_finish_with_their_own_results() {
         let run = |scale: f64| {
             let mut state = ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap();
             for _ in 0..20 {
-                state.advance(&track, 15, Checks::default(), |_, f| f.iter_mut().zip(&gravity).for_each(|(f, g)| *f = scale * g)).unwrap();
+                state
+                    .advance(&track, 15, Checks::default(), |_, f| {
+                        f.iter_mut().zip(&gravity).for_each(|(f, g)| *f = scale * g)
+                    })
+                    .unwrap();
             }
             state
         };
@@ -331,7 +387,8 @@ fn parallel_runs_side_by_side_finish_with_their_own_results() {
         let (a, b) = pool.install(|| rayon::join(|| run(1.0), || run(2.0)));
         let _ = send.send((alone, [a, b]));
     });
-    let (alone, together) = receive.recv_timeout(std::time::Duration::from_secs(120)).expect("the two runs finish within 120 s");
+    let (alone, together) =
+        receive.recv_timeout(std::time::Duration::from_secs(120)).expect("the two runs finish within 120 s");
     for (k, (t, a)) in together.iter().zip(&alone).enumerate() {
         assert!(t.displacement.iter().zip(&a.displacement).all(|(x, y)| x.to_bits() == y.to_bits()), "run {k}");
         assert_eq!(t.energy, a.energy, "run {k}");

@@ -36,13 +36,19 @@ fn predicted_status_changes_the_path_not_the_equilibrium() {
         start.elapsed()
     );
     let largest = previous.displacement.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-    let worst = previous.displacement.iter().zip(&predicted.displacement).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    let worst =
+        previous.displacement.iter().zip(&predicted.displacement).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
     assert!(worst <= 1e-6 * largest, "largest difference {worst:e} m of {largest:e} m");
     let (a, b) = (track.contact_status(&previous.displacement), track.contact_status(&predicted.displacement));
     let differ = a.iter().zip(&b).filter(|(x, y)| x != y).count();
     assert_eq!(differ, 0, "{differ} contacts end in another status");
     assert!(a.iter().filter(|c| !**c).count() > 100, "the heave opens contacts");
-    assert!(predicted.factorisations < previous.factorisations, "{} factorisations predicted, {} without", predicted.factorisations, previous.factorisations);
+    assert!(
+        predicted.factorisations < previous.factorisations,
+        "{} factorisations predicted, {} without",
+        predicted.factorisations,
+        previous.factorisations
+    );
 }
 
 /// A predicted status of the wrong length is refused with its name.
@@ -51,6 +57,9 @@ fn a_predicted_status_of_the_wrong_length_is_refused() {
     let track = SlabTrack::new(&TrackParameters { length: 11.34, ..Default::default() }).unwrap();
     let solver = track_solver::track::statics::StaticSolver::new(&track).unwrap();
     let from = track_solver::track::statics::Equilibrium::at_rest(&track);
-    let e = solver.solve_predicted(&track, &track.gravity_loads(), &from, 1e-6, Some(&[true, false])).unwrap_err().to_string();
+    let e = solver
+        .solve_predicted(&track, &track.gravity_loads(), &from, 1e-6, Some(&[true, false]))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("predicted contact status length = 2"), "{e}");
 }

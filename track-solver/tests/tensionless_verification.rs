@@ -21,7 +21,12 @@ fn static_state(half: f64, force: f64, surface: impl Fn(f64) -> f64) -> (BeamOnF
     static_state_with(half, force, surface, DX)
 }
 
-fn static_state_with(half: f64, force: f64, surface: impl Fn(f64) -> f64, dx: f64) -> (BeamOnFoundation, StaticSolution) {
+fn static_state_with(
+    half: f64,
+    force: f64,
+    surface: impl Fn(f64) -> f64,
+    dx: f64,
+) -> (BeamOnFoundation, StaticSolution) {
     let elements = (2.0 * half / dx).round() as usize;
     let mut beam = BeamOnFoundation::new(elements, dx, EI, Q / 9.81, K, 0.0, true).unwrap();
     for i in 0..beam.nodes {
@@ -49,7 +54,10 @@ fn point_uplift_force_lift_off_length_and_uplift() {
         }
         let measured = (last - centre) as f64 * DX;
         let w = s.displacement[2 * centre];
-        println!("F = {force:e}: lift-off {measured:.3} m vs {length}; uplift {w:e} vs {uplift:e} ({} iterations)", s.iterations);
+        println!(
+            "F = {force:e}: lift-off {measured:.3} m vs {length}; uplift {w:e} vs {uplift:e} ({} iterations)",
+            s.iterations
+        );
         assert!(!s.in_contact[centre], "F = {force}: the beam lifts at the load");
         assert!((measured - length).abs() <= DX, "F = {force}: lift-off half-length {measured} m vs {length} m");
         assert!((w / uplift - 1.0).abs() < 0.01, "F = {force}: uplift {w} vs {uplift}");
@@ -60,7 +68,11 @@ fn point_uplift_force_lift_off_length_and_uplift() {
 fn cosine_heave_opens_gaps_above_the_onset_amplitude() {
     let lambda = 10.0;
     let a_star = 3.434e-3;
-    let heave = |a: f64| move |x: f64| if x.abs() < lambda / 2.0 { 0.5 * a * (1.0 + (2.0 * std::f64::consts::PI * x / lambda).cos()) } else { 0.0 };
+    let heave = |a: f64| {
+        move |x: f64| {
+            if x.abs() < lambda / 2.0 { 0.5 * a * (1.0 + (2.0 * std::f64::consts::PI * x / lambda).cos()) } else { 0.0 }
+        }
+    };
     let gap_nodes = |a: f64| static_state(25.0, 0.0, heave(a)).1.in_contact.iter().filter(|c| !**c).count();
     assert_eq!(gap_nodes(0.98 * a_star), 0, "full contact just below A*");
     assert!(gap_nodes(1.02 * a_star) > 0, "a gap just above A*");
@@ -101,7 +113,9 @@ fn bonded_beam_follows_a_cosine_uplift_with_the_hetenyi_ratio() {
 fn explicit_relaxation_and_implicit_statics_agree() {
     use track_solver::integrator::{ExplicitState, relax, stable_step};
     let lambda = 10.0;
-    let heave = move |x: f64| if x.abs() < lambda / 2.0 { 0.5 * 10e-3 * (1.0 + (2.0 * std::f64::consts::PI * x / lambda).cos()) } else { 0.0 };
+    let heave = move |x: f64| {
+        if x.abs() < lambda / 2.0 { 0.5 * 10e-3 * (1.0 + (2.0 * std::f64::consts::PI * x / lambda).cos()) } else { 0.0 }
+    };
     let flat = |_: f64| 0.0;
     type Surface<'a> = &'a dyn Fn(f64) -> f64;
     let cases: [(&str, f64, Surface); 2] = [("uplift 3e5 N", 3e5, &flat), ("heave 10 mm", 0.0, &heave)];
@@ -127,7 +141,9 @@ fn explicit_relaxation_and_implicit_statics_agree() {
         let mut state = ExplicitState::new(u0, vec![0.0; n], 0.0, 0.9 * stable_step(&beam)).unwrap();
         let steps = relax(&beam, &mut state, 1e-8, 500, 3_000_000, |_, f| f.copy_from_slice(&loads)).unwrap();
         let scale = (0..beam.nodes).map(|i| implicit.displacement[2 * i].abs()).fold(0.0, f64::max);
-        let worst = (0..beam.nodes).map(|i| (state.displacement[2 * i] - implicit.displacement[2 * i]).abs()).fold(0.0, f64::max);
+        let worst = (0..beam.nodes)
+            .map(|i| (state.displacement[2 * i] - implicit.displacement[2 * i]).abs())
+            .fold(0.0, f64::max);
         println!("{name}: {steps} steps, largest difference {worst:e} m of {scale:e} m");
         assert!(worst <= 0.02 * scale, "{name}: explicit and implicit differ by {worst} m (2% of {scale} m allowed)");
     }

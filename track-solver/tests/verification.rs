@@ -32,7 +32,8 @@ fn bar_wave_front_arrives_within_one_element_of_l_over_c() {
     let expected_velocity = force / (dx * dx) / (steel.density * c);
     let mut state = ExplicitState::new(vec![0.0; 3 * n], vec![0.0; 3 * n], 0.0, dt).unwrap();
     let (mut t_near, mut t_far) = (None, None);
-    let mean = |s: &ExplicitState, nodes: &[usize]| nodes.iter().map(|&i| s.velocity[3 * i]).sum::<f64>() / nodes.len() as f64;
+    let mean =
+        |s: &ExplicitState, nodes: &[usize]| nodes.iter().map(|&i| s.velocity[3 * i]).sum::<f64>() / nodes.len() as f64;
     while state.time() < 2.0 * 7.5 / c && t_far.is_none() {
         state
             .advance(&solid, 1, Checks::default(), |_, f| {

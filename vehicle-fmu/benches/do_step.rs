@@ -1,8 +1,8 @@
 //! Criterion benchmark of `fmi2DoStep` at a 1e-4 s communication step, called through the FMU's C API in-process.
 //! Results go to docs/benchmarks.md through `cargo xtask bench-report`.
 
-use criterion::{Criterion, criterion_group, criterion_main};
 use crh3_vehicle::fmu::{VehicleFmu, variables};
+use criterion::{Criterion, criterion_group, criterion_main};
 use fmi2_export::{testing, types::*};
 use std::ffi::CString;
 use std::hint::black_box;
@@ -14,8 +14,15 @@ fn instance(book: &testing::LogBook) -> fmi2Component {
     let callbacks = testing::callbacks(book);
     // SAFETY: valid strings and callbacks that outlive the instance (the book lives for the whole benchmark).
     unsafe {
-        let c = crh3_vehicle::fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), std::ptr::null(),
-            &callbacks, FMI2_FALSE, FMI2_FALSE);
+        let c = crh3_vehicle::fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            FMI2_FALSE,
+            FMI2_FALSE,
+        );
         assert!(!c.is_null());
         assert_eq!(crh3_vehicle::fmi2SetupExperiment(c, FMI2_FALSE, 0.0, 0.0, FMI2_FALSE, 0.0), FMI2_OK);
         assert_eq!(crh3_vehicle::fmi2EnterInitializationMode(c), FMI2_OK);
@@ -50,9 +57,14 @@ fn bench(c: &mut Criterion) {
     {
         let inst = instance(&book);
         let table = variables::interface();
-        let inputs: Vec<u32> = table.variables.iter().filter(|v| v.causality == fmi2_export::Causality::Input)
-            .map(|v| v.value_reference).collect();
-        let outputs: Vec<u32> = table.variables.iter().filter(|v| variables::is_output(v)).map(|v| v.value_reference).collect();
+        let inputs: Vec<u32> = table
+            .variables
+            .iter()
+            .filter(|v| v.causality == fmi2_export::Causality::Input)
+            .map(|v| v.value_reference)
+            .collect();
+        let outputs: Vec<u32> =
+            table.variables.iter().filter(|v| variables::is_output(v)).map(|v| v.value_reference).collect();
         let mut u = vec![0.0; inputs.len()];
         for (i, vr) in inputs.iter().enumerate() {
             if table.variables[*vr as usize].name.ends_with(".Fz") {
@@ -67,7 +79,10 @@ fn bench(c: &mut Criterion) {
                 unsafe {
                     assert_eq!(crh3_vehicle::fmi2SetReal(inst, inputs.as_ptr(), inputs.len(), u.as_ptr()), FMI2_OK);
                     assert_eq!(crh3_vehicle::fmi2DoStep(inst, t, h, FMI2_TRUE), FMI2_OK);
-                    assert_eq!(crh3_vehicle::fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()), FMI2_OK);
+                    assert_eq!(
+                        crh3_vehicle::fmi2GetReal(inst, outputs.as_ptr(), outputs.len(), y.as_mut_ptr()),
+                        FMI2_OK
+                    );
                 }
                 t += h;
                 black_box(y[0])

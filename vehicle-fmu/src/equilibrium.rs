@@ -48,7 +48,10 @@ pub fn static_equilibrium(vehicle: &Vehicle) -> Result<(Pose, usize), VehicleErr
             q[suspended[j / 6].index()][j % 6] += step[j];
         }
     }
-    Err(VehicleError::Equilibrium(format!("Newton's method did not reach a residual of {:e} N in 50 iterations", TOLERANCE * weight)))
+    Err(VehicleError::Equilibrium(format!(
+        "Newton's method did not reach a residual of {:e} N in 50 iterations",
+        TOLERANCE * weight
+    )))
 }
 
 #[cfg(test)]

@@ -57,9 +57,7 @@ impl Linearised {
     /// Largest eigenvalue of the symmetric part of M^{-1/2}·A·M^{-1/2}.
     fn max_scaled_eigenvalue(&self, a: &DMatrix<f64>) -> f64 {
         let n = self.mass.len();
-        let s = DMatrix::from_fn(n, n, |i, j| {
-            0.5 * (a[(i, j)] + a[(j, i)]) / (self.mass[i] * self.mass[j]).sqrt()
-        });
+        let s = DMatrix::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]) / (self.mass[i] * self.mass[j]).sqrt());
         SymmetricEigen::new(s).eigenvalues.max()
     }
 

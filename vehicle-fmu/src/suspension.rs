@@ -83,8 +83,14 @@ fn linear_damper(c: f64) -> DamperLaw {
 }
 
 /// A connector between the bodies `upper` and `lower`, each end given as (body, absolute vehicle-frame point).
-fn connector(name: String, (upper, at_upper): (Body, [f64; 3]), (lower, at_lower): (Body, [f64; 3]), pos: &[[f64; 3]; 7],
-    spring: [SpringLaw; 3], damper: [DamperLaw; 3]) -> Connector {
+fn connector(
+    name: String,
+    (upper, at_upper): (Body, [f64; 3]),
+    (lower, at_lower): (Body, [f64; 3]),
+    pos: &[[f64; 3]; 7],
+    spring: [SpringLaw; 3],
+    damper: [DamperLaw; 3],
+) -> Connector {
     let rel = |b: Body, a: [f64; 3]| {
         let c = pos[b.index()];
         [a[0] - c[0], a[1] - c[1], a[2] - c[2]]
@@ -325,7 +331,12 @@ impl Suspension {
                 let at = match groups.iter().position(|g| g.upper == upper && g.lower == lower) {
                     Some(i) => i,
                     None => {
-                        groups.push(Group { upper, lower, linear: [Vec::new(), Vec::new(), Vec::new()], elements: Vec::new() });
+                        groups.push(Group {
+                            upper,
+                            lower,
+                            linear: [Vec::new(), Vec::new(), Vec::new()],
+                            elements: Vec::new(),
+                        });
                         groups.len() - 1
                     }
                 };
@@ -449,7 +460,12 @@ mod tests {
             c.add_forces(&q, &v, &mut f2);
             for b in 0..7 {
                 for a in 0..6 {
-                    assert!((f1[b][a] - f2[b][a]).abs() <= 1e-9 * (1.0 + f1[b][a].abs()), "{b} {a}: {} vs {}", f1[b][a], f2[b][a]);
+                    assert!(
+                        (f1[b][a] - f2[b][a]).abs() <= 1e-9 * (1.0 + f1[b][a].abs()),
+                        "{b} {a}: {} vs {}",
+                        f1[b][a],
+                        f2[b][a]
+                    );
                 }
             }
         }

@@ -65,7 +65,15 @@ fn every_forbidden_call_in_each_state_is_an_error_with_a_logged_reason() {
         }),
         ("fmi2SetString", |i| unsafe { fmu::fmi2SetString(i.c, std::ptr::null(), 0, std::ptr::null()) }),
         ("fmi2GetDirectionalDerivative", |i| unsafe {
-            fmu::fmi2GetDirectionalDerivative(i.c, std::ptr::null(), 0, std::ptr::null(), 0, std::ptr::null(), std::ptr::null_mut())
+            fmu::fmi2GetDirectionalDerivative(
+                i.c,
+                std::ptr::null(),
+                0,
+                std::ptr::null(),
+                0,
+                std::ptr::null(),
+                std::ptr::null_mut(),
+            )
         }),
         ("fmi2SetRealInputDerivatives", |i| unsafe {
             fmu::fmi2SetRealInputDerivatives(i.c, std::ptr::null(), 0, std::ptr::null(), std::ptr::null())
@@ -78,48 +86,105 @@ fn every_forbidden_call_in_each_state_is_an_error_with_a_logged_reason() {
     // (state name, how to reach it, calls forbidden there)
     type Reach = fn() -> Inst;
     let states: Vec<(&str, Reach, Vec<&str>)> = vec![
-        ("Instantiated", || Inst::new("a"), vec![
-            "fmi2ExitInitializationMode", "fmi2DoStep", "fmi2Terminate", "fmi2CancelStep", "fmi2GetReal",
-            "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2GetDirectionalDerivative",
-            "fmi2GetRealOutputDerivatives", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-            "fmi2GetBooleanStatus", "fmi2GetStringStatus",
-        ]),
-        ("InitializationMode", || {
-            let i = Inst::new("b");
-            assert_eq!(i.setup(), FMI2_OK);
-            assert_eq!(unsafe { fmu::fmi2EnterInitializationMode(i.c) }, FMI2_OK);
-            i
-        }, vec![
-            "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2DoStep", "fmi2Terminate", "fmi2CancelStep",
-            "fmi2GetRealOutputDerivatives", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-            "fmi2GetBooleanStatus", "fmi2GetStringStatus",
-        ]),
-        ("StepComplete", || Inst::stepping("c"), vec![
-            "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2CancelStep",
-        ]),
-        ("Terminated", || {
-            let i = Inst::stepping("d");
-            assert_eq!(unsafe { fmu::fmi2Terminate(i.c) }, FMI2_OK);
-            i
-        }, vec![
-            "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2DoStep",
-            "fmi2Terminate", "fmi2CancelStep", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
-            "fmi2SetRealInputDerivatives",
-        ]),
-        ("Error", || {
-            // Jointly inconsistent parameters make initialisation fail: the instance is in the error state.
-            let i = Inst::new("e");
-            assert_eq!(i.set("geometry.secondary_top_height", 0.5), FMI2_OK);
-            assert_eq!(i.setup(), FMI2_OK);
-            assert_eq!(unsafe { fmu::fmi2EnterInitializationMode(i.c) }, FMI2_OK);
-            assert_eq!(unsafe { fmu::fmi2ExitInitializationMode(i.c) }, FMI2_ERROR);
-            i
-        }, vec![
-            "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2DoStep",
-            "fmi2Terminate", "fmi2CancelStep", "fmi2SetReal", "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString",
-            "fmi2SetRealInputDerivatives", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
-            "fmi2GetBooleanStatus", "fmi2GetStringStatus",
-        ]),
+        (
+            "Instantiated",
+            || Inst::new("a"),
+            vec![
+                "fmi2ExitInitializationMode",
+                "fmi2DoStep",
+                "fmi2Terminate",
+                "fmi2CancelStep",
+                "fmi2GetReal",
+                "fmi2GetInteger",
+                "fmi2GetBoolean",
+                "fmi2GetString",
+                "fmi2GetDirectionalDerivative",
+                "fmi2GetRealOutputDerivatives",
+                "fmi2GetStatus",
+                "fmi2GetRealStatus",
+                "fmi2GetIntegerStatus",
+                "fmi2GetBooleanStatus",
+                "fmi2GetStringStatus",
+            ],
+        ),
+        (
+            "InitializationMode",
+            || {
+                let i = Inst::new("b");
+                assert_eq!(i.setup(), FMI2_OK);
+                assert_eq!(unsafe { fmu::fmi2EnterInitializationMode(i.c) }, FMI2_OK);
+                i
+            },
+            vec![
+                "fmi2SetupExperiment",
+                "fmi2EnterInitializationMode",
+                "fmi2DoStep",
+                "fmi2Terminate",
+                "fmi2CancelStep",
+                "fmi2GetRealOutputDerivatives",
+                "fmi2GetStatus",
+                "fmi2GetRealStatus",
+                "fmi2GetIntegerStatus",
+                "fmi2GetBooleanStatus",
+                "fmi2GetStringStatus",
+            ],
+        ),
+        (
+            "StepComplete",
+            || Inst::stepping("c"),
+            vec!["fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2CancelStep"],
+        ),
+        (
+            "Terminated",
+            || {
+                let i = Inst::stepping("d");
+                assert_eq!(unsafe { fmu::fmi2Terminate(i.c) }, FMI2_OK);
+                i
+            },
+            vec![
+                "fmi2SetupExperiment",
+                "fmi2EnterInitializationMode",
+                "fmi2ExitInitializationMode",
+                "fmi2DoStep",
+                "fmi2Terminate",
+                "fmi2CancelStep",
+                "fmi2SetReal",
+                "fmi2SetInteger",
+                "fmi2SetBoolean",
+                "fmi2SetString",
+                "fmi2SetRealInputDerivatives",
+            ],
+        ),
+        (
+            "Error",
+            || {
+                // Jointly inconsistent parameters make initialisation fail: the instance is in the error state.
+                let i = Inst::new("e");
+                assert_eq!(i.set("geometry.secondary_top_height", 0.5), FMI2_OK);
+                assert_eq!(i.setup(), FMI2_OK);
+                assert_eq!(unsafe { fmu::fmi2EnterInitializationMode(i.c) }, FMI2_OK);
+                assert_eq!(unsafe { fmu::fmi2ExitInitializationMode(i.c) }, FMI2_ERROR);
+                i
+            },
+            vec![
+                "fmi2SetupExperiment",
+                "fmi2EnterInitializationMode",
+                "fmi2ExitInitializationMode",
+                "fmi2DoStep",
+                "fmi2Terminate",
+                "fmi2CancelStep",
+                "fmi2SetReal",
+                "fmi2SetInteger",
+                "fmi2SetBoolean",
+                "fmi2SetString",
+                "fmi2SetRealInputDerivatives",
+                "fmi2GetStatus",
+                "fmi2GetRealStatus",
+                "fmi2GetIntegerStatus",
+                "fmi2GetBooleanStatus",
+                "fmi2GetStringStatus",
+            ],
+        ),
     ];
     let mut checked = 0;
     for (state, reach, forbidden) in states {
@@ -174,18 +239,43 @@ fn instantiate_checks_guid_type_and_logger() {
     let wrong = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     // SAFETY: valid strings and callbacks.
     unsafe {
-        let c = fmu::fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, wrong.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let c =
+            fmu::fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, wrong.as_ptr(), std::ptr::null(), &callbacks, 0, 0);
         assert!(c.is_null());
         assert!(book.errors().last().unwrap().contains("does not match"));
-        let c = fmu::fmi2Instantiate(name.as_ptr(), FMI2_MODEL_EXCHANGE, support::guid().as_ptr(), std::ptr::null(), &callbacks, 0, 0);
+        let c = fmu::fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_MODEL_EXCHANGE,
+            support::guid().as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            0,
+        );
         assert!(c.is_null());
         assert!(book.errors().last().unwrap().contains("co-simulation FMU only"));
         let mut no_logger = callbacks;
         no_logger.logger = None;
-        let c = fmu::fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, support::guid().as_ptr(), std::ptr::null(), &no_logger, 0, 0);
+        let c = fmu::fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            support::guid().as_ptr(),
+            std::ptr::null(),
+            &no_logger,
+            0,
+            0,
+        );
         assert!(c.is_null());
         let uri = CString::new("file:/tmp/some%20dir/resources").unwrap();
-        let c = fmu::fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, support::guid().as_ptr(), uri.as_ptr(), &callbacks, 0, 0);
+        let c = fmu::fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            support::guid().as_ptr(),
+            uri.as_ptr(),
+            &callbacks,
+            0,
+            0,
+        );
         assert!(!c.is_null());
         fmu::fmi2FreeInstance(c);
     }
@@ -193,10 +283,7 @@ fn instantiate_checks_guid_type_and_logger() {
         fmi2_export::api::resource_dir_from_uri("file:///tmp/some%20dir/resources").unwrap(),
         std::path::PathBuf::from("/tmp/some dir/resources")
     );
-    assert_eq!(
-        fmi2_export::api::resource_dir_from_uri("file:/tmp/r").unwrap(),
-        std::path::PathBuf::from("/tmp/r")
-    );
+    assert_eq!(fmi2_export::api::resource_dir_from_uri("file:/tmp/r").unwrap(), std::path::PathBuf::from("/tmp/r"));
     assert!(fmi2_export::api::resource_dir_from_uri("http://example.org/r").is_err());
 }
 
@@ -264,7 +351,11 @@ fn static_wheel_loads_hold_every_body_still_for_two_seconds() {
         .iter()
         .flat_map(|w| [format!("{w}.ay"), format!("{w}.az")])
         .chain(["centre", "front", "rear"].iter().flat_map(|p| [format!("carbody.az_{p}"), format!("carbody.ay_{p}")]))
-        .chain(["bogie1", "bogie2"].iter().flat_map(|b| ["ay", "az", "aroll", "apitch", "ayaw"].map(|a| format!("{b}.{a}"))))
+        .chain(
+            ["bogie1", "bogie2"]
+                .iter()
+                .flat_map(|b| ["ay", "az", "aroll", "apitch", "ayaw"].map(|a| format!("{b}.{a}"))),
+        )
         .collect();
     let h = 1e-3;
     let mut worst: f64 = 0.0;

@@ -5,8 +5,8 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use wheel_rail::contact::ContactModel;
-use wheel_rail::creepage::{Side, WheelsetMotion};
 use wheel_rail::contact_table::{ProfilePair, contact_table};
+use wheel_rail::creepage::{Side, WheelsetMotion};
 use wheel_rail::geometry::{LinearGeometry, TabulatedGeometry};
 use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
 use wheel_rail::saturation::Friction;
@@ -19,16 +19,33 @@ fn bench(c: &mut Criterion) {
         friction: Friction::new(0.3).unwrap(),
     };
     let delta = model.hertz.compression_at(78_480.0);
-    let motion = WheelsetMotion { speed: 83.33, spin: 83.33 / 0.46, lateral_rate: 0.01, yaw: 2e-4, yaw_rate: 1e-3, ..Default::default() };
+    let motion = WheelsetMotion {
+        speed: 83.33,
+        spin: 83.33 / 0.46,
+        lateral_rate: 0.01,
+        yaw: 2e-4,
+        yaw_rate: 1e-3,
+        ..Default::default()
+    };
     let mut group = c.benchmark_group("wheel_rail");
     group.bench_function("one_wheel_contact", |b| {
         b.iter(|| {
             model
-                .evaluate(Side::Left, black_box(0.002), black_box(delta), black_box(0.0), black_box(&motion), (0.0, 0.0))
+                .evaluate(
+                    Side::Left,
+                    black_box(0.002),
+                    black_box(delta),
+                    black_box(0.0),
+                    black_box(&motion),
+                    (0.0, 0.0),
+                )
                 .map(|r| r.force[2])
         })
     });
-    let pair = ProfilePair::manchester_benchmark(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles")).unwrap();
+    let pair = ProfilePair::manchester_benchmark(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles"),
+    )
+    .unwrap();
     let tabulated = ContactModel {
         geometry: TabulatedGeometry::new(contact_table(&pair, 0.010, 0.0001).unwrap()).unwrap(),
         hertz: model.hertz,
@@ -38,7 +55,14 @@ fn bench(c: &mut Criterion) {
     group.bench_function("one_wheel_contact_s1002_uic60", |b| {
         b.iter(|| {
             tabulated
-                .evaluate(Side::Left, black_box(0.002), black_box(delta), black_box(0.0), black_box(&motion), (0.0, 0.0))
+                .evaluate(
+                    Side::Left,
+                    black_box(0.002),
+                    black_box(delta),
+                    black_box(0.0),
+                    black_box(&motion),
+                    (0.0, 0.0),
+                )
                 .map(|r| r.force[2])
         })
     });

@@ -51,7 +51,8 @@ pub fn by_integration(rows: &[ContactRow], amplitude: f64) -> Result<f64, WheelR
         let (k2y, k2v) = (v + 0.5 * h * k1v, accel(y + 0.5 * h * k1y));
         let (k3y, k3v) = (v + 0.5 * h * k2v, accel(y + 0.5 * h * k2y));
         let (k4y, k4v) = (v + h * k3v, accel(y + h * k3y));
-        let (ny, nv) = (y + h / 6.0 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y), v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v));
+        let (ny, nv) =
+            (y + h / 6.0 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y), v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v));
         if v < 0.0 && nv >= 0.0 {
             // y′ back to zero: half a wavelength; interpolate the crossing within the step.
             let half = s + h * (-v) / (nv - v);
@@ -97,7 +98,13 @@ mod tests {
         (-100..=100)
             .map(|k| {
                 let y = k as f64 * 1e-4;
-                ContactRow { lateral: y, roll: 0.0, centre_height: 0.0, left: wheel(0.46 + gamma * y), right: wheel(0.46 - gamma * y) }
+                ContactRow {
+                    lateral: y,
+                    roll: 0.0,
+                    centre_height: 0.0,
+                    left: wheel(0.46 + gamma * y),
+                    right: wheel(0.46 - gamma * y),
+                }
             })
             .collect()
     }
@@ -121,7 +128,9 @@ mod tests {
     #[test]
     fn s1002_on_uic60_equivalent_conicity_report() {
         let rows = contact_table(&benchmark_pair(), 0.010, 0.0001).unwrap();
-        let mut table = String::from("| amplitude ŷ [mm] | γe, EN 15302 integration [1] | γe, harmonic linearisation [1] | Δr(ŷ) [mm] |\n|---|---|---|---|\n");
+        let mut table = String::from(
+            "| amplitude ŷ [mm] | γe, EN 15302 integration [1] | γe, harmonic linearisation [1] | Δr(ŷ) [mm] |\n|---|---|---|---|\n",
+        );
         let mut at3 = 0.0;
         for a_mm in [1.0, 2.0, 3.0, 4.0, 5.0, 6.0] {
             let a = a_mm * 1e-3;
@@ -130,7 +139,8 @@ mod tests {
             if a_mm == 3.0 {
                 at3 = gi;
             }
-            table += &format!("| {a_mm:.0} | {gi:.4} | {gh:.4} | {:.4} |\n", radius_difference(&rows, a).unwrap() * 1e3);
+            table +=
+                &format!("| {a_mm:.0} | {gi:.4} | {gh:.4} | {:.4} |\n", radius_difference(&rows, a).unwrap() * 1e3);
         }
         let report = format!(
             "# Equivalent conicity of S1002 on UIC60 1:40\n\nWritten by `UPDATE_DOCS=1 cargo test -p wheel-rail conicity` \

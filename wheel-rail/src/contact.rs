@@ -66,7 +66,12 @@ impl<G: ContactGeometry> ContactModel<G> {
             };
             let e = ellipse(n, &radii, &self.material, &self.material)?;
             let c = coefficients(e.rolling, e.lateral, self.material.poisson)?;
-            let f = CreepCoefficients::new(e.rolling, e.lateral, shear_modulus(self.material.young, self.material.poisson), &c);
+            let f = CreepCoefficients::new(
+                e.rolling,
+                e.lateral,
+                shear_modulus(self.material.young, self.material.poisson),
+                &c,
+            );
             self.friction.saturate(f.forces(xi.longitudinal, xi.lateral, xi.spin), n)
         } else {
             (0.0, 0.0, 0.0)
@@ -121,7 +126,8 @@ mod tests {
     /// 1:40 contact angle, and the two lateral components cancel.
     #[test]
     fn real_profile_contacts_balance_for_the_centred_wheelset() {
-        let rows = crate::contact_table::contact_table(&crate::contact_table::tests::benchmark_pair(), 0.005, 0.0005).unwrap();
+        let rows =
+            crate::contact_table::contact_table(&crate::contact_table::tests::benchmark_pair(), 0.005, 0.0005).unwrap();
         let m = ContactModel {
             geometry: crate::geometry::TabulatedGeometry::new(rows).unwrap(),
             hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),

@@ -129,7 +129,11 @@ impl<'a> Placed<'a> {
         positive("back-to-back distance [m]", pair.back_to_back)?;
         positive("wheel radius at the tread datum [m]", pair.nominal_radius)?;
         if pair.wheel.kind != ProfileKind::Wheel || pair.rail.kind != ProfileKind::Rail {
-            return Err(WheelRailError::InvalidParameter { name: "profile kinds (wheel, rail)", value: f64::NAN, range: "a wheel and a rail" });
+            return Err(WheelRailError::InvalidParameter {
+                name: "profile kinds (wheel, rail)",
+                value: f64::NAN,
+                range: "a wheel and a rail",
+            });
         }
         let (lo, hi) = pair.wheel.range();
         let n = ((hi - lo) / 1e-4).floor() as usize;
@@ -188,7 +192,12 @@ impl<'a> Placed<'a> {
 /// rails, and the vertical clearance [m] left at that pose with the wheelset centre at the z = 0 level of the rail
 /// profiles (negative: the wheel would sink into the rail by that much) — the entry of a table over (y, φ) for a track
 /// whose rails move and roll on their own.
-pub fn wheel_contact(pair: &ProfilePair, side: crate::creepage::Side, y: f64, roll: f64) -> Result<(WheelContact, f64), WheelRailError> {
+pub fn wheel_contact(
+    pair: &ProfilePair,
+    side: crate::creepage::Side,
+    y: f64,
+    roll: f64,
+) -> Result<(WheelContact, f64), WheelRailError> {
     let placed = Placed::new(pair)?;
     let s = side.sign();
     let (gap, u) = placed.gap(s, y, roll).ok_or(WheelRailError::InvalidParameter {
@@ -204,7 +213,11 @@ pub type WheelPairContact = [(WheelContact, f64); 2];
 
 /// A table over lateral displacement and roll: `grid[i][j]` is the (left, right) contact and clearance at
 /// `lateral[i]`, `roll[j]` ([`wheel_contact`]).
-pub fn contact_grid(pair: &ProfilePair, lateral: &[f64], roll: &[f64]) -> Result<Vec<Vec<WheelPairContact>>, WheelRailError> {
+pub fn contact_grid(
+    pair: &ProfilePair,
+    lateral: &[f64],
+    roll: &[f64],
+) -> Result<Vec<Vec<WheelPairContact>>, WheelRailError> {
     use crate::creepage::Side;
     lateral
         .iter()
@@ -228,14 +241,22 @@ pub fn contact_table(pair: &ProfilePair, y_max: f64, step: f64) -> Result<Vec<Co
         // (left − right minimum gap [m], left and right (gap [m], wheel coordinate [m]))
         type Difference = (f64, (f64, f64), (f64, f64));
         let difference = |phi: f64| -> Result<Difference, WheelRailError> {
-            let miss = || WheelRailError::InvalidParameter { name: "wheelset lateral displacement [m]", value: y, range: "where both wheels lie over their rails" };
+            let miss = || WheelRailError::InvalidParameter {
+                name: "wheelset lateral displacement [m]",
+                value: y,
+                range: "where both wheels lie over their rails",
+            };
             let l = placed.gap(1.0, y, phi).ok_or_else(miss)?;
             let r = placed.gap(-1.0, y, phi).ok_or_else(miss)?;
             Ok((l.0 - r.0, l, r))
         };
         let (mut lo, mut hi) = (-0.05, 0.05);
         if difference(lo)?.0 > 0.0 || difference(hi)?.0 < 0.0 {
-            return Err(WheelRailError::InvalidParameter { name: "wheelset lateral displacement [m]", value: y, range: "a displacement where a roll of ±0.05 rad brings both wheels onto their rails" });
+            return Err(WheelRailError::InvalidParameter {
+                name: "wheelset lateral displacement [m]",
+                value: y,
+                range: "a displacement where a roll of ±0.05 rad brings both wheels onto their rails",
+            });
         }
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
@@ -259,7 +280,10 @@ pub(crate) mod tests {
     use super::*;
 
     pub(crate) fn benchmark_pair() -> ProfilePair {
-        ProfilePair::manchester_benchmark(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles")).unwrap()
+        ProfilePair::manchester_benchmark(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles"),
+        )
+        .unwrap()
     }
 
     /// S1002 on UIC60 1:40, 1435 mm gauge, 1360 mm back-to-back: symmetric for the centred wheelset, rolling-radius
@@ -273,14 +297,23 @@ pub(crate) mod tests {
         assert!((centre.left.contact_angle - centre.right.contact_angle).abs() < 1e-9);
         assert!((centre.left.track_position + centre.right.track_position).abs() < 1e-9);
         for (a, b) in rows.iter().zip(rows.iter().rev()) {
-            assert!((a.radius_difference() + b.radius_difference()).abs() < 1e-9, "antisymmetric Δr at y = {}", a.lateral);
+            assert!(
+                (a.radius_difference() + b.radius_difference()).abs() < 1e-9,
+                "antisymmetric Δr at y = {}",
+                a.lateral
+            );
         }
         let mut previous = 0.0;
         for r in rows.iter().filter(|r| r.lateral >= 0.0) {
             if r.left.contact_angle > 0.6 {
                 break; // flange contact
             }
-            assert!(r.radius_difference() >= previous - 1e-7, "Δr falls at y = {}: {} < {previous}", r.lateral, r.radius_difference());
+            assert!(
+                r.radius_difference() >= previous - 1e-7,
+                "Δr falls at y = {}: {} < {previous}",
+                r.lateral,
+                r.radius_difference()
+            );
             previous = r.radius_difference();
         }
         assert!(previous > 0.0);

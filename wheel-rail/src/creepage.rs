@@ -93,7 +93,8 @@ pub fn creepages(m: &WheelsetMotion, c: &ContactPoint, rail_velocity: (f64, f64)
     let (wy, wz) = (m.spin, m.yaw_rate);
     // ω × r_c with r_c = (0, yc, −r)
     let cross = (wy * (-r) - wz * yc, -wx * (-r), wx * yc);
-    let rel = (m.speed + cross.0, m.lateral_rate + cross.1 - rail_velocity.0, m.vertical_rate + cross.2 - rail_velocity.1);
+    let rel =
+        (m.speed + cross.0, m.lateral_rate + cross.1 - rail_velocity.0, m.vertical_rate + cross.2 - rail_velocity.1);
     Ok(Creepages {
         longitudinal: rel.0 / m.speed,
         lateral: (rel.1 * cos_d + rel.2 * s * sin_d) / m.speed,

@@ -60,7 +60,12 @@ impl LinearGeometry {
     /// The CRH3 wheelset's geometry (r0 = 0.46 m, b0 = 0.7465 m, wheel-profile radius 0.50 m, rail crown 0.30 m; see
     /// the module documentation) with the given conicity [1], tread contact angle [rad], flange clearance [m] and
     /// flange stiffness [N/m], validated.
-    pub fn crh3(conicity: f64, contact_angle: f64, flange_clearance: f64, flange_stiffness: f64) -> Result<Self, WheelRailError> {
+    pub fn crh3(
+        conicity: f64,
+        contact_angle: f64,
+        flange_clearance: f64,
+        flange_stiffness: f64,
+    ) -> Result<Self, WheelRailError> {
         LinearGeometry {
             rolling_radius: 0.46,
             half_base: 0.7465,
@@ -80,7 +85,11 @@ impl LinearGeometry {
         positive("half base b0 [m]", self.half_base)?;
         non_negative("equivalent conicity λ", self.conicity)?;
         if !(self.contact_angle.is_finite() && self.contact_angle.abs() < std::f64::consts::FRAC_PI_2) {
-            return Err(WheelRailError::InvalidParameter { name: "contact angle δ0 [rad]", value: self.contact_angle, range: "|δ0| < π/2" });
+            return Err(WheelRailError::InvalidParameter {
+                name: "contact angle δ0 [rad]",
+                value: self.contact_angle,
+                range: "|δ0| < π/2",
+            });
         }
         non_negative("flange clearance [m]", self.flange_clearance)?;
         non_negative("flange stiffness [N/m]", self.flange_stiffness)?;
@@ -90,7 +99,6 @@ impl LinearGeometry {
         }
         Ok(self)
     }
-
 }
 
 impl ContactGeometry for LinearGeometry {
@@ -125,7 +133,11 @@ impl TabulatedGeometry {
     /// From a contact table with uniform steps (as [`crate::contact_table::contact_table`] makes).
     pub fn new(rows: Vec<crate::contact_table::ContactRow>) -> Result<Self, WheelRailError> {
         if rows.len() < 2 {
-            return Err(WheelRailError::InvalidParameter { name: "contact table rows", value: rows.len() as f64, range: "≥ 2" });
+            return Err(WheelRailError::InvalidParameter {
+                name: "contact table rows",
+                value: rows.len() as f64,
+                range: "≥ 2",
+            });
         }
         let step = rows[1].lateral - rows[0].lateral;
         positive("contact table step [m]", step)?;
@@ -193,14 +205,18 @@ mod tests {
 
     #[test]
     fn tabulated_geometry_reproduces_its_rows_and_interpolates() {
-        let rows = crate::contact_table::contact_table(&crate::contact_table::tests::benchmark_pair(), 0.004, 0.001).unwrap();
+        let rows =
+            crate::contact_table::contact_table(&crate::contact_table::tests::benchmark_pair(), 0.004, 0.001).unwrap();
         let t = TabulatedGeometry::new(rows.clone()).unwrap();
         let at = t.wheel(Side::Left, 0.002);
         assert!((at.point.rolling_radius - rows[6].left.rolling_radius).abs() < 1e-15);
         let mid = t.wheel(Side::Right, 0.0025).point.rolling_radius;
         let expected = 0.5 * (rows[6].right.rolling_radius + rows[7].right.rolling_radius);
         assert!((mid - expected).abs() < 1e-12);
-        assert!(t.wheel(Side::Left, 0.0).point.lateral_offset > 0.7 && t.wheel(Side::Right, 0.0).point.lateral_offset < -0.7);
+        assert!(
+            t.wheel(Side::Left, 0.0).point.lateral_offset > 0.7
+                && t.wheel(Side::Right, 0.0).point.lateral_offset < -0.7
+        );
         assert!(TabulatedGeometry::new(rows[..1].to_vec()).is_err());
     }
 

@@ -27,7 +27,11 @@ impl CosineHeave {
     /// A heave of amplitude f0 [m] (paper: 10 mm), wavelength L [m] (paper: 5, 10, 20 m) and crest position [m].
     pub fn new(amplitude: f64, wavelength: f64, crest: f64) -> Result<Self, WheelRailError> {
         if !crest.is_finite() {
-            return Err(WheelRailError::InvalidParameter { name: "heave crest position [m]", value: crest, range: "finite" });
+            return Err(WheelRailError::InvalidParameter {
+                name: "heave crest position [m]",
+                value: crest,
+                range: "finite",
+            });
         }
         Ok(Self {
             amplitude: non_negative("heave amplitude f0 [m]", amplitude)?,
@@ -148,7 +152,9 @@ mod tests {
 
     #[test]
     fn heaves_add_and_measured_profiles_interpolate() {
-        let line = HeaveLine { heaves: vec![CosineHeave::new(0.01, 5.0, 10.0).unwrap(), CosineHeave::new(0.02, 10.0, 30.0).unwrap()] };
+        let line = HeaveLine {
+            heaves: vec![CosineHeave::new(0.01, 5.0, 10.0).unwrap(), CosineHeave::new(0.02, 10.0, 30.0).unwrap()],
+        };
         assert_eq!(line.elevation(10.0), 0.01);
         assert_eq!(line.elevation(30.0), 0.02);
         let m = MeasuredHeave::new(vec![0.0, 1.0, 3.0], vec![0.0, 0.002, 0.0]).unwrap();

@@ -120,7 +120,11 @@ impl Elastic {
     fn compliance(&self) -> Result<f64, WheelRailError> {
         positive("Young's modulus [Pa]", self.young)?;
         if !(self.poisson >= 0.0 && self.poisson < 0.5) {
-            return Err(WheelRailError::InvalidParameter { name: "Poisson's ratio", value: self.poisson, range: "in [0, 0.5)" });
+            return Err(WheelRailError::InvalidParameter {
+                name: "Poisson's ratio",
+                value: self.poisson,
+                range: "in [0, 0.5)",
+            });
         }
         Ok((1.0 - self.poisson * self.poisson) / (std::f64::consts::PI * self.young))
     }
@@ -189,7 +193,13 @@ pub fn ellipse(force: f64, radii: &Radii, wheel: &Elastic, rail: &Elastic) -> Re
     let wp = match radii.wheel_profile {
         None => 0.0,
         Some(r) if r.is_finite() && r != 0.0 => 1.0 / r,
-        Some(r) => return Err(WheelRailError::InvalidParameter { name: "wheel profile radius [m]", value: r, range: "finite and ≠ 0" }),
+        Some(r) => {
+            return Err(WheelRailError::InvalidParameter {
+                name: "wheel profile radius [m]",
+                value: r,
+                range: "finite and ≠ 0",
+            });
+        }
     };
     let a_curv = 0.5 / rw;
     let b_curv = 0.5 * (wp + 1.0 / rr);
@@ -202,10 +212,17 @@ pub fn ellipse(force: f64, radii: &Radii, wheel: &Elastic, rail: &Elastic) -> Re
     }
     let theta = ((b_curv - a_curv).abs() / (a_curv + b_curv)).acos().to_degrees();
     let (m, n) = hertz_coefficients(theta)?;
-    let c = (3.0 * std::f64::consts::PI * force * (wheel.compliance()? + rail.compliance()?) / (4.0 * (a_curv + b_curv))).cbrt();
+    let c = (3.0 * std::f64::consts::PI * force * (wheel.compliance()? + rail.compliance()?)
+        / (4.0 * (a_curv + b_curv)))
+        .cbrt();
     // The larger semi-axis lies along the smaller relative curvature.
     let (rolling, lateral) = if a_curv <= b_curv { (m * c, n * c) } else { (n * c, m * c) };
-    Ok(Ellipse { rolling, lateral, theta, peak_pressure: 3.0 * force / (2.0 * std::f64::consts::PI * rolling * lateral) })
+    Ok(Ellipse {
+        rolling,
+        lateral,
+        theta,
+        peak_pressure: 3.0 * force / (2.0 * std::f64::consts::PI * rolling * lateral),
+    })
 }
 
 #[cfg(test)]

@@ -73,7 +73,11 @@ fn bin_power(spectrum: &dyn Spectrum, component: Component, f: f64, width: f64, 
 
 fn check(s: &Sampling) -> Result<(), WheelRailError> {
     if s.points < 2 {
-        return Err(WheelRailError::InvalidParameter { name: "number of points", value: s.points as f64, range: "≥ 2" });
+        return Err(WheelRailError::InvalidParameter {
+            name: "number of points",
+            value: s.points as f64,
+            range: "≥ 2",
+        });
     }
     crate::error::positive("sample spacing [m]", s.spacing)?;
     if let Method::Harmonic { bin_width } = s.method {
@@ -163,11 +167,13 @@ impl RailIrregularity {
 
     /// Write CSV: x and the four rail irregularities, units in the header.
     pub fn write_csv(&self, path: &Path) -> Result<(), WheelRailError> {
-        let fail = |e: &dyn std::fmt::Display| WheelRailError::File { path: path.display().to_string(), why: e.to_string() };
+        let fail =
+            |e: &dyn std::fmt::Display| WheelRailError::File { path: path.display().to_string(), why: e.to_string() };
         let mut w = csv::Writer::from_path(path).map_err(|e| fail(&e))?;
         w.write_record(HEADER).map_err(|e| fail(&e))?;
         for i in 0..self.x.len() {
-            let row = [self.x[i], self.vertical_left[i], self.vertical_right[i], self.lateral_left[i], self.lateral_right[i]];
+            let row =
+                [self.x[i], self.vertical_left[i], self.vertical_right[i], self.lateral_left[i], self.lateral_right[i]];
             w.write_record(row.iter().map(|v| format!("{v:e}"))).map_err(|e| fail(&e))?;
         }
         w.flush().map_err(|e| fail(&e))
@@ -182,7 +188,9 @@ impl RailIrregularity {
             let rec = rec.map_err(|e| fail(e.to_string()))?;
             for (k, col) in cols.iter_mut().enumerate() {
                 let v = rec.get(k).and_then(|s| s.trim().parse::<f64>().ok()).filter(|v| v.is_finite());
-                col.push(v.ok_or_else(|| fail(format!("row {}: column {} ({}) is not a finite number", i + 1, k + 1, HEADER[k])))?);
+                col.push(v.ok_or_else(|| {
+                    fail(format!("row {}: column {} ({}) is not a finite number", i + 1, k + 1, HEADER[k]))
+                })?);
             }
         }
         if let Some(i) = (1..cols[0].len()).find(|&i| cols[0][i] <= cols[0][i - 1]) {
@@ -240,7 +248,10 @@ mod tests {
                     .map(|k| 2.0 * spectrum[k].norm_sqr() * s.spacing / n as f64 * df)
                     .sum();
                 let expected = variance(&ChineseBallastless, Component::Vertical, &Band { f_min: lo, f_max: hi });
-                assert!((measured / expected - 1.0).abs() < 0.10, "{method:?} octave {lo}–{hi}: {measured} vs {expected}");
+                assert!(
+                    (measured / expected - 1.0).abs() < 0.10,
+                    "{method:?} octave {lo}–{hi}: {measured} vs {expected}"
+                );
                 lo = hi;
             }
         }

@@ -136,7 +136,12 @@ impl CreepCoefficients {
     /// From semi-axes a, b [m], shear modulus `shear` [Pa] and the coefficients.
     pub fn new(a: f64, b: f64, shear: f64, c: &KalkerCoefficients) -> Self {
         let ab = a * b;
-        Self { f11: shear * ab * c.c11, f22: shear * ab * c.c22, f23: shear * ab * ab.sqrt() * c.c23, f33: shear * ab * ab * c.c33 }
+        Self {
+            f11: shear * ab * c.c11,
+            f22: shear * ab * c.c22,
+            f23: shear * ab * ab.sqrt() * c.c23,
+            f33: shear * ab * ab * c.c33,
+        }
     }
 
     /// Linear creep forces (Tx [N], Ty [N], Mz [N·m]) for creepages ξx, ξy [1] and spin ξsp [1/m].
@@ -169,7 +174,9 @@ mod tests {
         assert!((c33 / 1.00 - 1.0).abs() < 0.01, "C33 = {c33}");
         let g = shear_modulus(2.06e11, 0.3);
         let f = CreepCoefficients::new(a, b, g, &KalkerCoefficients { c33, ..c });
-        for (got, want, what) in [(f.f11, 12.2e6, "f11"), (f.f22, 11.0e6, "f22"), (f.f23, 28.7e3, "f23"), (f.f33, 88.0, "f33")] {
+        for (got, want, what) in
+            [(f.f11, 12.2e6, "f11"), (f.f22, 11.0e6, "f22"), (f.f23, 28.7e3, "f23"), (f.f33, 88.0, "f33")]
+        {
             assert!((got / want - 1.0).abs() < 0.01, "{what} = {got}, sheet {want}");
         }
     }

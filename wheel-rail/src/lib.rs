@@ -1,8 +1,8 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
 
-pub mod contact;
 pub mod conicity;
+pub mod contact;
 pub mod contact_table;
 pub mod creepage;
 pub mod error;

@@ -68,7 +68,8 @@ impl Profile {
     /// Read a SIMPACK `.prw`/`.prr` file, or a plain two-column file (mm) for any other extension.
     pub fn read(path: &Path) -> Result<Self, WheelRailError> {
         let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| WheelRailError::File { path: origin.clone(), why: e.to_string() })?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| WheelRailError::File { path: origin.clone(), why: e.to_string() })?;
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("").to_ascii_lowercase();
         match ext.as_str() {
             "prw" | "prr" => Self::parse_simpack(&text, &origin),
@@ -92,7 +93,10 @@ impl Profile {
             Some("0") => ProfileKind::Rail,
             other => return Err(fail(format!("header type = {other:?}; expected 0 (rail) or 1 (wheel)"))),
         };
-        let factor: f64 = setting("units.len.f").map(|v| v.parse().map_err(|_| fail(format!("units.len.f = {v:?} is not a number")))).transpose()?.unwrap_or(1.0);
+        let factor: f64 = setting("units.len.f")
+            .map(|v| v.parse().map_err(|_| fail(format!("units.len.f = {v:?} is not a number"))))
+            .transpose()?
+            .unwrap_or(1.0);
         if !(factor.is_finite() && factor > 0.0) {
             return Err(fail(format!("units.len.f = {factor} must be > 0")));
         }
@@ -118,7 +122,12 @@ impl Profile {
             let mut next = || fields.next().and_then(|s| s.parse::<f64>().ok());
             match (next(), next()) {
                 (Some(y), Some(z)) => points.push((y / factor, z / factor)),
-                _ => return Err(WheelRailError::File { path: origin.into(), why: format!("line {}: {line:?} is not two numbers", n + 1) }),
+                _ => {
+                    return Err(WheelRailError::File {
+                        path: origin.into(),
+                        why: format!("line {}: {line:?} is not two numbers", n + 1),
+                    });
+                }
             }
         }
         Self::from_points(kind, points, origin)
@@ -227,7 +236,8 @@ mod tests {
     fn an_unreadable_profile_names_the_file() {
         let e = Profile::read(std::path::Path::new("/nonexistent/wheel.prw")).unwrap_err().to_string();
         assert!(e.contains("/nonexistent/wheel.prw"), "{e}");
-        let e = Profile::parse_simpack("header.begin\n type = 1\n header.end\n", "nopoints.prw").unwrap_err().to_string();
+        let e =
+            Profile::parse_simpack("header.begin\n type = 1\n header.end\n", "nopoints.prw").unwrap_err().to_string();
         assert!(e.contains("nopoints.prw") && e.contains("point.begin"), "{e}");
     }
 
@@ -246,9 +256,15 @@ mod tests {
         assert_eq!(p.z_at(0.0), Some(0.0));
         let (slope, curvature) = p.local_shape(0.0, 0.011);
         assert!(slope.abs() < 1e-9 && (curvature - 10.0).abs() < 1e-6, "z = 5 y² (m): {slope} {curvature}");
-        let bad = Profile::parse_columns("1 2\nthree four\n", 1e3, ProfileKind::Rail, "bad.txt").unwrap_err().to_string();
+        let bad =
+            Profile::parse_columns("1 2\nthree four\n", 1e3, ProfileKind::Rail, "bad.txt").unwrap_err().to_string();
         assert!(bad.contains("line 2"), "{bad}");
         let zigzag: Vec<(f64, f64)> = (0..20).map(|i| (if i % 2 == 0 { i as f64 } else { -(i as f64) }, 0.0)).collect();
-        assert!(Profile::from_points(ProfileKind::Rail, zigzag, "zigzag").unwrap_err().to_string().contains("not a function"));
+        assert!(
+            Profile::from_points(ProfileKind::Rail, zigzag, "zigzag")
+                .unwrap_err()
+                .to_string()
+                .contains("not a function")
+        );
     }
 }

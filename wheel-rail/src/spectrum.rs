@@ -24,7 +24,8 @@ pub enum Component {
 
 impl Component {
     /// All four, in CSV order.
-    pub const ALL: [Component; 4] = [Component::Vertical, Component::Alignment, Component::CrossLevel, Component::Gauge];
+    pub const ALL: [Component; 4] =
+        [Component::Vertical, Component::Alignment, Component::CrossLevel, Component::Gauge];
 }
 
 /// A one-sided PSD of one component.
@@ -110,7 +111,11 @@ impl Band {
     /// Wavelengths from `shortest` to `longest` [m] (default 2–200 m).
     pub fn wavelengths(shortest: f64, longest: f64) -> Result<Self, WheelRailError> {
         if !(shortest.is_finite() && shortest > 0.0) {
-            return Err(WheelRailError::InvalidParameter { name: "shortest wavelength [m]", value: shortest, range: "finite and > 0" });
+            return Err(WheelRailError::InvalidParameter {
+                name: "shortest wavelength [m]",
+                value: shortest,
+                range: "finite and > 0",
+            });
         }
         if !(longest.is_finite() && longest > shortest) {
             return Err(WheelRailError::InvalidParameter {
@@ -186,7 +191,8 @@ mod tests {
     fn the_chinese_spectrum_is_continuous_at_its_breakpoints() {
         for (c, p) in Component::ALL.iter().zip(CHINESE.iter()) {
             for &b in p.breaks {
-                let (lo, hi) = (ChineseBallastless.psd(*c, b * (1.0 - 1e-9)), ChineseBallastless.psd(*c, b * (1.0 + 1e-9)));
+                let (lo, hi) =
+                    (ChineseBallastless.psd(*c, b * (1.0 - 1e-9)), ChineseBallastless.psd(*c, b * (1.0 + 1e-9)));
                 assert!((lo / hi - 1.0).abs() < 0.005, "{c:?} at {b}: {lo} vs {hi}");
             }
         }

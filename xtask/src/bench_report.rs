@@ -6,32 +6,38 @@ use std::path::Path;
 
 /// Benchmarks this report knows: (criterion id, what it measures, simulated seconds per iteration if it is a time
 /// step, target).
-const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[(
-    "vehicle/fmi2DoStep_1e-4s",
-    "one `fmi2DoStep` of the CRH3 vehicle FMU at a 1e-4 s communication step (in-process C API call)",
-    Some(1e-4),
-    "≥ 1000× faster than real time on one core (≤ 100 ns per step)",
-), (
-    "vehicle/fmi2DoStep_1e-4s_with_outputs",
-    "one step plus `fmi2SetReal` of the 24 wrench inputs and `fmi2GetReal` of all outputs, as a master does",
-    Some(1e-4),
-    "(no target; the realistic per-step cost)",
-), (
-    "vehicle/internal_accelerations",
-    "the physics alone: one evaluation of suspension, gravity and gyroscopic accelerations (one per substep)",
-    None,
-    "(no target; the share of the step spent in the model)",
-), (
-    "wheel_rail/one_wheel_contact",
-    "one wheel's full contact evaluation: linearised geometry, Hertz force and ellipse, Kalker coefficients, creep, saturation",
-    None,
-    "≤ 1 µs (issue 3)",
-), (
-    "wheel_rail/one_wheel_contact_s1002_uic60",
-    "the same with the geometry looked up in the S1002/UIC60 contact table (0.1 mm rows)",
-    None,
-    "≤ 1 µs (issue 3)",
-)];
+const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[
+    (
+        "vehicle/fmi2DoStep_1e-4s",
+        "one `fmi2DoStep` of the CRH3 vehicle FMU at a 1e-4 s communication step (in-process C API call)",
+        Some(1e-4),
+        "≥ 1000× faster than real time on one core (≤ 100 ns per step)",
+    ),
+    (
+        "vehicle/fmi2DoStep_1e-4s_with_outputs",
+        "one step plus `fmi2SetReal` of the 24 wrench inputs and `fmi2GetReal` of all outputs, as a master does",
+        Some(1e-4),
+        "(no target; the realistic per-step cost)",
+    ),
+    (
+        "vehicle/internal_accelerations",
+        "the physics alone: one evaluation of suspension, gravity and gyroscopic accelerations (one per substep)",
+        None,
+        "(no target; the share of the step spent in the model)",
+    ),
+    (
+        "wheel_rail/one_wheel_contact",
+        "one wheel's full contact evaluation: linearised geometry, Hertz force and ellipse, Kalker coefficients, creep, saturation",
+        None,
+        "≤ 1 µs (issue 3)",
+    ),
+    (
+        "wheel_rail/one_wheel_contact_s1002_uic60",
+        "the same with the geometry looked up in the S1002/UIC60 contact table (0.1 mm rows)",
+        None,
+        "≤ 1 µs (issue 3)",
+    ),
+];
 
 /// Explicit-solver benchmarks, reported per element-cycle: (criterion id, what, target). Each writes `units.txt`
 /// (element-cycles per iteration) and `memory.txt` (bytes per element) beside its results.
@@ -103,10 +109,16 @@ fn machine_section(criterion: &Path) -> Option<String> {
         let bytes = read_number(&dir.join("bytes.txt"))?;
         let fastest = read_fastest(&dir).unwrap_or(median_ns);
         rates.push(bytes / median_ns);
-        lines.push(format!("- `machine/stream_{threads}_threads`: {:.1} GB/s (median), {:.1} GB/s (fastest sample)", bytes / median_ns, bytes / fastest));
+        lines.push(format!(
+            "- `machine/stream_{threads}_threads`: {:.1} GB/s (median), {:.1} GB/s (fastest sample)",
+            bytes / median_ns,
+            bytes / fastest
+        ));
     }
     // Arithmetic alone: two threads do twice one thread's work, so the throughput ratio is 2·t₁/t₂.
-    let compute = |threads: usize| read_estimate(&criterion.join("machine").join(format!("compute_{threads}_threads"))).ok().map(|(m, _)| m);
+    let compute = |threads: usize| {
+        read_estimate(&criterion.join("machine").join(format!("compute_{threads}_threads"))).ok().map(|(m, _)| m)
+    };
     let arithmetic = match (compute(1), compute(2)) {
         (Some(one), Some(two)) => format!(
             "\nArithmetic alone (`machine/compute_1_threads`, `machine/compute_2_threads`: each thread its own copy of a \
@@ -207,7 +219,12 @@ machine's other tenants (targets are judged by the median).\n\n\
         found += 1;
         let bytes = read_number(&dir.join("memory.txt")).map_or("–".into(), |b| format!("{b:.0} B"));
         let fastest = read_fastest(&dir).map_or("–".into(), |t| format!("{:.1} ns", t / units));
-        let _ = writeln!(per_element, "| `{id}` | {what} | {:.1} ns | {:.1} ns | {fastest} | {bytes} | {target} |", median_ns / units, width / units);
+        let _ = writeln!(
+            per_element,
+            "| `{id}` | {what} | {:.1} ns | {:.1} ns | {fastest} | {bytes} | {target} |",
+            median_ns / units,
+            width / units
+        );
         if id.ends_with("1_threads") {
             single = Some(median_ns);
         }
@@ -222,7 +239,9 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
             ));
         }
         if let (true, Some(one)) = (id.ends_with("2_threads"), single) {
-            let fastest = read_fastest(&criterion.join("track/paper_class_step_1_threads")).zip(read_fastest(&dir)).map(|(a, b)| a / b);
+            let fastest = read_fastest(&criterion.join("track/paper_class_step_1_threads"))
+                .zip(read_fastest(&dir))
+                .map(|(a, b)| a / b);
             let _ = writeln!(
                 per_element,
                 "\nTwo-thread speed-up on the paper-class track: {:.2}× (medians){}.",

@@ -10,10 +10,22 @@ pub struct Style {
 }
 
 /// Plot `series` (name, values, colour) over `x` to the SVG file `path`.
-pub fn lines(path: &std::path::Path, title: &str, x_label: &str, y_label: &str, x: &[f64], series: &[(&str, Vec<f64>, RGBColor)], style: &Style) -> Result<(), Box<dyn std::error::Error>> {
+pub fn lines(
+    path: &std::path::Path,
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    x: &[f64],
+    series: &[(&str, Vec<f64>, RGBColor)],
+    style: &Style,
+) -> Result<(), Box<dyn std::error::Error>> {
     let root = SVGBackend::new(path, style.size).into_drawing_area();
     root.fill(&WHITE)?;
-    let (lo, hi) = series.iter().flat_map(|s| s.1.iter()).filter(|v| v.is_finite()).fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.1.iter())
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
     let (lo, hi) = if lo <= hi { (lo, hi) } else { (0.0, 1.0) };
     // At least a millionth of the values' size: a flat series (a constant pressure) would otherwise give plotters an
     // axis narrower than the values' rounding, on which its tick search never ends.
@@ -27,7 +39,8 @@ pub fn lines(path: &std::path::Path, title: &str, x_label: &str, y_label: &str, 
     chart.configure_mesh().x_desc(x_label).y_desc(y_label).draw()?;
     for (name, y, colour) in series {
         let c = *colour;
-        let drawn = chart.draw_series(LineSeries::new(x.iter().cloned().zip(y.iter().cloned()), c.stroke_width(style.stroke)))?;
+        let drawn = chart
+            .draw_series(LineSeries::new(x.iter().cloned().zip(y.iter().cloned()), c.stroke_width(style.stroke)))?;
         if style.legend {
             drawn.label(*name).legend(move |(a, b)| PathElement::new(vec![(a, b), (a + 20, b)], c));
         }

@@ -54,7 +54,12 @@ impl BatchOps for Portable<BATCH_LANES> {
 
 /// [`gather_any`] as lane vectors of `o`.
 #[inline(always)]
-pub(crate) fn gather_any_in<O: BatchOps>(o: O, u: &[[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES]) -> LaneValues<O> {
+pub(crate) fn gather_any_in<O: BatchOps>(
+    o: O,
+    u: &[[f64; 3]],
+    base: usize,
+    nodes: &[[u32; 8]; BATCH_LANES],
+) -> LaneValues<O> {
     // Constant-index loops rather than `map` closures: a closure is a function of its own, compiled without the
     // caller's target features, which kept the AVX2 loads and stores out of line (seen in a profile).
     let w = gather_any(u, base, nodes);
@@ -69,7 +74,13 @@ pub(crate) fn gather_any_in<O: BatchOps>(o: O, u: &[[f64; 3]], base: usize, node
 
 /// [`scatter_any`] of lane vectors of `o`.
 #[inline(always)]
-pub(crate) fn scatter_any_in<O: BatchOps>(o: O, f: &mut [[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES], r: &LaneValues<O>) {
+pub(crate) fn scatter_any_in<O: BatchOps>(
+    o: O,
+    f: &mut [[f64; 3]],
+    base: usize,
+    nodes: &[[u32; 8]; BATCH_LANES],
+    r: &LaneValues<O>,
+) {
     let mut lanes = [[[0.0; BATCH_LANES]; 8]; 3];
     seq!(I in 0..3 {
         seq!(S in 0..8 {
@@ -152,7 +163,12 @@ pub(crate) fn gather_any(u: &[[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_L
 
 /// The forces of any four elements added to `f` lane by lane (element order).
 #[inline(always)]
-pub(crate) fn scatter_any(f: &mut [[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_LANES], r: &BoxValues<BATCH_LANES>) {
+pub(crate) fn scatter_any(
+    f: &mut [[f64; 3]],
+    base: usize,
+    nodes: &[[u32; 8]; BATCH_LANES],
+    r: &BoxValues<BATCH_LANES>,
+) {
     for (l, element) in nodes.iter().enumerate() {
         seq!(N in 0..8 {
             let t = &mut f[element[N] as usize - base];

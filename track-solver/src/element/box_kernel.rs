@@ -110,7 +110,8 @@ const FIRST_IN_ROW: [bool; 24] = {
 };
 
 /// The butterfly pairs of the three stages (bit 1, 2, 4 of the slot).
-const PAIRS: [(usize, usize); 12] = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
+const PAIRS: [(usize, usize); 12] =
+    [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
 
 /// The Walsh–Hadamard transform in place, unrolled by `seq!` so that every index is a constant and the values stay in
 /// registers (a loop over the stages kept them on the stack, with store-forwarding stalls).
@@ -138,7 +139,11 @@ fn walsh<O: LaneOps, const SYNTHESIS: bool>(o: O, a: &mut [O::V; 8]) {
 /// Every loop is unrolled by `seq!`, so each index is a constant and the arrays stay in registers (LLVM would keep
 /// the 24-entry K_q loop and the stage loops rolled at four lanes, with the values on the stack).
 #[inline(always)]
-pub(crate) fn box_forces<O: LaneOps, const ENERGY: bool>(o: O, shape: &BoxShape<'_>, mut w: LaneValues<O>) -> (LaneValues<O>, [O::V; 2]) {
+pub(crate) fn box_forces<O: LaneOps, const ENERGY: bool>(
+    o: O,
+    shape: &BoxShape<'_>,
+    mut w: LaneValues<O>,
+) -> (LaneValues<O>, [O::V; 2]) {
     let add = |a, b| o.add(a, b);
     let scale = |s: f64, a| o.mul(o.splat(s), a);
     let c = shape.scale;
@@ -153,7 +158,11 @@ pub(crate) fn box_forces<O: LaneOps, const ENERGY: bool>(o: O, shape: &BoxShape<
     let trace = add(add(grad[0][0], grad[1][1]), grad[2][2]);
     let (l, m) = (shape.lambda_volume, shape.mu_volume);
     let two_m = 2.0 * m;
-    let (sxy, syz, szx) = (scale(m, add(grad[0][1], grad[1][0])), scale(m, add(grad[1][2], grad[2][1])), scale(m, add(grad[0][2], grad[2][0])));
+    let (sxy, syz, szx) = (
+        scale(m, add(grad[0][1], grad[1][0])),
+        scale(m, add(grad[1][2], grad[2][1])),
+        scale(m, add(grad[0][2], grad[2][0])),
+    );
     let normal = |g| add(scale(l, trace), scale(two_m, g));
     let s = [[normal(grad[0][0]), sxy, szx], [sxy, normal(grad[1][1]), syz], [szx, syz, normal(grad[2][2])]];
     let zero = o.splat(0.0);

@@ -26,8 +26,8 @@ use crate::error::TrackError;
 use crate::material::Elastic;
 
 use super::box_kernel::{BoxShape, SLOT};
-use seq_macro::seq;
 use super::reference::{adjugate, determinant, incompatible_mode_stiffness, jacobian, shape_derivatives};
+use seq_macro::seq;
 
 /// Natural coordinates of the nodes.
 pub(crate) const XI: [[f64; 3]; 8] = [
@@ -69,8 +69,30 @@ pub enum Stabilisation {
 /// 4·direction + mode): each mode couples to itself and to the modes of the other directions whose strains combine
 /// with its own (shear and Poisson coupling).
 pub const BOX_PATTERN: [(u8, u8); 24] = [
-    (0, 0), (0, 5), (0, 10), (1, 1), (1, 4), (2, 2), (2, 8), (3, 3), (4, 1), (4, 4), (5, 0), (5, 5),
-    (5, 10), (6, 6), (6, 9), (7, 7), (8, 2), (8, 8), (9, 6), (9, 9), (10, 0), (10, 5), (10, 10), (11, 11),
+    (0, 0),
+    (0, 5),
+    (0, 10),
+    (1, 1),
+    (1, 4),
+    (2, 2),
+    (2, 8),
+    (3, 3),
+    (4, 1),
+    (4, 4),
+    (5, 0),
+    (5, 5),
+    (5, 10),
+    (6, 6),
+    (6, 9),
+    (7, 7),
+    (8, 2),
+    (8, 8),
+    (9, 6),
+    (9, 9),
+    (10, 0),
+    (10, 5),
+    (10, 10),
+    (11, 11),
 ];
 
 /// A precomputed element shape and material (shared by all elements of the same shape).
@@ -128,7 +150,12 @@ pub struct ElementForces {
 
 impl Hex8 {
     /// Precompute element `index` (for messages) with nodes at coordinates `x`.
-    pub fn new(index: usize, x: &[[f64; 3]; 8], material: &Elastic, stabilisation: Stabilisation) -> Result<Self, TrackError> {
+    pub fn new(
+        index: usize,
+        x: &[[f64; 3]; 8],
+        material: &Elastic,
+        stabilisation: Stabilisation,
+    ) -> Result<Self, TrackError> {
         let gauss = 1.0 / 3f64.sqrt();
         let mut volume = 0.0;
         let mut integral = [[0.0; 3]; 8];
@@ -140,7 +167,9 @@ impl Hex8 {
             if det.is_nan() || det <= 0.0 {
                 return Err(TrackError::BadElement {
                     element: index,
-                    why: format!("Jacobian determinant {det:e} ≤ 0 at a Gauss point (inverted or degenerate; check the node order)"),
+                    why: format!(
+                        "Jacobian determinant {det:e} ≤ 0 at a Gauss point (inverted or degenerate; check the node order)"
+                    ),
                 });
             }
             // ∂N/∂x·det = adj(J)·∂N/∂ξ (weights 1)
@@ -158,7 +187,11 @@ impl Hex8 {
         let (hourglass, hourglass_stiffness) = match stabilisation {
             Stabilisation::Stiffness { coefficient } => {
                 if !(0.0..=0.5).contains(&coefficient) {
-                    return Err(TrackError::InvalidParameter { name: "hourglass coefficient", value: coefficient, range: "in [0, 0.5]" });
+                    return Err(TrackError::InvalidParameter {
+                        name: "hourglass coefficient",
+                        value: coefficient,
+                        range: "in [0, 0.5]",
+                    });
                 }
                 let mut gamma = base;
                 for h in gamma.iter_mut() {
@@ -220,10 +253,21 @@ impl Hex8 {
         // A box's K_q has the fixed pattern BOX_PATTERN (measured: 24 entries for every box); anything outside it
         // sends the element to the general kernel.
         let in_pattern = |r: usize, c: usize| BOX_PATTERN.contains(&(r as u8, c as u8));
-        let fits = (0..12).all(|r| (0..12).all(|c| in_pattern(r, c) || hourglass_stiffness[r][c].abs() <= 1e-12 * largest));
+        let fits =
+            (0..12).all(|r| (0..12).all(|c| in_pattern(r, c) || hourglass_stiffness[r][c].abs() <= 1e-12 * largest));
         let box_scale = (is_box && fits).then_some(scale);
         let box_hourglass = BOX_PATTERN.map(|(r, c)| hourglass_stiffness[r as usize][c as usize] / 64.0);
-        Ok(Self { volume, gradient, hourglass, hourglass_stiffness, hourglass_entries, box_scale, box_hourglass, lambda, mu })
+        Ok(Self {
+            volume,
+            gradient,
+            hourglass,
+            hourglass_stiffness,
+            hourglass_entries,
+            box_scale,
+            box_hourglass,
+            lambda,
+            mu,
+        })
     }
 
     /// Stress (σxx, σyy, σzz, σxy, σyz, σzx) [Pa] of a displacement gradient ∂u_i/∂x_j.
@@ -271,7 +315,8 @@ impl Hex8 {
         }
         let trace = grad[0][0] + grad[1][1] + grad[2][2];
         let (l, m) = (self.lambda * self.volume, self.mu * self.volume);
-        let (sxy, syz, szx) = (m * (grad[0][1] + grad[1][0]), m * (grad[1][2] + grad[2][1]), m * (grad[0][2] + grad[2][0]));
+        let (sxy, syz, szx) =
+            (m * (grad[0][1] + grad[1][0]), m * (grad[1][2] + grad[2][1]), m * (grad[0][2] + grad[2][0]));
         let s = [
             [l * trace + 2.0 * m * grad[0][0], sxy, szx],
             [sxy, l * trace + 2.0 * m * grad[1][1], syz],
@@ -281,7 +326,14 @@ impl Hex8 {
         for i in 0..3 {
             for a in 0..4 {
                 let g = &self.hourglass[a];
-                q[4 * i + a] = g[0] * u[0][i] + g[1] * u[1][i] + g[2] * u[2][i] + g[3] * u[3][i] + g[4] * u[4][i] + g[5] * u[5][i] + g[6] * u[6][i] + g[7] * u[7][i];
+                q[4 * i + a] = g[0] * u[0][i]
+                    + g[1] * u[1][i]
+                    + g[2] * u[2][i]
+                    + g[3] * u[3][i]
+                    + g[4] * u[4][i]
+                    + g[5] * u[5][i]
+                    + g[6] * u[6][i]
+                    + g[7] * u[7][i];
             }
         }
         let mut k = [0.0; 12];
@@ -293,7 +345,9 @@ impl Hex8 {
         for n in 0..8 {
             let b = &self.gradient[n];
             for i in 0..3 {
-                force[n][i] = s[i][0] * b[0] + s[i][1] * b[1] + s[i][2] * b[2]
+                force[n][i] = s[i][0] * b[0]
+                    + s[i][1] * b[1]
+                    + s[i][2] * b[2]
                     + self.hourglass[0][n] * k[4 * i]
                     + self.hourglass[1][n] * k[4 * i + 1]
                     + self.hourglass[2][n] * k[4 * i + 2]
@@ -306,7 +360,12 @@ impl Hex8 {
     /// The box kernel's shape data, if this is a box ([`Hex8::box_scale`]).
     #[inline(always)]
     pub(crate) fn box_shape(&self) -> Option<BoxShape<'_>> {
-        self.box_scale.map(|scale| BoxShape { scale, lambda_volume: self.lambda * self.volume, mu_volume: self.mu * self.volume, hourglass: &self.box_hourglass })
+        self.box_scale.map(|scale| BoxShape {
+            scale,
+            lambda_volume: self.lambda * self.volume,
+            mu_volume: self.mu * self.volume,
+            hourglass: &self.box_hourglass,
+        })
     }
 
     /// [`Self::forces`] of a box: the one-lane case of [`super::box_kernel::box_forces`].
@@ -318,7 +377,11 @@ impl Hex8 {
                 w[I][SLOT[N]] = [u[N][I]];
             });
         });
-        let (r, [[strain], [hourglass]]) = super::box_kernel::box_forces::<super::box_kernel::Portable<1>, ENERGY>(super::box_kernel::Portable, shape, w);
+        let (r, [[strain], [hourglass]]) = super::box_kernel::box_forces::<super::box_kernel::Portable<1>, ENERGY>(
+            super::box_kernel::Portable,
+            shape,
+            w,
+        );
         let mut f = [[0.0; 3]; 8];
         seq!(N in 0..8 {
             seq!(I in 0..3 {
@@ -340,11 +403,13 @@ impl Hex8 {
             }
         }
         let stress = self.stress_of_gradient(&grad);
-        let s = [[stress[0], stress[3], stress[5]], [stress[3], stress[1], stress[4]], [stress[5], stress[4], stress[2]]];
+        let s =
+            [[stress[0], stress[3], stress[5]], [stress[3], stress[1], stress[4]], [stress[5], stress[4], stress[2]]];
         let mut force = [[0.0; 3]; 8];
         for n in 0..8 {
             for i in 0..3 {
-                force[n][i] = self.volume * (s[i][0] * self.gradient[n][0] + s[i][1] * self.gradient[n][1] + s[i][2] * self.gradient[n][2]);
+                force[n][i] = self.volume
+                    * (s[i][0] * self.gradient[n][0] + s[i][1] * self.gradient[n][1] + s[i][2] * self.gradient[n][2]);
             }
         }
         let mut q = [0.0; 12];
@@ -405,12 +470,24 @@ mod tests {
     /// distorted hexahedra around eight interior nodes.
     fn patch() -> (Vec<[f64; 3]>, Vec<[usize; 8]>) {
         let mut x = vec![
-            [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0],
-            [0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [1.0, 1.0, 1.0], [0.0, 1.0, 1.0],
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            [1.0, 0.0, 1.0],
+            [1.0, 1.0, 1.0],
+            [0.0, 1.0, 1.0],
         ];
         x.extend([
-            [0.249, 0.342, 0.192], [0.826, 0.288, 0.288], [0.850, 0.649, 0.263], [0.273, 0.750, 0.230],
-            [0.320, 0.186, 0.643], [0.677, 0.305, 0.683], [0.788, 0.693, 0.644], [0.165, 0.745, 0.702],
+            [0.249, 0.342, 0.192],
+            [0.826, 0.288, 0.288],
+            [0.850, 0.649, 0.263],
+            [0.273, 0.750, 0.230],
+            [0.320, 0.186, 0.643],
+            [0.677, 0.305, 0.683],
+            [0.788, 0.693, 0.644],
+            [0.165, 0.745, 0.702],
         ]);
         let elements = vec![
             [8, 9, 10, 11, 12, 13, 14, 15],
@@ -468,11 +545,16 @@ mod tests {
         for (e, nodes) in elements.iter().enumerate() {
             let xe = nodes.map(|n| x[n]);
             let h = Hex8::new(e, &xe, &material, stabilisation).unwrap();
-            let u: [[f64; 3]; 8] = std::array::from_fn(|i| [1e-3 * xe[i][1] * xe[i][2], -2e-3 * xe[i][0] * xe[i][2], 1e-3 * xe[i][0] * xe[i][1]]);
+            let u: [[f64; 3]; 8] = std::array::from_fn(|i| {
+                [1e-3 * xe[i][1] * xe[i][2], -2e-3 * xe[i][0] * xe[i][2], 1e-3 * xe[i][0] * xe[i][1]]
+            });
             let (a, b) = (h.forces(&u), h.internal_forces(&u).force);
             for i in 0..8 {
                 for c in 0..3 {
-                    assert!((a[i][c] - b[i][c]).abs() <= 1e-12 * b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs())), "{a:?} {b:?}");
+                    assert!(
+                        (a[i][c] - b[i][c]).abs() <= 1e-12 * b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs())),
+                        "{a:?} {b:?}"
+                    );
                 }
             }
         }
@@ -520,7 +602,9 @@ mod tests {
         let x = XI.map(|n| [1.0 + 0.15 * (n[0] + 1.0), -0.3 + 0.2 * (n[1] + 1.0), 0.05 * (n[2] + 1.0)]);
         let h = Hex8::new(0, &x, &material, Stabilisation::AssumedStrain).unwrap();
         assert!(h.box_scale.is_some(), "a box");
-        let u: [[f64; 3]; 8] = std::array::from_fn(|i| [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]);
+        let u: [[f64; 3]; 8] = std::array::from_fn(|i| {
+            [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]
+        });
         let (a, b) = (h.forces(&u), h.internal_forces(&u).force);
         let scale = b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
         for i in 0..8 {
@@ -530,7 +614,10 @@ mod tests {
         }
         let (patch_x, elements) = patch();
         let xe = elements[0].map(|n| patch_x[n]);
-        assert!(Hex8::new(0, &xe, &material, Stabilisation::AssumedStrain).unwrap().box_scale.is_none(), "a distorted element is no box");
+        assert!(
+            Hex8::new(0, &xe, &material, Stabilisation::AssumedStrain).unwrap().box_scale.is_none(),
+            "a distorted element is no box"
+        );
         // Every box, whatever its proportions and Poisson's ratio, fills only BOX_PATTERN and runs the box kernel.
         for nu in [0.0, 0.2, 0.3, 0.45] {
             let material = Elastic::new(3.25e10, nu, 2500.0).unwrap();
@@ -540,7 +627,10 @@ mod tests {
                 assert!(h.box_scale.is_some(), "box {size:?}, ν = {nu}");
                 let (a, b) = (h.forces(&u), h.internal_forces(&u).force);
                 let scale = b.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-                assert!((0..8).all(|i| (0..3).all(|c| (a[i][c] - b[i][c]).abs() <= 1e-12 * scale)), "box {size:?}, ν = {nu}");
+                assert!(
+                    (0..8).all(|i| (0..3).all(|c| (a[i][c] - b[i][c]).abs() <= 1e-12 * scale)),
+                    "box {size:?}, ν = {nu}"
+                );
             }
         }
     }
@@ -554,7 +644,9 @@ mod tests {
     /// the two differ (printed).
     #[test]
     fn assumed_strain_energy_is_the_reference_element_energy_on_boxes() {
-        let u: [[f64; 3]; 8] = std::array::from_fn(|i| [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]);
+        let u: [[f64; 3]; 8] = std::array::from_fn(|i| {
+            [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]
+        });
         let reference_energy = |x: &[[f64; 3]; 8], material: &Elastic| {
             let k = incompatible_mode_stiffness(x, material).unwrap();
             let f = super::super::reference::apply(&k, &u);
@@ -568,7 +660,10 @@ mod tests {
                 let (_, e) = h.forces_and_energy(&u);
                 let exact = reference_energy(&x, &material);
                 assert!(e.hourglass > 1e-3 * e.strain, "the field has hourglass content: {e:?}");
-                assert!((e.strain + e.hourglass - exact).abs() <= 1e-12 * exact, "box {size:?}, ν = {nu}: {e:?} vs {exact}");
+                assert!(
+                    (e.strain + e.hourglass - exact).abs() <= 1e-12 * exact,
+                    "box {size:?}, ν = {nu}: {e:?} vs {exact}"
+                );
             }
         }
         let (patch_x, elements) = patch();
@@ -576,7 +671,11 @@ mod tests {
         let xe = elements[0].map(|n| patch_x[n]);
         let (_, e) = Hex8::new(0, &xe, &material, Stabilisation::AssumedStrain).unwrap().forces_and_energy(&u);
         let exact = reference_energy(&xe, &material);
-        println!("distorted element: one-point + stabilisation {:.6e} J, reference {exact:.6e} J ({:+.2}%)", e.strain + e.hourglass, 100.0 * (e.strain + e.hourglass - exact) / exact);
+        println!(
+            "distorted element: one-point + stabilisation {:.6e} J, reference {exact:.6e} J ({:+.2}%)",
+            e.strain + e.hourglass,
+            100.0 * (e.strain + e.hourglass - exact) / exact
+        );
     }
 
     /// The lean kernel's energies equal ½ f·u of the physical and of the hourglass part of the general forces, to
@@ -587,12 +686,16 @@ mod tests {
         let (patch_x, elements) = patch();
         let boxed = XI.map(|n| [1.0 + 0.15 * (n[0] + 1.0), -0.3 + 0.2 * (n[1] + 1.0), 0.05 * (n[2] + 1.0)]);
         let distorted = elements[0].map(|n| patch_x[n]);
-        let u: [[f64; 3]; 8] = std::array::from_fn(|i| [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]);
+        let u: [[f64; 3]; 8] = std::array::from_fn(|i| {
+            [((i * 7 + 1) as f64).sin() * 1e-4, ((i * 3 + 2) as f64).cos() * 1e-4, ((i * 5) as f64).sin() * 1e-4]
+        });
         for x in [boxed, distorted] {
             for stabilisation in [Stabilisation::AssumedStrain, Stabilisation::Stiffness { coefficient: 0.05 }] {
                 let h = Hex8::new(0, &x, &material, stabilisation).unwrap();
                 let r = h.internal_forces(&u);
-                let dot = |f: &[[f64; 3]; 8]| 0.5 * (0..8).map(|n| (0..3).map(|c| f[n][c] * u[n][c]).sum::<f64>()).sum::<f64>();
+                let dot = |f: &[[f64; 3]; 8]| {
+                    0.5 * (0..8).map(|n| (0..3).map(|c| f[n][c] * u[n][c]).sum::<f64>()).sum::<f64>()
+                };
                 let hourglass = dot(&r.hourglass_force);
                 let strain = dot(&r.force) - hourglass;
                 let (_, e) = h.forces_and_energy(&u);
@@ -630,7 +733,8 @@ mod tests {
                 let r = h.internal_forces(&u);
                 for i in 0..8 {
                     energy += 0.5 * (0..3).map(|c| r.force[i][c] * u[i][c]).sum::<f64>();
-                    let key = ((x[i][0] / dx).round() as i64, (x[i][2] * 1e3).round() as i64 * 10 + (x[i][1] > 0.0) as i64);
+                    let key =
+                        ((x[i][0] / dx).round() as i64, (x[i][2] * 1e3).round() as i64 * 10 + (x[i][1] > 0.0) as i64);
                     let f = nodal.entry(key).or_insert([0.0; 3]);
                     for c in 0..3 {
                         f[c] += r.force[i][c];
@@ -642,12 +746,19 @@ mod tests {
                 assert!((energy / exact - 1.0).abs() < 1e-10, "bending energy {energy} vs {exact}");
                 for ((ix, _), f) in &nodal {
                     if *ix > 0 && *ix < elements as i64 {
-                        assert!(f.iter().all(|v| v.abs() < 1e-10 * material.young * depth * curvature * depth), "interior node force {f:?}");
+                        assert!(
+                            f.iter().all(|v| v.abs() < 1e-10 * material.young * depth * curvature * depth),
+                            "interior node force {f:?}"
+                        );
                     }
                 }
             }
         }
-        println!("pure bending energy / exact: assumed strain {:.6}, FB κ = 0.05 {:.4}", energies[0] / exact, energies[1] / exact);
+        println!(
+            "pure bending energy / exact: assumed strain {:.6}, FB κ = 0.05 {:.4}",
+            energies[0] / exact,
+            energies[1] / exact
+        );
         assert!(energies[1] / exact < 0.5, "FB control is soft in bending: {}", energies[1] / exact);
     }
 }

@@ -1,8 +1,8 @@
 //! Finite elements of the track model.
 
 pub mod box_batch;
-pub(crate) mod row_avx2;
-pub(crate) mod row_avx512;
 pub mod box_kernel;
 pub mod hex8;
 pub mod reference;
+pub(crate) mod row_avx2;
+pub(crate) mod row_avx512;

@@ -18,8 +18,8 @@
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::{
-    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_permute_pd, _mm256_permute4x64_pd, _mm256_set1_pd,
-    _mm256_storeu_pd, _mm256_sub_pd,
+    __m256d, _mm256_add_pd, _mm256_blend_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_permute_pd, _mm256_permute4x64_pd,
+    _mm256_set1_pd, _mm256_storeu_pd, _mm256_sub_pd,
 };
 
 use super::box_batch::{BATCH_LANES, BatchOps, Lines};
@@ -126,7 +126,8 @@ unsafe fn transpose_in(p: &[f64]) -> [__m256d; 3] {
     let p = &p[..12];
     // SAFETY: the caller guarantees AVX2; `p` holds 12 f64, the loads read p[0..4], p[4..8], p[8..12].
     unsafe {
-        let (a, b, c) = (_mm256_loadu_pd(p.as_ptr()), _mm256_loadu_pd(p.as_ptr().add(4)), _mm256_loadu_pd(p.as_ptr().add(8)));
+        let (a, b, c) =
+            (_mm256_loadu_pd(p.as_ptr()), _mm256_loadu_pd(p.as_ptr().add(4)), _mm256_loadu_pd(p.as_ptr().add(8)));
         let x = _mm256_blend_pd::<0b0010>(_mm256_blend_pd::<0b0100>(a, b), c);
         let y = _mm256_blend_pd::<0b0100>(_mm256_blend_pd::<0b1001>(a, b), c);
         let z = _mm256_blend_pd::<0b1001>(_mm256_blend_pd::<0b0010>(a, b), c);
@@ -145,7 +146,8 @@ unsafe fn transpose_out_add(p: &mut [f64], [x, y, z]: [__m256d; 3]) {
     // SAFETY: the caller guarantees AVX2; `p` holds 12 f64, each load–add–store reads and writes one of p[0..4],
     // p[4..8], p[8..12].
     unsafe {
-        let (x, y, z) = (_mm256_permute4x64_pd::<SWAP_13>(x), _mm256_permute_pd::<0b0101>(y), _mm256_permute4x64_pd::<SWAP_02>(z));
+        let (x, y, z) =
+            (_mm256_permute4x64_pd::<SWAP_13>(x), _mm256_permute_pd::<0b0101>(y), _mm256_permute4x64_pd::<SWAP_02>(z));
         let a = _mm256_blend_pd::<0b0100>(_mm256_blend_pd::<0b0010>(x, y), z);
         let b = _mm256_blend_pd::<0b0010>(_mm256_blend_pd::<0b1001>(x, y), z);
         let c = _mm256_blend_pd::<0b1001>(_mm256_blend_pd::<0b0100>(x, y), z);

@@ -17,8 +17,9 @@
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::{
-    __m512d, __m512i, _mm512_add_pd, _mm512_loadu_pd, _mm512_mask_add_pd, _mm512_mask_storeu_pd, _mm512_maskz_loadu_pd, _mm512_mul_pd,
-    _mm512_permutex2var_pd, _mm512_permutexvar_pd, _mm512_set1_pd, _mm512_setr_epi64, _mm512_storeu_pd, _mm512_sub_pd,
+    __m512d, __m512i, _mm512_add_pd, _mm512_loadu_pd, _mm512_mask_add_pd, _mm512_mask_storeu_pd, _mm512_maskz_loadu_pd,
+    _mm512_mul_pd, _mm512_permutex2var_pd, _mm512_permutexvar_pd, _mm512_set1_pd, _mm512_setr_epi64, _mm512_storeu_pd,
+    _mm512_sub_pd,
 };
 
 use super::box_batch::Lines;
@@ -130,9 +131,21 @@ unsafe fn gather_line(p: &[f64]) -> ([__m512d; 3], [__m512d; 3]) {
         let (a, b, c) = (_mm512_loadu_pd(q), _mm512_loadu_pd(q.add(8)), _mm512_loadu_pd(q.add(16)));
         let ninth = _mm512_maskz_loadu_pd(0b111, q.add(24));
         // Direction d of node k is number 3k + d: nodes 0–5 (0–4 for y, z) lie in A and B, the rest in C.
-        let x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, index([0, 3, 6, 9, 12, 15, 0, 0]), b), index([0, 1, 2, 3, 4, 5, 10, 13]), c);
-        let y = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, index([1, 4, 7, 10, 13, 0, 0, 0]), b), index([0, 1, 2, 3, 4, 8, 11, 14]), c);
-        let z = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, index([2, 5, 8, 11, 14, 0, 0, 0]), b), index([0, 1, 2, 3, 4, 9, 12, 15]), c);
+        let x = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(a, index([0, 3, 6, 9, 12, 15, 0, 0]), b),
+            index([0, 1, 2, 3, 4, 5, 10, 13]),
+            c,
+        );
+        let y = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(a, index([1, 4, 7, 10, 13, 0, 0, 0]), b),
+            index([0, 1, 2, 3, 4, 8, 11, 14]),
+            c,
+        );
+        let z = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(a, index([2, 5, 8, 11, 14, 0, 0, 0]), b),
+            index([0, 1, 2, 3, 4, 9, 12, 15]),
+            c,
+        );
         // Shifted down one lane, the ninth node's value (lane d of `ninth`) in lane 7. (No closures here or below: a
         // closure is compiled without the caller's target features, which would keep the shuffles out of line.)
         let hx = _mm512_permutex2var_pd(x, index([1, 2, 3, 4, 5, 6, 7, 8]), ninth);
@@ -161,12 +174,32 @@ unsafe fn scatter_line(p: &mut [f64], low: [__m512d; 3], high: [__m512d; 3]) {
         let sy = _mm512_mask_add_pd(low[1], 0b1110_1110, low[1], _mm512_permutexvar_pd(shift, hy));
         let sz = _mm512_mask_add_pd(low[2], 0b1110_1110, low[2], _mm512_permutexvar_pd(shift, hz));
         // Memory order: number 8j + i is direction (8j + i) mod 3 of node (8j + i) div 3.
-        let m0 = _mm512_permutex2var_pd(_mm512_permutex2var_pd(sx, index([0, 8, 0, 1, 9, 0, 2, 10]), sy), index([0, 1, 8, 3, 4, 9, 6, 7]), sz);
-        let m1 = _mm512_permutex2var_pd(_mm512_permutex2var_pd(sx, index([0, 3, 11, 0, 4, 12, 0, 5]), sy), index([10, 1, 2, 11, 4, 5, 12, 7]), sz);
-        let m2 = _mm512_permutex2var_pd(_mm512_permutex2var_pd(sx, index([13, 0, 6, 14, 0, 7, 15, 0]), sy), index([0, 13, 2, 3, 14, 5, 6, 15]), sz);
+        let m0 = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(sx, index([0, 8, 0, 1, 9, 0, 2, 10]), sy),
+            index([0, 1, 8, 3, 4, 9, 6, 7]),
+            sz,
+        );
+        let m1 = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(sx, index([0, 3, 11, 0, 4, 12, 0, 5]), sy),
+            index([10, 1, 2, 11, 4, 5, 12, 7]),
+            sz,
+        );
+        let m2 = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(sx, index([13, 0, 6, 14, 0, 7, 15, 0]), sy),
+            index([0, 13, 2, 3, 14, 5, 6, 15]),
+            sz,
+        );
         // high_3 of X, Y, Z in lanes 4, 5, 6 (numbers 12–14, node 4), and high_7 in lanes 0–2 (node 8).
-        let middle = _mm512_permutex2var_pd(_mm512_permutex2var_pd(hx, index([0, 0, 0, 0, 3, 11, 0, 0]), hy), index([0, 0, 0, 0, 4, 5, 11, 0]), hz);
-        let ninth = _mm512_permutex2var_pd(_mm512_permutex2var_pd(hx, index([7, 15, 0, 0, 0, 0, 0, 0]), hy), index([0, 1, 15, 0, 0, 0, 0, 0]), hz);
+        let middle = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(hx, index([0, 0, 0, 0, 3, 11, 0, 0]), hy),
+            index([0, 0, 0, 0, 4, 5, 11, 0]),
+            hz,
+        );
+        let ninth = _mm512_permutex2var_pd(
+            _mm512_permutex2var_pd(hx, index([7, 15, 0, 0, 0, 0, 0, 0]), hy),
+            index([0, 1, 15, 0, 0, 0, 0, 0]),
+            hz,
+        );
         _mm512_storeu_pd(q, _mm512_add_pd(_mm512_loadu_pd(q), m0));
         let f1 = _mm512_loadu_pd(q.add(8));
         let f1 = _mm512_mask_add_pd(f1, 0b0111_0000, f1, middle);

@@ -114,9 +114,11 @@ mod tests {
             });
             let _ = send.send(sums);
         });
-        let sums = receive.recv_timeout(std::time::Duration::from_secs(60)).expect("the concurrent calls finish within 60 s");
+        let sums =
+            receive.recv_timeout(std::time::Duration::from_secs(60)).expect("the concurrent calls finish within 60 s");
         for (case, s) in sums.iter().enumerate() {
-            let expected: u64 = (0..20u64).map(|round| (0..20_000u64).map(|k| k ^ (case as u64 + round)).sum::<u64>()).sum();
+            let expected: u64 =
+                (0..20u64).map(|round| (0..20_000u64).map(|k| k ^ (case as u64 + round)).sum::<u64>()).sum();
             assert_eq!(*s, expected, "case {case}");
         }
     }

@@ -25,8 +25,8 @@ use crate::error::TrackError;
 
 mod busy;
 mod update;
-pub use update::{NodeUpdate, UpdateSlices, UpdateSums};
 use update::{CHUNK, Pass};
+pub use update::{NodeUpdate, UpdateSlices, UpdateSums};
 
 /// What the integrator advances: degrees of freedom with lumped masses, elastic internal forces and (optionally)
 /// damping forces. The physics lives in the implementors (hex8 solids, beams on foundations, …).
@@ -101,7 +101,13 @@ pub trait Structure {
     /// update in fixed chunks (in parallel if [`Self::parallel`]). A structure may instead update each node as soon as
     /// its forces are complete, while they are in cache ([`crate::solid::Solid`] and the slab track do): the state is
     /// the same, the sums are added in the structure's fixed order of ranges.
-    fn forces_and_update(&self, s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
+    fn forces_and_update(
+        &self,
+        s: UpdateSlices<'_>,
+        history: &mut [f64],
+        update: &NodeUpdate,
+        account: bool,
+    ) -> StepForces {
         let elastic = if account {
             Some(self.internal_forces(s.u, s.fi))
         } else {
@@ -164,7 +170,6 @@ pub struct StoredEnergy {
     /// Energy stored in penalty contacts (and, in an explicit state, in sticking friction springs).
     pub contact: f64,
 }
-
 
 /// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
 /// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
@@ -321,7 +326,9 @@ pub fn relax<S: Structure>(
         time: state.time(),
         step: state.step,
         dof: 0,
-        why: format!("dynamic relaxation did not settle in {max_steps} steps: kinetic/stored energy {ratio:e} > {tolerance:e}"),
+        why: format!(
+            "dynamic relaxation did not settle in {max_steps} steps: kinetic/stored energy {ratio:e} > {tolerance:e}"
+        ),
     })
 }
 
@@ -371,7 +378,13 @@ impl ExplicitState {
     }
 
     /// [`Self::advance`] on this thread.
-    fn advance_on<S: Structure>(&mut self, structure: &S, steps: u64, checks: Checks, mut external: impl FnMut(f64, &mut [f64])) -> Result<(), TrackError> {
+    fn advance_on<S: Structure>(
+        &mut self,
+        structure: &S,
+        steps: u64,
+        checks: Checks,
+        mut external: impl FnMut(f64, &mut [f64]),
+    ) -> Result<(), TrackError> {
         let n = structure.dofs();
         if self.displacement.len() != n || self.velocity.len() != n {
             return Err(TrackError::InvalidParameter {
@@ -392,7 +405,11 @@ impl ExplicitState {
         let mut work = std::mem::take(&mut self.work);
         structure.inverse_masses(&mut work.inverse);
         if work.inverse.len() != n {
-            return Err(TrackError::InvalidParameter { name: "number of masses", value: work.inverse.len() as f64, range: "the structure's number of degrees of freedom" });
+            return Err(TrackError::InvalidParameter {
+                name: "number of masses",
+                value: work.inverse.len() as f64,
+                range: "the structure's number of degrees of freedom",
+            });
         }
         for d in structure.fixed_dofs() {
             work.inverse[d] = 0.0;
@@ -415,7 +432,14 @@ impl ExplicitState {
 
     /// [`Self::advance`] with the work vectors set up: inverse masses (zero on fixed degrees of freedom), zeroed
     /// internal and external forces.
-    fn steps<S: Structure>(&mut self, structure: &S, steps: u64, checks: Checks, external: &mut impl FnMut(f64, &mut [f64]), work: &mut Workspace) -> Result<(), TrackError> {
+    fn steps<S: Structure>(
+        &mut self,
+        structure: &S,
+        steps: u64,
+        checks: Checks,
+        external: &mut impl FnMut(f64, &mut [f64]),
+        work: &mut Workspace,
+    ) -> Result<(), TrackError> {
         let n = structure.dofs();
         let (inverse, f_int, f_ext) = (&work.inverse, &mut work.internal, &mut work.external);
         if self.history.len() != structure.history_len() {
@@ -426,7 +450,11 @@ impl ExplicitState {
         }
         let alpha = structure.mass_damping();
         if !(alpha.is_finite() && alpha >= 0.0 && alpha * self.dt < 1.0) {
-            return Err(TrackError::InvalidParameter { name: "mass damping α [1/s]", value: alpha, range: "finite, ≥ 0 and < 1/Δt" });
+            return Err(TrackError::InvalidParameter {
+                name: "mass damping α [1/s]",
+                value: alpha,
+                range: "finite, ≥ 0 and < 1/Δt",
+            });
         }
         let dashpots = structure.grounded_dashpots();
         if let Some(&(d, c)) = dashpots.iter().find(|&&(d, c)| d >= n || !(c.is_finite() && c >= 0.0)) {
@@ -493,7 +521,8 @@ impl ExplicitState {
                 external_work: self.energy.external_work + work,
                 dissipated: self.energy.dissipated + shift * damping_power + friction.dissipated + grounded.dissipated,
             };
-            let initial = *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
+            let initial =
+                *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
             self.step += 1;
             if self.step.is_multiple_of(interval) {
                 self.check(initial, checks)?;
@@ -506,7 +535,14 @@ impl ExplicitState {
     /// m(u̇_{n+½} − u̇_{n−½}) = h·(F − c·ū̇), ū̇ = (u̇_{n−½} + u̇_{n+½})/2, the velocity is
     /// u̇_{n+½} = (u̇* − β·u̇_{n−½})/(1 + β), β = h·c/(2m), and the displacement moves by Δt times the change.
     /// `before` holds each degree of freedom's (u̇_{n−½}, F_ext).
-    fn grounded_dashpot_correction(&mut self, dashpots: &[(usize, f64)], before: &[(f64, f64)], inverse: &[f64], h: f64, kinetic: bool) -> GroundedCorrection {
+    fn grounded_dashpot_correction(
+        &mut self,
+        dashpots: &[(usize, f64)],
+        before: &[(f64, f64)],
+        inverse: &[f64],
+        h: f64,
+        kinetic: bool,
+    ) -> GroundedCorrection {
         let mut out = GroundedCorrection::default();
         for (&(d, c), &(old, external)) in dashpots.iter().zip(before) {
             let w = inverse[d];
@@ -539,7 +575,12 @@ impl ExplicitState {
         };
         let (dof, size) = worst(&self.displacement);
         if !size.is_finite() {
-            return Err(TrackError::Diverged { time: self.time(), step: self.step, dof, why: "non-finite displacement".into() });
+            return Err(TrackError::Diverged {
+                time: self.time(),
+                step: self.step,
+                dof,
+                why: "non-finite displacement".into(),
+            });
         }
         let e = &self.energy;
         let stored = e.kinetic + e.stored();

@@ -50,13 +50,19 @@ impl<'a> UpdateSlices<'a> {
         let (i0, i1) = self.fi.split_at_mut(k);
         let (w0, w1) = self.w.split_at(k);
         let (s0, s1) = if self.steady.is_empty() { (self.steady, self.steady) } else { self.steady.split_at(k) };
-        (Self { u: u0, v: v0, acc: a0, fe: e0, fi: i0, w: w0, steady: s0 }, Self { u: u1, v: v1, acc: a1, fe: e1, fi: i1, w: w1, steady: s1 })
+        (
+            Self { u: u0, v: v0, acc: a0, fe: e0, fi: i0, w: w0, steady: s0 },
+            Self { u: u1, v: v1, acc: a1, fe: e1, fi: i1, w: w1, steady: s1 },
+        )
     }
 
     /// The range (3 degrees of freedom per node, from node 0) cut at the node ranges `parts` (increasing and
     /// disjoint): the pieces between them — before the first, between each two, after the last: one more than the
     /// parts — and the parts.
-    pub fn cut_at_nodes<'r>(self, parts: impl IntoIterator<Item = &'r std::ops::Range<usize>>) -> (Vec<Self>, Vec<Self>) {
+    pub fn cut_at_nodes<'r>(
+        self,
+        parts: impl IntoIterator<Item = &'r std::ops::Range<usize>>,
+    ) -> (Vec<Self>, Vec<Self>) {
         let (mut gaps, mut pieces) = (Vec::new(), Vec::new());
         let mut rest = self;
         let mut at = 0;
@@ -198,17 +204,14 @@ impl Pass {
     /// The update with the step's options as constants, so each variant is a branch-free loop.
     #[inline(always)]
     fn update_any(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
-        if self.alpha != 0.0 {
-            self.update_with_damping::<true>(s)
-        } else {
-            self.update_with_damping::<false>(s)
-        }
+        if self.alpha != 0.0 { self.update_with_damping::<true>(s) } else { self.update_with_damping::<false>(s) }
     }
 
     /// [`Self::update_any`] with the mass damping's choice made.
     #[inline(always)]
     fn update_with_damping<const DAMPED: bool>(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
-        let (state, forces, steady) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
+        let (state, forces, steady) =
+            (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
         match (!steady.is_empty(), self.account, self.last) {
             (false, false, false) => self.update::<false, false, false, DAMPED>(state, forces, steady),
             (false, false, true) => self.update::<false, false, true, DAMPED>(state, forces, steady),
@@ -227,7 +230,12 @@ impl Pass {
     /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
     /// remainder as a shorter group.
     #[inline(always)]
-    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const DAMPED: bool>(&self, ((u, v), acc): StateChunk<'_>, ((fe, fi), w): ForceChunk<'_>, steady: &[f64]) -> LaneSums {
+    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const DAMPED: bool>(
+        &self,
+        ((u, v), acc): StateChunk<'_>,
+        ((fe, fi), w): ForceChunk<'_>,
+        steady: &[f64],
+    ) -> LaneSums {
         let len = u.len();
         let whole = len / LANES * LANES;
         let mut sums: LaneSums = [[0.0; LANES]; 4];
@@ -239,13 +247,23 @@ impl Pass {
         let none: &[f64] = &[];
         let (s4, s_rest) = if STEADY { steady[..len].split_at(whole) } else { (none, none) };
         let (a4, a_rest) = if LAST { acc[..len].split_at_mut(whole) } else { (&mut [][..], &mut [][..]) };
-        let (u4, v4, fe4) = (u4.as_chunks_mut::<LANES>().0, v4.as_chunks_mut::<LANES>().0, fe4.as_chunks_mut::<LANES>().0);
+        let (u4, v4, fe4) =
+            (u4.as_chunks_mut::<LANES>().0, v4.as_chunks_mut::<LANES>().0, fe4.as_chunks_mut::<LANES>().0);
         let (fi4, w4, s4) = (fi4.as_chunks_mut::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
         let a4 = a4.as_chunks_mut::<LANES>().0;
         for k in 0..u4.len() {
             let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
             let acc = if LAST { Some(&mut a4[k]) } else { None };
-            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(&mut u4[k], &mut v4[k], &mut fe4[k], &mut fi4[k], &w4[k], steady, acc, &mut sums);
+            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(
+                &mut u4[k],
+                &mut v4[k],
+                &mut fe4[k],
+                &mut fi4[k],
+                &w4[k],
+                steady,
+                acc,
+                &mut sums,
+            );
         }
         // The remainder (fewer than four) padded to a group: the padding has no mass (w = 0) and no force.
         let rest = len - whole;
@@ -255,7 +273,16 @@ impl Pass {
             let (mut fi, w) = (pad(fi_rest), pad(w_rest));
             let steady = if STEADY { pad(s_rest) } else { [0.0; LANES] };
             let mut a = [0.0; LANES];
-            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(&mut u, &mut v, &mut fe, &mut fi, &w, &steady, LAST.then_some(&mut a), &mut sums);
+            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(
+                &mut u,
+                &mut v,
+                &mut fe,
+                &mut fi,
+                &w,
+                &steady,
+                LAST.then_some(&mut a),
+                &mut sums,
+            );
             for l in 0..rest {
                 u_rest[l] = u[l];
                 v_rest[l] = v[l];
@@ -285,7 +312,9 @@ impl Pass {
     ) {
         let f: [f64; LANES] = std::array::from_fn(|l| if STEADY { fe[l] + steady[l] } else { fe[l] });
         let old = *v;
-        let a: [f64; LANES] = std::array::from_fn(|l| if DAMPED { (f[l] - fi[l]) * w[l] - self.alpha * old[l] } else { (f[l] - fi[l]) * w[l] });
+        let a: [f64; LANES] = std::array::from_fn(|l| {
+            if DAMPED { (f[l] - fi[l]) * w[l] - self.alpha * old[l] } else { (f[l] - fi[l]) * w[l] }
+        });
         let new: [f64; LANES] = std::array::from_fn(|l| old[l] + self.half * a[l]);
         for l in 0..LANES {
             sums[0][l] += f[l] * old[l];

@@ -35,7 +35,10 @@ impl std::ops::Add for ContactStep {
     fn add(self, o: ContactStep) -> ContactStep {
         ContactStep {
             normal: self.normal + o.normal,
-            friction: HistoryEnergy { stored: self.friction.stored + o.friction.stored, dissipated: self.friction.dissipated + o.friction.dissipated },
+            friction: HistoryEnergy {
+                stored: self.friction.stored + o.friction.stored,
+                dissipated: self.friction.dissipated + o.friction.dissipated,
+            },
             power: self.power + o.power,
         }
     }
@@ -115,7 +118,14 @@ impl SlabTrack {
     /// One explicit step's interface forces of plate group `group` in one pass: its upper nodes' state and forces in
     /// `upper`, its lower nodes' in `lower`, its isolation pairs' and support nodes' friction histories in `iso_h`
     /// and `sub_h`.
-    pub(crate) fn group_step(&self, group: &ContactGroup, mut upper: Side<'_>, mut lower: Side<'_>, iso_h: &mut [f64], sub_h: &mut [f64]) -> ContactStep {
+    pub(crate) fn group_step(
+        &self,
+        group: &ContactGroup,
+        mut upper: Side<'_>,
+        mut lower: Side<'_>,
+        iso_h: &mut [f64],
+        sub_h: &mut [f64],
+    ) -> ContactStep {
         let mut out = ContactStep::default();
         for (i, h) in group.isolation.clone().zip(iso_h.chunks_exact_mut(HISTORY)) {
             let q = &self.isolation[i];

@@ -31,7 +31,11 @@ pub struct ContactGroup {
 
 /// Group the contacts by plate; fails if the mesh order does not give each plate contiguous, disjoint contact and
 /// node ranges with every upper range below every lower range (the mesh builder's order always does).
-pub(crate) fn groups_of(isolation: &[NodePair], support: &[SupportNode], component: &[Component]) -> Result<Vec<ContactGroup>, TrackError> {
+pub(crate) fn groups_of(
+    isolation: &[NodePair],
+    support: &[SupportNode],
+    component: &[Component],
+) -> Result<Vec<ContactGroup>, TrackError> {
     let plate_of = |node: usize| match component.get(node) {
         Some(Component::Plate(p)) => Some(*p),
         _ => None,
@@ -47,7 +51,12 @@ pub(crate) fn groups_of(isolation: &[NodePair], support: &[SupportNode], compone
     let mut i = 0;
     let mut s = 0;
     while i < isolation.len() || s < support.len() {
-        let plate = isolation.get(i).map(|q| q.lower).or(support.get(s).map(|n| n.node)).and_then(plate_of).ok_or_else(|| bad("a contact whose lower node is not in a plate".into()))?;
+        let plate = isolation
+            .get(i)
+            .map(|q| q.lower)
+            .or(support.get(s).map(|n| n.node))
+            .and_then(plate_of)
+            .ok_or_else(|| bad("a contact whose lower node is not in a plate".into()))?;
         let (mut upper, mut lower) = (None, None);
         let (i0, s0) = (i, s);
         while i < isolation.len() && plate_of(isolation[i].lower) == Some(plate) {
@@ -104,12 +113,25 @@ pub(super) type GroupWithHistory<'a> = (GroupForces<'a>, &'a mut [f64], &'a mut 
 
 /// Each group's force slices and friction histories (`history`: the `isolation` pairs' [`HISTORY`] values each,
 /// then the support nodes').
-pub(super) fn group_views<'a>(groups: &'a [ContactGroup], isolation: usize, history: &'a mut [f64], f: &'a mut [[f64; 3]]) -> Vec<GroupWithHistory<'a>> {
-    split(groups, f).into_iter().zip(history_views(groups, isolation, history)).map(|(view, (a, b))| (view, a, b)).collect()
+pub(super) fn group_views<'a>(
+    groups: &'a [ContactGroup],
+    isolation: usize,
+    history: &'a mut [f64],
+    f: &'a mut [[f64; 3]],
+) -> Vec<GroupWithHistory<'a>> {
+    split(groups, f)
+        .into_iter()
+        .zip(history_views(groups, isolation, history))
+        .map(|(view, (a, b))| (view, a, b))
+        .collect()
 }
 
 /// Each group's friction histories: its isolation pairs' and its support nodes' (`history` as in [`group_views`]).
-pub(super) fn history_views<'a>(groups: &[ContactGroup], isolation: usize, history: &'a mut [f64]) -> Vec<(&'a mut [f64], &'a mut [f64])> {
+pub(super) fn history_views<'a>(
+    groups: &[ContactGroup],
+    isolation: usize,
+    history: &'a mut [f64],
+) -> Vec<(&'a mut [f64], &'a mut [f64])> {
     let (mut iso_history, mut sub_history) = history.split_at_mut(HISTORY * isolation);
     let mut items = Vec::with_capacity(groups.len());
     for g in groups {
@@ -123,9 +145,14 @@ pub(super) fn history_views<'a>(groups: &[ContactGroup], isolation: usize, histo
 }
 
 /// Run `pass` on every group (in parallel if `parallel`) and add the results in group order.
-pub(super) fn each_group_of<T: Send, R: Send + Copy + Default + std::ops::Add<Output = R>>(parallel: bool, items: Vec<T>, pass: impl Fn(T) -> R + Sync) -> R {
+pub(super) fn each_group_of<T: Send, R: Send + Copy + Default + std::ops::Add<Output = R>>(
+    parallel: bool,
+    items: Vec<T>,
+    pass: impl Fn(T) -> R + Sync,
+) -> R {
     use rayon::prelude::*;
-    let parts: Vec<R> = if parallel { items.into_par_iter().map(&pass).collect() } else { items.into_iter().map(&pass).collect() };
+    let parts: Vec<R> =
+        if parallel { items.into_par_iter().map(&pass).collect() } else { items.into_iter().map(&pass).collect() };
     parts.into_iter().fold(R::default(), |a, b| a + b)
 }
 
@@ -154,7 +181,11 @@ fn split<'a>(groups: &'a [ContactGroup], f: &'a mut [[f64; 3]]) -> Vec<GroupForc
 
 impl SlabTrack {
     /// Run `pass` on every group (in parallel if the solid is) and add the results in group order.
-    fn each_group<T: Send, R: Send + Copy + Default + std::ops::Add<Output = R>>(&self, items: Vec<T>, pass: impl Fn(T) -> R + Sync) -> R {
+    fn each_group<T: Send, R: Send + Copy + Default + std::ops::Add<Output = R>>(
+        &self,
+        items: Vec<T>,
+        pass: impl Fn(T) -> R + Sync,
+    ) -> R {
         each_group_of(self.solid.parallel, items, pass)
     }
 
@@ -186,7 +217,13 @@ impl SlabTrack {
     }
 
     /// Coulomb friction of both interfaces (return mapping, updating `history`) into the concrete forces `f`.
-    pub(crate) fn friction_pass(&self, u: &[f64], history: &mut [f64], f: &mut [[f64; 3]], mode: ContactMode) -> HistoryEnergy {
+    pub(crate) fn friction_pass(
+        &self,
+        u: &[f64],
+        history: &mut [f64],
+        f: &mut [[f64; 3]],
+        mode: ContactMode,
+    ) -> HistoryEnergy {
         let ni = self.isolation.len();
         let items = group_views(&self.contact_groups, ni, history, f);
         let energy = self.each_group(items, |(mut view, iso_h, sub_h)| {

@@ -52,12 +52,22 @@ impl ContactMode<'_> {
 impl SlabTrack {
     fn fastener_stiffness(&self) -> [f64; 4] {
         let f = &self.parameters.fastener;
-        [f.longitudinal_stiffness, f.lateral_stiffness, f.vertical_stiffness, f.vertical_stiffness * f.foot_width * f.foot_width / 12.0]
+        [
+            f.longitudinal_stiffness,
+            f.lateral_stiffness,
+            f.vertical_stiffness,
+            f.vertical_stiffness * f.foot_width * f.foot_width / 12.0,
+        ]
     }
 
     fn fastener_damping(&self) -> [f64; 4] {
         let f = &self.parameters.fastener;
-        [f.longitudinal_damping, f.lateral_damping, f.vertical_damping, f.vertical_damping * f.foot_width * f.foot_width / 12.0]
+        [
+            f.longitudinal_damping,
+            f.lateral_damping,
+            f.vertical_damping,
+            f.vertical_damping * f.foot_width * f.foot_width / 12.0,
+        ]
     }
 
     /// Gap of isolation pair `i` [m].
@@ -76,7 +86,10 @@ impl SlabTrack {
     /// Which contacts are closed (gap ≤ 0) at displacements `u`: isolation pairs, then support nodes — the order of
     /// the static solver's contact status ([`super::statics`]).
     pub fn contact_status(&self, u: &[f64]) -> Vec<bool> {
-        (0..self.isolation.len()).map(|i| self.isolation_gap_of(u, i) <= 0.0).chain((0..self.support.len()).map(|i| self.support_gap_of(u, i) <= 0.0)).collect()
+        (0..self.isolation.len())
+            .map(|i| self.isolation_gap_of(u, i) <= 0.0)
+            .chain((0..self.support.len()).map(|i| self.support_gap_of(u, i) <= 0.0))
+            .collect()
     }
 
     /// Forces of everything but friction, with the contacts acting as `mode` says.
@@ -90,7 +103,9 @@ impl SlabTrack {
         f[ns..].iter_mut().for_each(|x| *x = 0.0);
         let (u3, _) = u[..ns].as_chunks::<3>();
         let (f3, _) = f[..ns].as_chunks_mut::<3>();
-        let concrete = if account { self.solid.internal_forces(u3, f3) } else {
+        let concrete = if account {
+            self.solid.internal_forces(u3, f3)
+        } else {
             self.solid.forces(u3, f3);
             Default::default()
         };
@@ -138,7 +153,13 @@ impl SlabTrack {
     }
 
     /// Coulomb friction of both interfaces (return mapping, updating `history`) with the normal forces of `mode`.
-    pub(crate) fn friction_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64], mode: ContactMode) -> HistoryEnergy {
+    pub(crate) fn friction_forces(
+        &self,
+        u: &[f64],
+        history: &mut [f64],
+        f: &mut [f64],
+        mode: ContactMode,
+    ) -> HistoryEnergy {
         let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
         self.friction_pass(u, history, f3, mode)
     }
@@ -225,15 +246,29 @@ impl Structure for SlabTrack {
     /// friction and dashpot forces in one pass (`track::contact_step`), then its blocks' element loops with each
     /// concrete node updated as soon as its element forces are in ([`crate::solid::Solid::add_block_forces_and_update`]),
     /// then the rails' degrees of freedom.
-    fn forces_and_update(&self, mut s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate, account: bool) -> StepForces {
+    fn forces_and_update(
+        &self,
+        mut s: UpdateSlices<'_>,
+        history: &mut [f64],
+        update: &NodeUpdate,
+        account: bool,
+    ) -> StepForces {
         let (u, v, f) = s.state_and_forces();
         let mut links = self.add_links(u, f);
         let dampers = self.add_fastener_damping(v, f);
         let (solid, rails) = s.split_at(3 * self.solid.nodes());
-        let (concrete, sums, contacts) = if account { self.concrete_step::<true>(solid, history, update) } else { self.concrete_step::<false>(solid, history, update) };
+        let (concrete, sums, contacts) = if account {
+            self.concrete_step::<true>(solid, history, update)
+        } else {
+            self.concrete_step::<false>(solid, history, update)
+        };
         links.contact = contacts.normal;
         let sums = sums.then(update.apply(rails));
-        let elastic = account.then_some(StoredEnergy { strain: concrete.strain + links.strain, hourglass: concrete.hourglass, contact: links.contact });
+        let elastic = account.then_some(StoredEnergy {
+            strain: concrete.strain + links.strain,
+            hourglass: concrete.hourglass,
+            contact: links.contact,
+        });
         StepForces { elastic, friction: contacts.friction, damping_power: contacts.power + dampers, sums }
     }
 

@@ -70,13 +70,19 @@ impl Layout {
         let slab_count = p.plates() * per_plate;
         let length = p.model_length();
         let half_gap = 0.5 * p.slab_gap;
-        let slabs: Vec<(f64, f64)> = (0..slab_count).map(|k| (k as f64 * period + half_gap, k as f64 * period + half_gap + p.slab.length)).collect();
-        let plates: Vec<(f64, f64)> = (0..p.plates()).map(|j| (slabs[j * per_plate].0, slabs[(j + 1) * per_plate - 1].1)).collect();
+        let slabs: Vec<(f64, f64)> = (0..slab_count)
+            .map(|k| (k as f64 * period + half_gap, k as f64 * period + half_gap + p.slab.length))
+            .collect();
+        let plates: Vec<(f64, f64)> =
+            (0..p.plates()).map(|j| (slabs[j * per_plate].0, slabs[(j + 1) * per_plate - 1].1)).collect();
         let per_slab = (period / p.fastener.spacing).round() as usize;
         let offset = 0.5 * (p.slab.length - (per_slab - 1) as f64 * p.fastener.spacing);
-        let fasteners: Vec<f64> =
-            slabs.iter().flat_map(|s| (0..per_slab).map(move |i| s.0 + offset + i as f64 * p.fastener.spacing)).collect();
-        let grooves: Vec<f64> = slabs.iter().flat_map(|s| [s.0 + 0.25 * p.slab.length, s.0 + 0.75 * p.slab.length]).collect();
+        let fasteners: Vec<f64> = slabs
+            .iter()
+            .flat_map(|s| (0..per_slab).map(move |i| s.0 + offset + i as f64 * p.fastener.spacing))
+            .collect();
+        let grooves: Vec<f64> =
+            slabs.iter().flat_map(|s| [s.0 + 0.25 * p.slab.length, s.0 + 0.75 * p.slab.length]).collect();
         let mut breaks = vec![0.0, length];
         breaks.extend(slabs.iter().flat_map(|s| [s.0, s.1]));
         breaks.extend(&fasteners);
@@ -88,7 +94,8 @@ impl Layout {
         let slab_y = grid(&[-ws, -b, 0.0, b, ws], p.mesh.lateral_size);
         let plate_y = grid(&[-wp, -ws, -b, 0.0, b, ws, wp], p.mesh.lateral_size);
         let [ls, lc, lp] = p.mesh.layers;
-        let layers = |a: f64, depth: f64, n: usize| -> Vec<f64> { (0..=n).map(|i| a + depth * i as f64 / n as f64).collect() };
+        let layers =
+            |a: f64, depth: f64, n: usize| -> Vec<f64> { (0..=n).map(|i| a + depth * i as f64 / n as f64).collect() };
         let plate_z = layers(0.0, p.plate.depth, lp);
         let mut slab_z = layers(p.plate.depth, p.scc.depth, lc);
         slab_z.extend(layers(p.plate.depth + p.scc.depth, p.slab.depth, ls).into_iter().skip(1));

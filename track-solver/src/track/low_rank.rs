@@ -72,7 +72,9 @@ impl LowRankUpdate {
         }
         let z = llt.solve_matrix(u.as_ref());
         let project = |z: &Mat<f64>, s: &SpringChange, j: usize| z[(s.a, j)] - s.b.map_or(0.0, |b| z[(b, j)]);
-        let capacitance = nalgebra::DMatrix::<f64>::from_fn(m, m, |i, j| project(&z, &springs[i], j) + if i == j { 1.0 / springs[i].change } else { 0.0 });
+        let capacitance = nalgebra::DMatrix::<f64>::from_fn(m, m, |i, j| {
+            project(&z, &springs[i], j) + if i == j { 1.0 / springs[i].change } else { 0.0 }
+        });
         // Symmetrise: UᵀK₀⁻¹U is symmetric up to the solve's rounding.
         let capacitance = (&capacitance + capacitance.transpose()) * 0.5;
         let scale = capacitance.iter().fold(0.0f64, |a, v| a.max(v.abs()));
@@ -164,7 +166,8 @@ mod tests {
         for i in 0..n {
             assert!((a[i] - b[i]).abs() <= 1e-10 * scale, "dof {i}: {} vs {}", a[i], b[i]);
         }
-        let unsupported = [SpringChange { a: 0, b: None, change: -5.0 }, SpringChange { a: n - 1, b: None, change: -3.0 }];
+        let unsupported =
+            [SpringChange { a: 0, b: None, change: -5.0 }, SpringChange { a: n - 1, b: None, change: -3.0 }];
         assert!(LowRankUpdate::new(&base, n, &unsupported).is_none(), "a free chain is singular");
     }
 }

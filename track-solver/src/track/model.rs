@@ -163,7 +163,12 @@ impl SlabTrack {
             for j in 0..ny {
                 for i in 0..xs.len() {
                     top.push(id(i, j, nz - 1));
-                    scc_bottom.push((xs[i], j, id(i, j, 0), face_area(&layout.x, &layout.slab_y, xs[i], xs[0], *xs.last().unwrap_or(&0), j)));
+                    scc_bottom.push((
+                        xs[i],
+                        j,
+                        id(i, j, 0),
+                        face_area(&layout.x, &layout.slab_y, xs[i], xs[0], *xs.last().unwrap_or(&0), j),
+                    ));
                 }
             }
             slab_top_nodes.push((xs, top));
@@ -238,14 +243,22 @@ impl SlabTrack {
                         };
                         d(a).total_cmp(&d(b))
                     })
-                    .ok_or(TrackError::InvalidParameter { name: "groove position [m]", value: xg, range: "under a slab" })?;
+                    .ok_or(TrackError::InvalidParameter {
+                        name: "groove position [m]",
+                        value: xg,
+                        range: "under a slab",
+                    })?;
                 vec![nearest]
             } else {
                 inside
             };
             let total: f64 = chosen.iter().map(|q| q.area).sum();
             for q in chosen {
-                cushions.push(CushionLink { upper: q.upper, lower: q.lower, stiffness: p.groove.stiffness * q.area / total });
+                cushions.push(CushionLink {
+                    upper: q.upper,
+                    lower: q.lower,
+                    stiffness: p.groove.stiffness * q.area / total,
+                });
             }
         }
         // Rails and fasteners.
@@ -256,22 +269,24 @@ impl SlabTrack {
         ];
         let mut fasteners = Vec::with_capacity(2 * layout.fasteners.len());
         for &xf in &layout.fasteners {
-            let rail_node = layout.rail_x.iter().position(|x| (x - xf).abs() < 1e-9).ok_or(TrackError::InvalidParameter {
-                name: "fastener position [m]",
-                value: xf,
-                range: "on the rail grid",
-            })?;
-            let (xs, top) = slab_top_nodes
-                .iter()
-                .find(|(xs, _)| xs.iter().any(|&i| (layout.x[i] - xf).abs() < 1e-9))
-                .ok_or(TrackError::InvalidParameter { name: "fastener position [m]", value: xf, range: "on a slab" })?;
+            let rail_node =
+                layout.rail_x.iter().position(|x| (x - xf).abs() < 1e-9).ok_or(TrackError::InvalidParameter {
+                    name: "fastener position [m]",
+                    value: xf,
+                    range: "on the rail grid",
+                })?;
+            let (xs, top) =
+                slab_top_nodes.iter().find(|(xs, _)| xs.iter().any(|&i| (layout.x[i] - xf).abs() < 1e-9)).ok_or(
+                    TrackError::InvalidParameter { name: "fastener position [m]", value: xf, range: "on a slab" },
+                )?;
             let i = xs.iter().position(|&i| (layout.x[i] - xf).abs() < 1e-9).unwrap_or(0);
             for (r, y) in [(0, p.rail_half_spacing), (1, -p.rail_half_spacing)] {
-                let j = layout.slab_y.iter().position(|v| (v - y).abs() < 1e-9).ok_or(TrackError::InvalidParameter {
-                    name: "rail half-spacing [m]",
-                    value: p.rail_half_spacing,
-                    range: "on the slab's lateral grid",
-                })?;
+                let j =
+                    layout.slab_y.iter().position(|v| (v - y).abs() < 1e-9).ok_or(TrackError::InvalidParameter {
+                        name: "rail half-spacing [m]",
+                        value: p.rail_half_spacing,
+                        range: "on the slab's lateral grid",
+                    })?;
                 fasteners.push(FastenerLink { rail: r, rail_node, slab_node: top[j * xs.len() + i] });
             }
         }
@@ -361,13 +376,24 @@ impl SlabTrack {
 
 /// The hex8 of grid cell (i, j, l) with node numbering `id`.
 fn hex(id: impl Fn(usize, usize, usize) -> usize, i: usize, j: usize, l: usize) -> [usize; 8] {
-    [id(i, j, l), id(i + 1, j, l), id(i + 1, j + 1, l), id(i, j + 1, l), id(i, j, l + 1), id(i + 1, j, l + 1), id(i + 1, j + 1, l + 1), id(i, j + 1, l + 1)]
+    [
+        id(i, j, l),
+        id(i + 1, j, l),
+        id(i + 1, j + 1, l),
+        id(i, j + 1, l),
+        id(i, j, l + 1),
+        id(i + 1, j, l + 1),
+        id(i + 1, j + 1, l + 1),
+        id(i, j + 1, l + 1),
+    ]
 }
 
 /// Tributary area of grid node (ix, j) of a face spanning x indices [first, last] and the lateral grid `y`.
 fn face_area(x: &[f64], y: &[f64], ix: usize, first: usize, last: usize, j: usize) -> f64 {
-    let dx = if ix > first { 0.5 * (x[ix] - x[ix - 1]) } else { 0.0 } + if ix < last { 0.5 * (x[ix + 1] - x[ix]) } else { 0.0 };
-    let dy = if j > 0 { 0.5 * (y[j] - y[j - 1]) } else { 0.0 } + if j + 1 < y.len() { 0.5 * (y[j + 1] - y[j]) } else { 0.0 };
+    let dx = if ix > first { 0.5 * (x[ix] - x[ix - 1]) } else { 0.0 }
+        + if ix < last { 0.5 * (x[ix + 1] - x[ix]) } else { 0.0 };
+    let dy =
+        if j > 0 { 0.5 * (y[j] - y[j - 1]) } else { 0.0 } + if j + 1 < y.len() { 0.5 * (y[j + 1] - y[j]) } else { 0.0 };
     dx * dy
 }
 

@@ -192,11 +192,19 @@ impl Default for TrackParameters {
 }
 
 fn positive(name: &'static str, value: f64) -> Result<f64, TrackError> {
-    if value.is_finite() && value > 0.0 { Ok(value) } else { Err(TrackError::InvalidParameter { name, value, range: "finite and > 0" }) }
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(TrackError::InvalidParameter { name, value, range: "finite and > 0" })
+    }
 }
 
 fn non_negative(name: &'static str, value: f64) -> Result<f64, TrackError> {
-    if value.is_finite() && value >= 0.0 { Ok(value) } else { Err(TrackError::InvalidParameter { name, value, range: "finite and ≥ 0" }) }
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(TrackError::InvalidParameter { name, value, range: "finite and ≥ 0" })
+    }
 }
 
 fn material(layer: &'static str, m: &Elastic) -> Result<(), TrackError> {
@@ -279,10 +287,16 @@ impl TrackParameters {
         positive("gravity [m/s²]", self.gravity)?;
         positive("lateral element size [m]", self.mesh.lateral_size)?;
         if self.slabs_per_plate == 0 {
-            return Err(TrackError::InvalidParameter { name: "slabs per foundation plate", value: 0.0, range: "≥ 1" });
+            return Err(TrackError::InvalidParameter {
+                name: "slabs per foundation plate", value: 0.0, range: "≥ 1"
+            });
         }
         if self.mesh.elements_per_bay == 0 {
-            return Err(TrackError::InvalidParameter { name: "concrete elements per fastener bay", value: 0.0, range: "≥ 1" });
+            return Err(TrackError::InvalidParameter {
+                name: "concrete elements per fastener bay",
+                value: 0.0,
+                range: "≥ 1",
+            });
         }
         if self.mesh.rail_elements_per_bay < 4 {
             return Err(TrackError::InvalidParameter {
@@ -292,7 +306,11 @@ impl TrackParameters {
             });
         }
         if let Some(l) = self.mesh.layers.iter().find(|l| **l == 0) {
-            return Err(TrackError::InvalidParameter { name: "element layers (slab, SCC, plate)", value: *l as f64, range: "≥ 1 each" });
+            return Err(TrackError::InvalidParameter {
+                name: "element layers (slab, SCC, plate)",
+                value: *l as f64,
+                range: "≥ 1 each",
+            });
         }
         // Fit of the components.
         if self.slab.width > self.plate.width {
@@ -303,7 +321,11 @@ impl TrackParameters {
             });
         }
         if self.rail_half_spacing >= 0.5 * self.slab.width {
-            return Err(TrackError::InvalidParameter { name: "rail half-spacing [m]", value: self.rail_half_spacing, range: "< half the slab width" });
+            return Err(TrackError::InvalidParameter {
+                name: "rail half-spacing [m]",
+                value: self.rail_half_spacing,
+                range: "< half the slab width",
+            });
         }
         let bays = self.slab_period() / f.spacing;
         if (bays - bays.round()).abs() * f.spacing > 1e-6 || bays.round() < 1.0 {
@@ -315,7 +337,11 @@ impl TrackParameters {
         }
         let end = 0.5 * (self.slab.length - (bays.round() - 1.0) * f.spacing);
         if end <= 0.0 {
-            return Err(TrackError::InvalidParameter { name: "slab gap [m]", value: self.slab_gap, range: "< one fastener spacing" });
+            return Err(TrackError::InvalidParameter {
+                name: "slab gap [m]",
+                value: self.slab_gap,
+                range: "< one fastener spacing",
+            });
         }
         if self.groove.length > 0.5 * self.slab.length || self.groove.width > self.slab.width {
             return Err(TrackError::InvalidParameter {

@@ -46,11 +46,7 @@ impl StatusPredictor {
         let finer = fine.elements_per_bay > coarse.elements_per_bay
             || fine.lateral_size < coarse.lateral_size
             || fine.layers.iter().zip(&coarse.layers).any(|(f, c)| f > c);
-        if no_coarser && finer {
-            Self::Coarse(coarse)
-        } else {
-            Self::Previous
-        }
+        if no_coarser && finer { Self::Coarse(coarse) } else { Self::Previous }
     }
 }
 
@@ -73,10 +69,17 @@ impl CoarseTrack {
     /// The contact status of this track at the end of each load step of the implicit preload (gravity, then
     /// `increments` heave increments, as [`super::preload::implicit_with`] loads), each mapped to the contacts of
     /// `fine` (nearest of the same kind).
-    pub(super) fn predicted_status(mut self, fine: &SlabTrack, increments: usize, tolerance: f64) -> Result<Vec<Vec<bool>>, TrackError> {
+    pub(super) fn predicted_status(
+        mut self,
+        fine: &SlabTrack,
+        increments: usize,
+        tolerance: f64,
+    ) -> Result<Vec<Vec<bool>>, TrackError> {
         let started = std::time::Instant::now();
         let solver = super::statics::StaticSolver::new(&self.track).map_err(why)?;
-        let (_, _, status) = super::preload::heave_path(&mut self.track, &solver, &self.target, increments, tolerance, &[]).map_err(why)?;
+        let (_, _, status) =
+            super::preload::heave_path(&mut self.track, &solver, &self.target, increments, tolerance, &[])
+                .map_err(why)?;
         let nearest = nearest_contacts(&self.track, fine);
         if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
             let contacts = self.track.isolation.len() + self.track.support.len();
@@ -88,7 +91,10 @@ impl CoarseTrack {
 
 /// A failure of the prediction, said as such.
 fn why(e: TrackError) -> TrackError {
-    TrackError::Solver { what: "contact-status prediction on a coarser mesh (StatusPredictor::Previous runs without it)", why: e.to_string() }
+    TrackError::Solver {
+        what: "contact-status prediction on a coarser mesh (StatusPredictor::Previous runs without it)",
+        why: e.to_string(),
+    }
 }
 
 /// The nearer of two (squared distance, contact) candidates; the lower contact index on a tie.
@@ -153,7 +159,8 @@ mod tests {
         let coarse = short(MeshDensity::coarse());
         let same = nearest_contacts(&coarse, &coarse);
         assert!(same.iter().enumerate().all(|(i, &j)| i == j));
-        let fine = short(MeshDensity { elements_per_bay: 4, lateral_size: 0.2, layers: [1, 1, 1], rail_elements_per_bay: 4 });
+        let fine =
+            short(MeshDensity { elements_per_bay: 4, lateral_size: 0.2, layers: [1, 1, 1], rail_elements_per_bay: 4 });
         let map = nearest_contacts(&coarse, &fine);
         let (cp, fp) = (contact_positions(&coarse), contact_positions(&fine));
         let (ci, fi) = (coarse.isolation.len(), fine.isolation.len());

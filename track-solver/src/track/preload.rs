@@ -100,13 +100,24 @@ pub fn check_heave(track: &SlabTrack, heave: &dyn HeaveShape) -> Result<(), Trac
 /// (largest out-of-balance force / largest load), with the contact status predicted as
 /// [`StatusPredictor::for_track`] chooses. Returns the gravity and the heaved equilibria; leaves the heave on the
 /// track's surface.
-pub fn implicit(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: usize, tolerance: f64) -> Result<(Equilibrium, Equilibrium), TrackError> {
+pub fn implicit(
+    track: &mut SlabTrack,
+    heave: &dyn HeaveShape,
+    increments: usize,
+    tolerance: f64,
+) -> Result<(Equilibrium, Equilibrium), TrackError> {
     let predictor = StatusPredictor::for_track(track);
     implicit_with(track, heave, increments, tolerance, predictor)
 }
 
 /// [`implicit`] with the heave increments' first contact status taken as `predictor` says ([`super::predictor`]).
-pub fn implicit_with(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: usize, tolerance: f64, predictor: StatusPredictor) -> Result<(Equilibrium, Equilibrium), TrackError> {
+pub fn implicit_with(
+    track: &mut SlabTrack,
+    heave: &dyn HeaveShape,
+    increments: usize,
+    tolerance: f64,
+    predictor: StatusPredictor,
+) -> Result<(Equilibrium, Equilibrium), TrackError> {
     check_heave(track, heave)?;
     if increments == 0 {
         return Err(TrackError::InvalidParameter { name: "heave increments", value: 0.0, range: "≥ 1" });
@@ -192,7 +203,11 @@ fn convergence(track: &SlabTrack, state: &ExplicitState, loads: &[f64], scratch:
 /// The explicit preload (see the module documentation). Leaves the heave on the track's surface and the damping
 /// settings as they were. The returned state carries gravity as its steady load
 /// ([`ExplicitState::steady_load`]), so a run continued from it adds only its own loads.
-pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &ExplicitControls) -> Result<(ExplicitState, ExplicitReport), TrackError> {
+pub fn explicit(
+    track: &mut SlabTrack,
+    heave: &dyn HeaveShape,
+    controls: &ExplicitControls,
+) -> Result<(ExplicitState, ExplicitReport), TrackError> {
     check_heave(track, heave)?;
     let (alpha, zeta) = (track.mass_damping, track.contact_damping);
     track.mass_damping = controls.mass_damping;
@@ -278,7 +293,11 @@ pub fn explicit(track: &mut SlabTrack, heave: &dyn HeaveShape, controls: &Explic
 /// steps, at most `max_steps`). For a start that is not in equilibrium before a run: Model-B's state G over the
 /// imported voids ([`super::variants`]), where gravity settles the unsupported plate into them. Returns the steps
 /// taken and the two ratios reached; leaves the damping settings as they were.
-pub fn settle(track: &mut SlabTrack, state: &mut ExplicitState, controls: &ExplicitControls) -> Result<(u64, (f64, f64)), TrackError> {
+pub fn settle(
+    track: &mut SlabTrack,
+    state: &mut ExplicitState,
+    controls: &ExplicitControls,
+) -> Result<(u64, (f64, f64)), TrackError> {
     let n = track.dofs();
     if state.steady_load.len() != n {
         return Err(TrackError::InvalidParameter {
@@ -306,7 +325,10 @@ pub fn settle(track: &mut SlabTrack, state: &mut ExplicitState, controls: &Expli
                 time: state.time(),
                 step: state.step,
                 dof: 0,
-                why: format!("settling did not converge in {} steps: kinetic/stored {:e}, residual/load {:e}", controls.max_steps, ratios.0, ratios.1),
+                why: format!(
+                    "settling did not converge in {} steps: kinetic/stored {:e}, residual/load {:e}",
+                    controls.max_steps, ratios.0, ratios.1
+                ),
             });
         }
     })();

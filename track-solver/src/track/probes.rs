@@ -15,7 +15,15 @@ use crate::rail::{RAIL_DOFS, RailLoad, RailPoint};
 
 impl SlabTrack {
     fn rail_index(&self, rail: usize) -> Result<usize, TrackError> {
-        if rail < 2 { Ok(rail) } else { Err(TrackError::InvalidParameter { name: "rail index", value: rail as f64, range: "0 (y = +b) or 1 (y = −b)" }) }
+        if rail < 2 {
+            Ok(rail)
+        } else {
+            Err(TrackError::InvalidParameter {
+                name: "rail index",
+                value: rail as f64,
+                range: "0 (y = +b) or 1 (y = −b)",
+            })
+        }
     }
 
     /// Add a wheel load on `rail` at `x` to the global load vector `f`.
@@ -36,9 +44,12 @@ impl SlabTrack {
     pub fn slab_top_node(&self, x: f64, y: f64) -> usize {
         let top = self.layout.slab_top();
         (0..self.solid.nodes())
-            .filter(|&n| matches!(self.component[n], Component::Slab(_)) && (self.solid.coordinates[n][2] - top).abs() < 1e-9)
+            .filter(|&n| {
+                matches!(self.component[n], Component::Slab(_)) && (self.solid.coordinates[n][2] - top).abs() < 1e-9
+            })
             .min_by(|&a, &b| {
-                let d = |n: usize| (self.solid.coordinates[n][0] - x).powi(2) + (self.solid.coordinates[n][1] - y).powi(2);
+                let d =
+                    |n: usize| (self.solid.coordinates[n][0] - x).powi(2) + (self.solid.coordinates[n][1] - y).powi(2);
                 d(a).total_cmp(&d(b))
             })
             .unwrap_or(0)

@@ -44,13 +44,13 @@
 use faer::sparse::Pair;
 
 use super::forces::ContactMode;
+use super::forces::HISTORY;
 use super::low_rank::{LowRankUpdate, SpringChange};
 use super::model::SlabTrack;
 use crate::error::TrackError;
-use crate::substructure::{SubstructuredFactor, SubstructuredPattern};
 use crate::integrator::Structure;
 use crate::rail::RAIL_DOFS;
-use super::forces::HISTORY;
+use crate::substructure::{SubstructuredFactor, SubstructuredPattern};
 
 /// An equilibrium of the track.
 #[derive(Debug, Clone)]
@@ -69,7 +69,12 @@ pub struct Equilibrium {
 impl Equilibrium {
     /// The unloaded state of `track`: zero displacements, no friction force.
     pub fn at_rest(track: &SlabTrack) -> Self {
-        Self { displacement: vec![0.0; track.dofs()], history: vec![0.0; track.history_len()], iterations: 0, factorisations: 0 }
+        Self {
+            displacement: vec![0.0; track.dofs()],
+            history: vec![0.0; track.history_len()],
+            iterations: 0,
+            factorisations: 0,
+        }
     }
 }
 
@@ -190,7 +195,12 @@ impl StaticSolver {
         let pattern = SubstructuredPattern::new(n, &indices, &units, node_of, nested_dissection)?;
         values.truncate(base_len);
         let unit_of = |node: usize| units[3 * node].unwrap_or(0);
-        let unit_of_contact = track.isolation.iter().map(|q| unit_of(q.upper)).chain(track.support.iter().map(|s| unit_of(s.node))).collect();
+        let unit_of_contact = track
+            .isolation
+            .iter()
+            .map(|q| unit_of(q.upper))
+            .chain(track.support.iter().map(|s| unit_of(s.node)))
+            .collect();
         Ok(Self { dofs: n, pattern, base: values, last: Default::default(), unit_of_contact })
     }
 
@@ -204,7 +214,11 @@ impl StaticSolver {
             });
         }
         if f.len() != n {
-            return Err(TrackError::InvalidParameter { name: "load vector length", value: f.len() as f64, range: "the track's degrees of freedom" });
+            return Err(TrackError::InvalidParameter {
+                name: "load vector length",
+                value: f.len() as f64,
+                range: "the track's degrees of freedom",
+            });
         }
         Ok(())
     }
@@ -258,7 +272,10 @@ impl StaticSolver {
             changed
                 .iter()
                 .flat_map(|&c| {
-                    let (old, new) = (Self::contact_springs(t, c, from[c], tangential[c]), Self::contact_springs(t, c, to[c], tangential[c]));
+                    let (old, new) = (
+                        Self::contact_springs(t, c, from[c], tangential[c]),
+                        Self::contact_springs(t, c, to[c], tangential[c]),
+                    );
                     (0..3).map(move |j| SpringChange { a: new[j].0, b: new[j].1, change: new[j].2 - old[j].2 })
                 })
                 .collect(),
@@ -270,7 +287,15 @@ impl StaticSolver {
     /// contact whose status differs from `at`), each closed contact gets its secant |t − t₀| / (k·|s − s₀|) from the
     /// friction state `history` of the last pass against the load step's start `start` (1 where it sticks, less where
     /// it slips; at least `SECANT_FLOOR`), so K follows the slipping contacts without refactorising more units.
-    fn secant_springs(&self, t: &SlabTrack, closed: &[bool], at: Option<&[bool]>, mut tangential: Vec<f64>, history: Option<&[f64]>, start: &[f64]) -> Vec<f64> {
+    fn secant_springs(
+        &self,
+        t: &SlabTrack,
+        closed: &[bool],
+        at: Option<&[bool]>,
+        mut tangential: Vec<f64>,
+        history: Option<&[f64]>,
+        start: &[f64],
+    ) -> Vec<f64> {
         let Some(history) = history else { return tangential };
         let mut refactorised = vec![at.is_none(); self.pattern.parts()];
         if let Some(at) = at {
@@ -286,7 +311,11 @@ impl StaticSolver {
             if !refactorised[self.unit_of_contact[c]] {
                 continue;
             }
-            let k = if c < ni { iso.tangential_stiffness * t.isolation[c].area } else { sub.tangential_stiffness * t.support[c - ni].area };
+            let k = if c < ni {
+                iso.tangential_stiffness * t.isolation[c].area
+            } else {
+                sub.tangential_stiffness * t.support[c - ni].area
+            };
             let (h, h0) = (&history[HISTORY * c..HISTORY * (c + 1)], &start[HISTORY * c..HISTORY * (c + 1)]);
             let force = ((h[0] - h0[0]).powi(2) + (h[1] - h0[1]).powi(2)).sqrt();
             let slide = ((h[2] - h0[2]).powi(2) + (h[3] - h0[3]).powi(2)).sqrt();
@@ -307,15 +336,29 @@ impl StaticSolver {
 
     /// The stiffness of `t` with the contacts `closed` (isolation pairs, then support nodes), factorised — in the
     /// storage of `old` if given, refactorising only the plate units whose contacts differ from it.
-    pub fn factorise_status(&self, t: &SlabTrack, closed: &[bool], old: Option<SubstructuredFactor>) -> Result<SubstructuredFactor, TrackError> {
+    pub fn factorise_status(
+        &self,
+        t: &SlabTrack,
+        closed: &[bool],
+        old: Option<SubstructuredFactor>,
+    ) -> Result<SubstructuredFactor, TrackError> {
         if closed.len() != t.isolation.len() + t.support.len() {
-            return Err(TrackError::InvalidParameter { name: "contact status length", value: closed.len() as f64, range: "the track's isolation pairs plus support nodes" });
+            return Err(TrackError::InvalidParameter {
+                name: "contact status length",
+                value: closed.len() as f64,
+                range: "the track's isolation pairs plus support nodes",
+            });
         }
         self.factorise(&self.values(t, closed, &vec![1.0; closed.len()]), closed, old)
     }
 
     /// Factorise the stiffness `values` (in the pattern's order), in the storage of `old` if given.
-    fn factorise(&self, values: &[f64], closed: &[bool], old: Option<SubstructuredFactor>) -> Result<SubstructuredFactor, TrackError> {
+    fn factorise(
+        &self,
+        values: &[f64],
+        closed: &[bool],
+        old: Option<SubstructuredFactor>,
+    ) -> Result<SubstructuredFactor, TrackError> {
         self.pattern.factorise(values, old).map_err(|e| TrackError::Solver {
             what: "numeric Cholesky factorisation",
             why: format!(
@@ -328,7 +371,13 @@ impl StaticSolver {
 
     /// Solve one load step of `t` (the track the solver was built for): loads `f` on its current subgrade surface, from the equilibrium `from`; the
     /// largest out-of-balance force at the end is ≤ `tolerance` × the largest load.
-    pub fn solve(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium, tolerance: f64) -> Result<Equilibrium, TrackError> {
+    pub fn solve(
+        &self,
+        t: &SlabTrack,
+        f: &[f64],
+        from: &Equilibrium,
+        tolerance: f64,
+    ) -> Result<Equilibrium, TrackError> {
         self.solve_predicted(t, f, from, tolerance, None)
     }
 
@@ -336,10 +385,21 @@ impl StaticSolver {
     /// nodes; true: closed) instead of the status of `from` — a guess from a coarser mesh
     /// ([`super::predictor`]). The passes after it judge the status from the displacements as always, so a prediction
     /// changes how many passes the step takes, not the equilibrium it converges to.
-    pub fn solve_predicted(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium, tolerance: f64, predicted: Option<&[bool]>) -> Result<Equilibrium, TrackError> {
+    pub fn solve_predicted(
+        &self,
+        t: &SlabTrack,
+        f: &[f64],
+        from: &Equilibrium,
+        tolerance: f64,
+        predicted: Option<&[bool]>,
+    ) -> Result<Equilibrium, TrackError> {
         self.check(t, f, from)?;
         if let Some(p) = predicted.filter(|p| p.len() != t.isolation.len() + t.support.len()) {
-            return Err(TrackError::InvalidParameter { name: "predicted contact status length", value: p.len() as f64, range: "the track's isolation pairs plus support nodes" });
+            return Err(TrackError::InvalidParameter {
+                name: "predicted contact status length",
+                value: p.len() as f64,
+                range: "the track's isolation pairs plus support nodes",
+            });
         }
         let n = self.dofs;
         let ni = t.isolation.len();
@@ -383,23 +443,49 @@ impl StaticSolver {
         // then only the response to the interface's (−Z_j·δu_Γ), which keeps it balanced where it is linear.
         let negligible = NEGLIGIBLE * tolerance * load;
         // Where the time goes (for the trace): factorising, solving, evaluating forces.
-        let (mut in_factorising, mut in_solving, mut in_forces) = (std::time::Duration::ZERO, std::time::Duration::ZERO, std::time::Duration::ZERO);
+        let (mut in_factorising, mut in_solving, mut in_forces) =
+            (std::time::Duration::ZERO, std::time::Duration::ZERO, std::time::Duration::ZERO);
         for outer in 1..=MAX_STATUS_CHANGES {
             // Outer: the normal contact status. Inner: equilibrium with that status frozen (bilateral springs),
             // friction by return mapping, accelerated fixed point on the factorised stiffness.
             let clock = std::time::Instant::now();
             let update = match &factored {
-                Some((llt, at, tangential)) => Self::status_change(t, at, &closed, tangential).and_then(|springs| LowRankUpdate::new(llt, n, &springs)),
+                Some((llt, at, tangential)) => Self::status_change(t, at, &closed, tangential)
+                    .and_then(|springs| LowRankUpdate::new(llt, n, &springs)),
                 None => None,
             };
             in_factorising += clock.elapsed();
             if update.is_none() {
                 let clock = std::time::Instant::now();
                 let (old, tangential) = match factored.take() {
-                    Some((factor, at, tangential)) => (Some(factor), self.secant_springs(t, &closed, Some(&at), tangential, secant_history(from_rest, &last_history), &from.history)),
-                    None => (None, self.secant_springs(t, &closed, None, vec![1.0; closed.len()], secant_history(from_rest, &last_history), &from.history)),
+                    Some((factor, at, tangential)) => (
+                        Some(factor),
+                        self.secant_springs(
+                            t,
+                            &closed,
+                            Some(&at),
+                            tangential,
+                            secant_history(from_rest, &last_history),
+                            &from.history,
+                        ),
+                    ),
+                    None => (
+                        None,
+                        self.secant_springs(
+                            t,
+                            &closed,
+                            None,
+                            vec![1.0; closed.len()],
+                            secant_history(from_rest, &last_history),
+                            &from.history,
+                        ),
+                    ),
                 };
-                factored = Some((self.factorise(&self.values(t, &closed, &tangential), &closed, old)?, closed.clone(), tangential));
+                factored = Some((
+                    self.factorise(&self.values(t, &closed, &tangential), &closed, old)?,
+                    closed.clone(),
+                    tangential,
+                ));
                 factorisations += 1;
                 in_factorising += clock.elapsed();
             }
@@ -418,7 +504,10 @@ impl StaticSolver {
                 let r: Vec<f64> = f.iter().zip(&force).map(|(a, b)| a - b).collect();
                 residual_ratio = r.iter().fold(0.0f64, |m, v| m.max(v.abs())) / load;
                 if !residual_ratio.is_finite() {
-                    return Err(TrackError::Solver { what: "static solve", why: format!("non-finite out-of-balance force after {iterations} iterations") });
+                    return Err(TrackError::Solver {
+                        what: "static solve",
+                        why: format!("non-finite out-of-balance force after {iterations} iterations"),
+                    });
                 }
                 if residual_ratio <= tolerance {
                     converged = true;
@@ -461,7 +550,10 @@ impl StaticSolver {
                     over(1e-6),
                     (0..ni).filter(|&c| now[c] != closed[c]).count(),
                     started.elapsed(),
-                    update.as_ref().map_or(format!("{} units refactorised ({} factorised)", llt.refactorised(), llt.factorised()), |u| format!("low-rank update of rank {}", u.rank())),
+                    update.as_ref().map_or(
+                        format!("{} units refactorised ({} factorised)", llt.refactorised(), llt.factorised()),
+                        |u| format!("low-rank update of rank {}", u.rank())
+                    ),
                     llt.part_solves(),
                 );
             }
@@ -510,7 +602,6 @@ const NEGLIGIBLE: f64 = 1e-3;
 
 /// Depth of the Anderson acceleration.
 const ANDERSON_DEPTH: usize = 6;
-
 
 /// Anderson acceleration of the fixed-point map x ← x + g(x): with the differences ΔX, ΔG of the last m iterates
 /// and updates, γ = argmin ‖g − ΔG·γ‖ and x ← x + g − (ΔX + ΔG)·γ.
@@ -572,4 +663,3 @@ impl Anderson {
         }
     }
 }
-

@@ -51,16 +51,22 @@ pub(crate) fn units_of(blocks: &[Block], groups: &[ContactGroup]) -> Result<Vec<
     let mut owner: Vec<Option<usize>> = vec![None; blocks.len()];
     let mut units = Vec::with_capacity(groups.len());
     for (k, g) in groups.iter().enumerate() {
-        let lower_block = block_of(g.lower.start).ok_or_else(|| bad(format!("group {k}'s lower nodes lie in no block")))?;
+        let lower_block =
+            block_of(g.lower.start).ok_or_else(|| bad(format!("group {k}'s lower nodes lie in no block")))?;
         let lower_nodes = blocks[lower_block].nodes.clone();
         if g.lower.end > lower_nodes.end {
-            return Err(bad(format!("group {k}'s lower nodes {:?} leave its plate block {lower_block} ({lower_nodes:?})", g.lower)));
+            return Err(bad(format!(
+                "group {k}'s lower nodes {:?} leave its plate block {lower_block} ({lower_nodes:?})",
+                g.lower
+            )));
         }
         let upper_blocks = if g.upper.is_empty() {
             lower_block..lower_block
         } else {
-            let first = block_of(g.upper.start).ok_or_else(|| bad(format!("group {k}'s upper nodes lie in no block")))?;
-            let last = block_of(g.upper.end - 1).ok_or_else(|| bad(format!("group {k}'s upper nodes lie in no block")))?;
+            let first =
+                block_of(g.upper.start).ok_or_else(|| bad(format!("group {k}'s upper nodes lie in no block")))?;
+            let last =
+                block_of(g.upper.end - 1).ok_or_else(|| bad(format!("group {k}'s upper nodes lie in no block")))?;
             if last < first || (first..last).any(|b| blocks[b].nodes.end != blocks[b + 1].nodes.start) {
                 return Err(bad(format!("group {k}'s slab blocks {first}..={last} are not contiguous")));
             }
@@ -108,13 +114,25 @@ impl SlabTrack {
     /// stored energies (with `ENERGY`; zero otherwise), the update's sums and the contacts' energies and power.
     /// In parallel (`solid.parallel`) the units' contacts and then their blocks are shared out by
     /// [`super::unit_team::UnitTeam`]; the results are added in the same orders either way.
-    pub(crate) fn concrete_step<const ENERGY: bool>(&self, s: UpdateSlices<'_>, history: &mut [f64], update: &NodeUpdate) -> (InternalEnergy, UpdateSums, ContactStep) {
+    pub(crate) fn concrete_step<const ENERGY: bool>(
+        &self,
+        s: UpdateSlices<'_>,
+        history: &mut [f64],
+        update: &NodeUpdate,
+    ) -> (InternalEnergy, UpdateSums, ContactStep) {
         let units = &self.plate_units;
-        let (gaps, mut uppers) = s.cut_at_nodes(units.iter().map(|u| &u.upper_nodes).chain(units.iter().map(|u| &u.lower_nodes)));
+        let (gaps, mut uppers) =
+            s.cut_at_nodes(units.iter().map(|u| &u.upper_nodes).chain(units.iter().map(|u| &u.lower_nodes)));
         let lowers = uppers.split_off(units.len());
         let gap_sums = UpdateSums::total(gaps.into_iter().map(|g| update.apply(g)));
         let histories = history_views(&self.contact_groups, self.isolation.len(), history);
-        let work: Vec<UnitWork<'_, '_>> = units.iter().zip(uppers).zip(lowers).zip(histories).map(|(((unit, up), low), h)| (unit, up, low, h)).collect();
+        let work: Vec<UnitWork<'_, '_>> = units
+            .iter()
+            .zip(uppers)
+            .zip(lowers)
+            .zip(histories)
+            .map(|(((unit, up), low), h)| (unit, up, low, h))
+            .collect();
         let (per_unit, by_block) = if self.solid.parallel {
             super::unit_team::UnitTeam::new(self, work).run::<ENERGY>(update)
         } else {
@@ -130,13 +148,17 @@ impl SlabTrack {
             (per_unit, by_block)
         };
         let contacts = per_unit.iter().fold(ContactStep::default(), |a, &c| a + c);
-        let (energy, sums) = by_block.iter().fold((InternalEnergy::default(), gap_sums), |(e, s), (be, bs)| (e.then(*be), s.then(*bs)));
+        let (energy, sums) =
+            by_block.iter().fold((InternalEnergy::default(), gap_sums), |(e, s), (be, bs)| (e.then(*be), s.then(*bs)));
         (energy, sums, contacts)
     }
 
     /// A unit's contact forces ([`SlabTrack::group_step`], which read the displacements and velocities before this
     /// step's update), and its blocks' update slices: its slab units' blocks, then its plate's.
-    pub(super) fn unit_contacts<'a>(&self, (unit, mut upper, mut lower, (iso_h, sub_h)): UnitWork<'_, 'a>) -> (ContactStep, Vec<BlockWork<'a>>) {
+    pub(super) fn unit_contacts<'a>(
+        &self,
+        (unit, mut upper, mut lower, (iso_h, sub_h)): UnitWork<'_, 'a>,
+    ) -> (ContactStep, Vec<BlockWork<'a>>) {
         let contacts = {
             let (u, v, f) = upper.state_and_forces();
             let up = Side { first: unit.upper_nodes.start, u, v, f };
@@ -180,6 +202,9 @@ mod tests {
         let mut joined = groups.clone();
         joined[0].upper.end = joined[1].upper.start + 1;
         let refused = units_of(blocks, &joined);
-        assert!(matches!(&refused, Err(TrackError::Solver { why, .. }) if why.contains("belongs to groups")), "{refused:?}");
+        assert!(
+            matches!(&refused, Err(TrackError::Solver { why, .. }) if why.contains("belongs to groups")),
+            "{refused:?}"
+        );
     }
 }

@@ -166,6 +166,7 @@ impl<'t, 's, 'a> UnitTeam<'t, 's, 'a> {
             Slot::Unit(_) => None,
         };
         let (b, s) = taken.unwrap_or_else(|| unreachable!("unit {k}'s block {j} claimed before its contacts or twice"));
-        *self.blocks[b].lock().expect("block results") = self.track.solid.add_block_forces_and_update::<ENERGY>(b, s, update);
+        *self.blocks[b].lock().expect("block results") =
+            self.track.solid.add_block_forces_and_update::<ENERGY>(b, s, update);
     }
 }

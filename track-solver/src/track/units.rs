@@ -13,7 +13,14 @@ use crate::rail::RAIL_DOFS;
 /// The unit of every degree of freedom of `track` (`None`: an interface rail node).
 pub(crate) fn plate_units(track: &SlabTrack) -> Result<Vec<Option<usize>>, TrackError> {
     let per_plate = track.parameters.slabs_per_plate;
-    let unit_of_node: Vec<usize> = track.component.iter().map(|c| match *c { Component::Plate(j) => j, Component::Slab(k) => k / per_plate }).collect();
+    let unit_of_node: Vec<usize> = track
+        .component
+        .iter()
+        .map(|c| match *c {
+            Component::Plate(j) => j,
+            Component::Slab(k) => k / per_plate,
+        })
+        .collect();
     let units = unit_of_node.iter().max().map_or(0, |m| m + 1);
     let mut part: Vec<Option<usize>> = unit_of_node.iter().flat_map(|&u| [Some(u); 3]).collect();
     for r in 0..2 {
@@ -32,7 +39,10 @@ pub(crate) fn plate_units(track: &SlabTrack) -> Result<Vec<Option<usize>>, Track
                 if carried[u].0 == usize::MAX || carried[u + 1].0 == usize::MAX || next < last + 2 {
                     return Err(TrackError::Solver {
                         what: "splitting the track into plate units",
-                        why: format!("rail {r} has no node between the fasteners of unit {u} (up to node {last}) and unit {} (from node {next})", u + 1),
+                        why: format!(
+                            "rail {r} has no node between the fasteners of unit {u} (up to node {last}) and unit {} (from node {next})",
+                            u + 1
+                        ),
                     });
                 }
                 (last + next) / 2

@@ -62,7 +62,9 @@ impl InitialState {
     /// Vertical rail geometry the wheels see on rail `r`: displacement plus irregularity, per rail node [m].
     pub fn rail_geometry(&self, track: &SlabTrack, r: usize) -> Vec<f64> {
         let off = track.rail_offset(r);
-        (0..track.rails[r].nodes()).map(|i| self.displacement[off + RAIL_DOFS * i + 2] + self.rail_irregularity[r][i]).collect()
+        (0..track.rails[r].nodes())
+            .map(|i| self.displacement[off + RAIL_DOFS * i + 2] + self.rail_irregularity[r][i])
+            .collect()
     }
 }
 
@@ -73,11 +75,17 @@ fn rail_vertical(track: &SlabTrack, u: &[f64], r: usize) -> Vec<f64> {
 
 /// The four variants from the implicit preload of `heave` (`increments` heave steps, equilibrium `tolerance`), in the
 /// order no frost, A, B, C. Leaves the track's surface flat.
-pub fn variants(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: usize, tolerance: f64) -> Result<[InitialState; 4], TrackError> {
+pub fn variants(
+    track: &mut SlabTrack,
+    heave: &dyn HeaveShape,
+    increments: usize,
+    tolerance: f64,
+) -> Result<[InitialState; 4], TrackError> {
     let (gravity, preloaded) = preload::implicit(track, heave, increments, tolerance)?;
     let heave_surface = track.surface.clone();
     let flat = vec![0.0; track.support.len()];
-    let gaps: Vec<f64> = (0..track.support.len()).map(|i| track.support_gap_of(&preloaded.displacement, i).max(0.0)).collect();
+    let gaps: Vec<f64> =
+        (0..track.support.len()).map(|i| track.support_gap_of(&preloaded.displacement, i).max(0.0)).collect();
     let surface_b: Vec<f64> = track
         .support
         .iter()
@@ -86,7 +94,11 @@ pub fn variants(track: &mut SlabTrack, heave: &dyn HeaveShape, increments: usize
         .collect();
     track.surface.clone_from(&flat);
     let irregularity: [Vec<f64>; 2] = std::array::from_fn(|r| {
-        rail_vertical(track, &preloaded.displacement, r).iter().zip(rail_vertical(track, &gravity.displacement, r)).map(|(p, q)| p - q).collect()
+        rail_vertical(track, &preloaded.displacement, r)
+            .iter()
+            .zip(rail_vertical(track, &gravity.displacement, r))
+            .map(|(p, q)| p - q)
+            .collect()
     });
     let none: [Vec<f64>; 2] = std::array::from_fn(|r| vec![0.0; track.rails[r].nodes()]);
     Ok([

@@ -230,7 +230,10 @@ impl CoSimulation for VehicleFmu {
         if !(r.q.is_finite() && r.v.is_finite()) {
             let bad = crate::dof::Dof::all()
                 .into_iter()
-                .find(|d| !(r.q[d.body.index()][d.axis as usize].is_finite() && r.v[d.body.index()][d.axis as usize].is_finite()))
+                .find(|d| {
+                    !(r.q[d.body.index()][d.axis as usize].is_finite()
+                        && r.v[d.body.index()][d.axis as usize].is_finite())
+                })
                 .map(|d| d.name())
                 .unwrap_or_default();
             return Err(error(crate::error::VehicleError::NonFinite { time: t + h, what: bad }));

@@ -104,10 +104,19 @@ fn build() -> Interface {
     for (k, w) in Body::WHEELSETS.iter().enumerate() {
         let n = w.name();
         out(format!("{n}.x"), "m", format!("Longitudinal track position of the {n} centre"), Output::WheelsetX(k));
-        out(format!("{n}.vx"), "m/s", format!("Longitudinal velocity of {n} (the running speed)"), Output::WheelsetVx(k));
+        out(
+            format!("{n}.vx"),
+            "m/s",
+            format!("Longitudinal velocity of {n} (the running speed)"),
+            Output::WheelsetVx(k),
+        );
         for (axis, unit, what) in [
             (Axis::Y, "m", "lateral displacement of the centre, +y left"),
-            (Axis::Z, "m", "vertical displacement of the centre from its nominal height r0 above the undeformed rail, +z up"),
+            (
+                Axis::Z,
+                "m",
+                "vertical displacement of the centre from its nominal height r0 above the undeformed rail, +z up",
+            ),
             (Axis::Roll, "rad", "roll angle, right-handed about x"),
             (Axis::Yaw, "rad", "yaw angle, right-handed about z"),
         ] {
@@ -117,11 +126,20 @@ fn build() -> Interface {
             let s = axis.name_on(*w);
             out(format!("{n}.v{s}"), unit, format!("Rate of {n}.{s}"), Output::Rate(*w, axis));
         }
-        out(format!("{n}.omega"), "rad/s", format!("Rolling angular velocity of {n} about its axle, V/r0 + spin rate"),
-            Output::WheelsetOmega(k));
+        out(
+            format!("{n}.omega"),
+            "rad/s",
+            format!("Rolling angular velocity of {n} about its axle, V/r0 + spin rate"),
+            Output::WheelsetOmega(k),
+        );
         for axis in [Axis::Y, Axis::Z] {
             let s = axis.name_on(*w);
-            out(format!("{n}.a{s}"), "m/s2", format!("Acceleration of the {n} centre along {s}"), Output::Acceleration(*w, axis));
+            out(
+                format!("{n}.a{s}"),
+                "m/s2",
+                format!("Acceleration of the {n} centre along {s}"),
+                Output::Acceleration(*w, axis),
+            );
         }
     }
     for b in [Body::CarBody, Body::Bogie1, Body::Bogie2] {
@@ -129,8 +147,12 @@ fn build() -> Interface {
         for axis in Axis::ALL {
             let s = axis.name_on(b);
             let unit = if axis.is_rotation() { "rad" } else { "m" };
-            out(format!("{n}.{s}"), unit, format!("{n} {s} displacement from its nominal (unloaded) position"),
-                Output::Position(b, axis));
+            out(
+                format!("{n}.{s}"),
+                unit,
+                format!("{n} {s} displacement from its nominal (unloaded) position"),
+                Output::Position(b, axis),
+            );
         }
     }
     for (i, p) in POINTS.iter().enumerate() {
@@ -139,15 +161,30 @@ fn build() -> Interface {
             1 => "above the bogie-1 pivot (CG height)".to_string(),
             _ => "above the bogie-2 pivot (CG height)".to_string(),
         };
-        out(format!("carbody.az_{p}"), "m/s2", format!("Car-body vertical acceleration {where_}"), Output::CarbodyPoint(i, true));
-        out(format!("carbody.ay_{p}"), "m/s2", format!("Car-body lateral acceleration {where_}"), Output::CarbodyPoint(i, false));
+        out(
+            format!("carbody.az_{p}"),
+            "m/s2",
+            format!("Car-body vertical acceleration {where_}"),
+            Output::CarbodyPoint(i, true),
+        );
+        out(
+            format!("carbody.ay_{p}"),
+            "m/s2",
+            format!("Car-body lateral acceleration {where_}"),
+            Output::CarbodyPoint(i, false),
+        );
     }
     for b in Body::BOGIES {
         let n = b.name();
         for axis in [Axis::Y, Axis::Z, Axis::Roll, Axis::Pitch, Axis::Yaw] {
             let s = axis.name_on(b);
             let unit = if axis.is_rotation() { "rad/s2" } else { "m/s2" };
-            out(format!("{n}.a{s}"), unit, format!("Bogie-frame acceleration of {n} along {s}"), Output::Acceleration(b, axis));
+            out(
+                format!("{n}.a{s}"),
+                unit,
+                format!("Bogie-frame acceleration of {n} along {s}"),
+                Output::Acceleration(b, axis),
+            );
         }
     }
     Interface { variables: number(vars), roles }

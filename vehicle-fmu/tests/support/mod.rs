@@ -29,8 +29,15 @@ impl Inst {
         let name = CString::new(name).unwrap();
         // SAFETY: valid strings; the callbacks are copied and the book outlives the instance.
         let c = unsafe {
-            fmu::fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid().as_ptr(), std::ptr::null(), &callbacks,
-                FMI2_FALSE, FMI2_FALSE)
+            fmu::fmi2Instantiate(
+                name.as_ptr(),
+                FMI2_CO_SIMULATION,
+                guid().as_ptr(),
+                std::ptr::null(),
+                &callbacks,
+                FMI2_FALSE,
+                FMI2_FALSE,
+            )
         };
         assert!(!c.is_null(), "instantiate failed: {:?}", book.entries());
         Self { c, book }

@@ -1,5 +1,7 @@
 //! Shared helpers of the integration tests: where the packaged FMUs are.
 
+#![forbid(unsafe_code)]
+
 use std::path::PathBuf;
 
 /// The workspace root.

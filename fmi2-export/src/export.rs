@@ -7,7 +7,7 @@
 macro_rules! export_fmi2 {
     ($model:ty) => {
         mod fmi2_symbols {
-            #![allow(non_snake_case, missing_docs, clippy::missing_safety_doc)]
+            #![allow(non_snake_case, missing_docs, clippy::missing_safety_doc, unsafe_code)]
             use super::*;
             use ::std::ffi::c_char;
             use $crate::api;

@@ -16,4 +16,4 @@ pub mod variable;
 
 pub use error::CallError;
 pub use model::{CoSimulation, Experiment, InstanceContext, ModelInfo};
-pub use variable::{Causality, Initial, Kind, Variability, Variable};
+pub use variable::{Causality, Dependency, DependencyKind, Initial, Kind, Variability, Variable};

@@ -118,9 +118,13 @@ canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>",
     }
     out.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
     for v in vars.iter().filter(|v| v.causality == Causality::Output) {
-        let deps: Vec<String> = v.dependencies.iter().map(|d| (d + 1).to_string()).collect();
-        let _ =
-            writeln!(out, "      <Unknown index=\"{}\" dependencies=\"{}\"/>", v.value_reference + 1, deps.join(" "));
+        let deps: Vec<String> = v.dependencies.iter().map(|d| (d.input + 1).to_string()).collect();
+        let _ = write!(out, "      <Unknown index=\"{}\" dependencies=\"{}\"", v.value_reference + 1, deps.join(" "));
+        if !v.dependencies.is_empty() {
+            let kinds: Vec<&str> = v.dependencies.iter().map(|d| d.kind.as_str()).collect();
+            let _ = write!(out, " dependenciesKind=\"{}\"", kinds.join(" "));
+        }
+        out.push_str("/>\n");
     }
     out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
     for v in vars.iter().filter(|v| {

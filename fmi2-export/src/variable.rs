@@ -159,8 +159,40 @@ pub struct Variable {
     pub initial: Option<Initial>,
     /// Type, start and range.
     pub kind: Kind,
-    /// For outputs: the value references of the inputs this output depends on directly (feed-through) within a step.
-    pub dependencies: Vec<u32>,
+    /// For outputs: the inputs this output depends on directly (feed-through) at a communication point, in ascending
+    /// value-reference order. Empty promises that setting any input leaves the output unchanged until the next step.
+    pub dependencies: Vec<Dependency>,
+}
+
+/// How a known enters an unknown (FMI 2.0 §2.2.8, `dependenciesKind`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DependencyKind {
+    /// No particular structure: unknown = f(..., known, ...).
+    Dependent,
+    /// unknown = c·known + ..., c a constant.
+    Constant,
+    /// unknown = p·known + ..., p fixed after initialisation (e.g. a reciprocal mass).
+    Fixed,
+}
+
+impl DependencyKind {
+    /// The attribute value in modelDescription.xml.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Dependent => "dependent",
+            Self::Constant => "constant",
+            Self::Fixed => "fixed",
+        }
+    }
+}
+
+/// One direct dependency of an output on an input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Dependency {
+    /// Value reference of the input.
+    pub input: u32,
+    /// How it enters.
+    pub kind: DependencyKind,
 }
 
 impl Variable {
@@ -205,6 +237,20 @@ impl Variable {
         }
     }
 
+    /// A boolean parameter with a start value.
+    pub fn boolean_parameter(name: impl Into<String>, start: bool, description: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            value_reference: 0,
+            description: description.into(),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind: Kind::Boolean { start: Some(start) },
+            dependencies: Vec::new(),
+        }
+    }
+
     /// A continuous real input with start value 0.
     pub fn real_input(name: impl Into<String>, unit: &'static str, description: impl Into<String>) -> Self {
         Self {
@@ -219,7 +265,8 @@ impl Variable {
         }
     }
 
-    /// A continuous real output computed by the model, without direct feed-through from inputs.
+    /// A continuous real output computed by the model, without direct feed-through from inputs (add them to
+    /// [`Variable::dependencies`] where there are).
     pub fn real_output(name: impl Into<String>, unit: &'static str, description: impl Into<String>) -> Self {
         Self {
             name: name.into(),
@@ -305,11 +352,17 @@ pub fn check_table(table: &[Variable]) -> Vec<String> {
         if v.initial == Some(Initial::Calculated) && has_start {
             problems.push(format!("{}: initial=calculated must not have a start value", v.name));
         }
+        if !v.dependencies.is_empty() && v.causality != Causality::Output {
+            problems.push(format!("{}: only outputs declare direct dependencies", v.name));
+        }
         for d in &v.dependencies {
-            match table.get(*d as usize) {
+            match table.get(d.input as usize) {
                 Some(dep) if dep.causality == Causality::Input => {}
-                _ => problems.push(format!("{}: dependency {d} is not an input", v.name)),
+                _ => problems.push(format!("{}: dependency {} is not an input", v.name, d.input)),
             }
+        }
+        if v.dependencies.windows(2).any(|w| w[0].input >= w[1].input) {
+            problems.push(format!("{}: dependencies must be listed once each, in ascending order", v.name));
         }
     }
     problems

@@ -1,5 +1,7 @@
 //! `master`: run co-simulation cases. Thin: parse flags, load the case, run, report.
 
+#![forbid(unsafe_code)]
+
 use clap::{Parser, Subcommand};
 use master::case::{DEFAULT_CASE, SingleCaseConfig};
 use master::single::run_single;

@@ -1,5 +1,7 @@
 //! CSV results: one row per recorded communication point, the unit of every column in its header
-//! (`time [s]`, `wheelset1.z [m]`).
+//! (`time [s]`, `wheelset1.z [m]`). Values are written as people read them and as they parse back to the same bits:
+//! the shortest decimal that round-trips (`25`, `83.33`, `0.000123`), with an exponent only outside
+//! 1e-4 ≤ |x| < 1e16 (`1.5e-7`), the rule of Python's `repr`.
 
 use crate::error::MasterError;
 use std::path::{Path, PathBuf};
@@ -27,7 +29,7 @@ impl Recorder {
 
     /// Append one row.
     pub fn record(&mut self, time: f64, values: &[f64]) -> Result<(), MasterError> {
-        let row: Vec<String> = std::iter::once(time).chain(values.iter().copied()).map(|x| format!("{x:e}")).collect();
+        let row: Vec<String> = std::iter::once(time).chain(values.iter().copied()).map(number).collect();
         self.writer
             .write_record(&row)
             .map_err(|e| MasterError::Output { path: self.path.clone(), why: e.to_string() })?;
@@ -46,5 +48,34 @@ impl Recorder {
     /// Rows written so far.
     pub fn rows(&self) -> usize {
         self.rows
+    }
+}
+
+/// `x` as the shortest round-trip decimal, in exponent form only below 1e-4 or from 1e16 in magnitude (module doc).
+pub fn number(x: f64) -> String {
+    let magnitude = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-4..1e16).contains(&magnitude) { format!("{x}") } else { format!("{x:e}") }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::number;
+
+    #[test]
+    fn numbers_read_as_people_write_them_and_round_trip() {
+        for (x, text) in [
+            (25.0, "25"),
+            (83.33, "83.33"),
+            (0.000123, "0.000123"),
+            (-156960.0, "-156960"),
+            (1.5e-7, "1.5e-7"),
+            (2.5e16, "2.5e16"),
+            (0.0, "0"),
+            (0.1 + 0.2, "0.30000000000000004"),
+        ] {
+            assert_eq!(number(x), text);
+            assert_eq!(number(x).parse::<f64>().unwrap().to_bits(), x.to_bits(), "{text}");
+        }
+        assert_eq!(number(f64::NAN), "NaN");
     }
 }

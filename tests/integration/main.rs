@@ -1,4 +1,6 @@
 //! Integration tests on the packaged FMUs (build them first with `cargo xtask dist`).
 
+#![forbid(unsafe_code)]
+
 mod fmi_import;
 mod modal;

@@ -1,7 +1,8 @@
 //! Static equilibrium on the wheels: the wheelsets rest at their nominal position on the rails (q = 0) and the car body
 //! and bogie frames settle under gravity. Newton's method solves F(q) = 0 for their 18 coordinates with the Jacobian
 //! of [`crate::linearise`]; the suspension sag is the result, not an assumption. Nonlinear laws (bump stops) are
-//! handled by the iteration.
+//! handled by the iteration. With levelling ([`crate::params::VehicleParams::levelling`], the default) the design pose
+//! is the equilibrium and the iteration ends where it starts.
 
 use crate::dof::{Body, Pose};
 use crate::error::VehicleError;
@@ -59,11 +60,12 @@ mod tests {
     use super::*;
     use crate::params::VehicleParams;
 
-    /// Closed form for the symmetric vehicle: the car body sinks by its weight over the 4 air springs plus the bogie
-    /// sag; each bogie sinks by (its half car load + its weight) over 4 axle boxes.
+    /// Closed form for the symmetric vehicle without levelling: the car body sinks by its weight over the 4 air
+    /// springs plus the bogie sag (0.358 m); each bogie sinks by (its half car load + its weight) over 4 axle boxes
+    /// (0.064 m).
     #[test]
     fn sag_matches_the_hand_calculation() {
-        let p = VehicleParams::default();
+        let p = VehicleParams { levelling: false, ..Default::default() };
         let v = Vehicle::new(p.clone()).unwrap();
         let (q, _) = static_equilibrium(&v).unwrap();
         let g = p.gravity;
@@ -74,5 +76,18 @@ mod tests {
         assert!((zb + bogie_sag).abs() < 1e-9 * bogie_sag, "bogie {zb} vs −{bogie_sag}");
         assert!((zc + car_sag).abs() < 1e-9 * car_sag, "car body {zc} vs −{car_sag}");
         assert!(q[Body::CarBody.index()][4].abs() < 1e-12, "no pitch for the symmetric car");
+        assert!((car_sag - 0.358).abs() < 5e-4 && (bogie_sag - 0.064).abs() < 5e-4, "{car_sag} {bogie_sag}");
+    }
+
+    /// With levelling the design pose is the equilibrium: every suspended body within 1e-9 m (and rad) of it.
+    #[test]
+    fn a_levelled_vehicle_rests_at_its_design_pose() {
+        let v = Vehicle::new(VehicleParams::default()).unwrap();
+        let (q, _) = static_equilibrium(&v).unwrap();
+        for b in [Body::CarBody, Body::Bogie1, Body::Bogie2] {
+            for (a, x) in q[b.index()].iter().enumerate() {
+                assert!(x.abs() < 1e-9, "{b:?} slot {a}: {x}");
+            }
+        }
     }
 }

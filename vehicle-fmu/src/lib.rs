@@ -1,5 +1,6 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
+#![deny(unsafe_code)] // the only unsafe code is the export layer's generated C symbols, which allow it
 #![allow(clippy::needless_range_loop)] // index loops mirror the index notation of the equations of motion
 
 pub mod characteristic;

@@ -6,17 +6,11 @@
 //! primary values are per axle box (four per bogie), secondary values per air spring (two per bogie) [M].
 //! Car-body pitch and yaw inertia default to 2.70e6 kg·m², the physical reading of Table 1's printed 2.70e5
 //! (railway-data.md §2: a 25 m, 48 t body has ≈ M·L²/12 ≈ 2.5e6 kg·m²).
+//!
+//! Ranges are inclusive and are exactly what the FMU declares as `min` and `max`: a quantity that must be positive has
+//! a small positive floor (1 kg, 1 kg·m², 1 N/m, 0.01 m) instead of an open bound at zero, which `min` cannot express.
 
 use crate::error::VehicleError;
-
-/// Lower bound of a parameter.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Lower {
-    /// Strictly greater than the value.
-    Above(f64),
-    /// Greater than or equal to the value.
-    AtLeast(f64),
-}
 
 /// The description of one real parameter.
 #[derive(Clone, Copy)]
@@ -27,9 +21,9 @@ pub struct ParamSpec {
     pub unit: &'static str,
     /// Default value.
     pub default: f64,
-    /// Lower bound.
-    pub lower: Lower,
-    /// Upper bound (inclusive).
+    /// Lower bound (inclusive): the smallest value validation accepts and modelDescription.xml declares as `min`.
+    pub min: f64,
+    /// Upper bound (inclusive), declared as `max`.
     pub upper: f64,
     /// Meaning and source.
     pub doc: &'static str,
@@ -40,37 +34,23 @@ pub struct ParamSpec {
 }
 
 impl ParamSpec {
-    /// Check `value` against this parameter's range.
+    /// Check `value` against this parameter's range, [`ParamSpec::min`, `ParamSpec::upper`], exactly the range the
+    /// FMU declares.
     pub fn check(&self, value: f64) -> Result<(), VehicleError> {
-        let ok_low = match self.lower {
-            Lower::Above(lo) => value > lo,
-            Lower::AtLeast(lo) => value >= lo,
-        };
-        if value.is_finite() && ok_low && value <= self.upper {
+        if value.is_finite() && value >= self.min && value <= self.upper {
             return Ok(());
         }
-        let low = match self.lower {
-            Lower::Above(lo) => format!("finite, > {lo}"),
-            Lower::AtLeast(lo) => format!("finite, ≥ {lo}"),
-        };
         Err(VehicleError::InvalidParameter {
             name: self.name.to_string(),
             value,
             unit: self.unit,
-            range: format!("{low} and ≤ {}", self.upper),
+            range: format!("finite, ≥ {} and ≤ {}", self.min, self.upper),
         })
-    }
-
-    /// Inclusive lower bound for modelDescription.xml.
-    pub fn min(&self) -> f64 {
-        match self.lower {
-            Lower::Above(lo) | Lower::AtLeast(lo) => lo,
-        }
     }
 }
 
 macro_rules! vehicle_params {
-    ($( $(#[doc = $doc:literal])+ $field:ident : $name:literal [$unit:literal] = $default:expr, $lower:expr, $upper:expr; )*) => {
+    ($( $(#[doc = $doc:literal])+ $field:ident : $name:literal [$unit:literal] = $default:expr, $min:expr, $upper:expr; )*) => {
         /// Validated vehicle parameters, SI units. Each field's doc states its unit, default and source.
         #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
         pub struct VehicleParams {
@@ -78,11 +58,17 @@ macro_rules! vehicle_params {
             /// Yaw-damper characteristic: 0 = linear with `secondary.cx` (Table 1), 1 = the generic EMU force–velocity
             /// curve of railway-data.md §2 [M/L] (13.2 kN at 0.01 m/s, 20.5 kN at 0.03 m/s, 25.75 kN from 0.2 m/s).
             pub yaw_damper_curve: i32,
+            /// Suspension levelling (default on): the reference lengths of the air springs (levelling valves) and of
+            /// the primary coil springs (their free length for the design load) are set so that the car body and the
+            /// bogie frames sit at their design heights in static equilibrium. Off, every spring has its unloaded
+            /// length at the design pose and the bodies sag under their weight (car body 0.358 m, bogie frames
+            /// 0.064 m with the defaults: [`crate::equilibrium`]).
+            pub levelling: bool,
         }
 
         impl Default for VehicleParams {
             fn default() -> Self {
-                Self { $( $field: $default, )* yaw_damper_curve: 0 }
+                Self { $( $field: $default, )* yaw_damper_curve: 0, levelling: true }
             }
         }
 
@@ -92,9 +78,9 @@ macro_rules! vehicle_params {
                 name: $name,
                 unit: $unit,
                 default: $default,
-                lower: $lower,
+                min: $min,
                 upper: $upper,
-                doc: concat!($($doc),+),
+                doc: concat!($($doc),+).trim_ascii(),
                 get: |p| p.$field,
                 set: |p, v| p.$field = v,
             }, )*
@@ -103,97 +89,96 @@ macro_rules! vehicle_params {
 }
 
 const BIG: f64 = 1e12;
-use Lower::{Above, AtLeast};
 
 vehicle_params! {
     /// Car-body mass [kg] (default 48,000, Table 1).
-    carbody_mass: "carbody.mass" ["kg"] = 48_000.0, Above(0.0), 1e6;
+    carbody_mass: "carbody.mass" ["kg"] = 48_000.0, 1.0, 1e6;
     /// Bogie-frame mass [kg] (default 3,200, Table 1).
-    bogie_mass: "bogie.mass" ["kg"] = 3_200.0, Above(0.0), 1e5;
+    bogie_mass: "bogie.mass" ["kg"] = 3_200.0, 1.0, 1e5;
     /// Wheelset mass [kg] (default 2,400, Table 1).
-    wheelset_mass: "wheelset.mass" ["kg"] = 2_400.0, Above(0.0), 1e5;
+    wheelset_mass: "wheelset.mass" ["kg"] = 2_400.0, 1.0, 1e5;
     /// Car-body roll inertia [kg·m²] (default 1.15e5, Table 1).
-    carbody_ixx: "carbody.Ixx" ["kg.m2"] = 1.15e5, Above(0.0), 1e8;
+    carbody_ixx: "carbody.Ixx" ["kg.m2"] = 1.15e5, 1.0, 1e8;
     /// Car-body pitch inertia [kg·m²] (default 2.70e6: Table 1 prints 2.70e5, railway-data.md §2 explains the physical reading).
-    carbody_iyy: "carbody.Iyy" ["kg.m2"] = 2.70e6, Above(0.0), 1e8;
+    carbody_iyy: "carbody.Iyy" ["kg.m2"] = 2.70e6, 1.0, 1e8;
     /// Car-body yaw inertia [kg·m²] (default 2.70e6, as for pitch).
-    carbody_izz: "carbody.Izz" ["kg.m2"] = 2.70e6, Above(0.0), 1e8;
+    carbody_izz: "carbody.Izz" ["kg.m2"] = 2.70e6, 1.0, 1e8;
     /// Bogie-frame roll inertia [kg·m²] (default 3,200, Table 1).
-    bogie_ixx: "bogie.Ixx" ["kg.m2"] = 3_200.0, Above(0.0), 1e7;
+    bogie_ixx: "bogie.Ixx" ["kg.m2"] = 3_200.0, 1.0, 1e7;
     /// Bogie-frame pitch inertia [kg·m²] (default 7,200, Table 1).
-    bogie_iyy: "bogie.Iyy" ["kg.m2"] = 7_200.0, Above(0.0), 1e7;
+    bogie_iyy: "bogie.Iyy" ["kg.m2"] = 7_200.0, 1.0, 1e7;
     /// Bogie-frame yaw inertia [kg·m²] (default 6,800, Table 1).
-    bogie_izz: "bogie.Izz" ["kg.m2"] = 6_800.0, Above(0.0), 1e7;
+    bogie_izz: "bogie.Izz" ["kg.m2"] = 6_800.0, 1.0, 1e7;
     /// Wheelset roll inertia [kg·m²] (default 1,200, Table 1).
-    wheelset_ixx: "wheelset.Ixx" ["kg.m2"] = 1_200.0, Above(0.0), 1e6;
+    wheelset_ixx: "wheelset.Ixx" ["kg.m2"] = 1_200.0, 1.0, 1e6;
     /// Wheelset spin inertia about the axle [kg·m²] (default 120; not in Table 1 [L]: order of published wheelset data
     /// sets, e.g. the Manchester benchmark vehicle's ≈ 1.1e2).
-    wheelset_iyy: "wheelset.Iyy" ["kg.m2"] = 120.0, Above(0.0), 1e6;
+    wheelset_iyy: "wheelset.Iyy" ["kg.m2"] = 120.0, 1.0, 1e6;
     /// Wheelset yaw inertia [kg·m²] (default 1,200, Table 1).
-    wheelset_izz: "wheelset.Izz" ["kg.m2"] = 1_200.0, Above(0.0), 1e6;
+    wheelset_izz: "wheelset.Izz" ["kg.m2"] = 1_200.0, 1.0, 1e6;
     /// Primary longitudinal stiffness per axle box [N/m] (default 9.00e6, Table 1).
-    primary_kx: "primary.kx" ["N/m"] = 9.0e6, Above(0.0), BIG;
+    primary_kx: "primary.kx" ["N/m"] = 9.0e6, 1.0, BIG;
     /// Primary lateral stiffness per axle box [N/m] (default 3.00e6, Table 1).
-    primary_ky: "primary.ky" ["N/m"] = 3.0e6, Above(0.0), BIG;
+    primary_ky: "primary.ky" ["N/m"] = 3.0e6, 1.0, BIG;
     /// Primary vertical stiffness per axle box [N/m] (default 1.04e6, Table 1).
-    primary_kz: "primary.kz" ["N/m"] = 1.04e6, Above(0.0), BIG;
+    primary_kz: "primary.kz" ["N/m"] = 1.04e6, 1.0, BIG;
     /// Primary longitudinal damping per axle box [N·s/m] (default 0, Table 1).
-    primary_cx: "primary.cx" ["N.s/m"] = 0.0, AtLeast(0.0), BIG;
+    primary_cx: "primary.cx" ["N.s/m"] = 0.0, 0.0, BIG;
     /// Primary lateral damping per axle box [N·s/m] (default 0, Table 1).
-    primary_cy: "primary.cy" ["N.s/m"] = 0.0, AtLeast(0.0), BIG;
+    primary_cy: "primary.cy" ["N.s/m"] = 0.0, 0.0, BIG;
     /// Primary vertical damping per axle box [N·s/m] (default 45e3, Table 1).
-    primary_cz: "primary.cz" ["N.s/m"] = 45.0e3, AtLeast(0.0), BIG;
+    primary_cz: "primary.cz" ["N.s/m"] = 45.0e3, 0.0, BIG;
     /// Secondary longitudinal stiffness per air spring [N/m] (default 0.24e6, Table 1).
-    secondary_kx: "secondary.kx" ["N/m"] = 0.24e6, Above(0.0), BIG;
+    secondary_kx: "secondary.kx" ["N/m"] = 0.24e6, 1.0, BIG;
     /// Secondary lateral stiffness per air spring [N/m] (default 0.24e6, Table 1).
-    secondary_ky: "secondary.ky" ["N/m"] = 0.24e6, Above(0.0), BIG;
+    secondary_ky: "secondary.ky" ["N/m"] = 0.24e6, 1.0, BIG;
     /// Secondary vertical stiffness per air spring [N/m] (default 0.40e6, Table 1).
-    secondary_kz: "secondary.kz" ["N/m"] = 0.40e6, Above(0.0), BIG;
+    secondary_kz: "secondary.kz" ["N/m"] = 0.40e6, 1.0, BIG;
     /// Secondary longitudinal damping per side [N·s/m] (default 500e3, Table 1), acting in the yaw dampers
     /// (railway-data.md §2: Table 1's 500 kN·s/m likely stands for them); the slope of the linear yaw-damper law.
-    secondary_cx: "secondary.cx" ["N.s/m"] = 500.0e3, AtLeast(0.0), BIG;
+    secondary_cx: "secondary.cx" ["N.s/m"] = 500.0e3, 0.0, BIG;
     /// Secondary lateral damping per air spring [N·s/m] (default 30e3, Table 1).
-    secondary_cy: "secondary.cy" ["N.s/m"] = 30.0e3, AtLeast(0.0), BIG;
+    secondary_cy: "secondary.cy" ["N.s/m"] = 30.0e3, 0.0, BIG;
     /// Secondary vertical damping per side [N·s/m] (default 50e3, Table 1), in the vertical dampers.
-    secondary_cz: "secondary.cz" ["N.s/m"] = 50.0e3, AtLeast(0.0), BIG;
+    secondary_cz: "secondary.cz" ["N.s/m"] = 50.0e3, 0.0, BIG;
     /// Distance between the two wheelsets of a bogie [m] (default 2.50, Table 1).
-    axle_distance: "geometry.axle_distance" ["m"] = 2.50, Above(0.0), 10.0;
+    axle_distance: "geometry.axle_distance" ["m"] = 2.50, 0.01, 10.0;
     /// Distance between the bogie pivots [m] (default 17.375, Table 1).
-    bogie_distance: "geometry.bogie_distance" ["m"] = 17.375, Above(0.0), 40.0;
+    bogie_distance: "geometry.bogie_distance" ["m"] = 17.375, 0.01, 40.0;
     /// Nominal wheel rolling radius r0 [m] (default 0.46, Table 1).
-    wheel_radius: "geometry.wheel_radius" ["m"] = 0.46, Above(0.0), 1.0;
+    wheel_radius: "geometry.wheel_radius" ["m"] = 0.46, 0.01, 1.0;
     /// Car-body centre-of-gravity height above the rail top [m] (default 1.6, range 1.5–1.8, railway-data.md §2 [L]).
-    carbody_cg_height: "geometry.carbody_cg_height" ["m"] = 1.6, Above(0.0), 5.0;
+    carbody_cg_height: "geometry.carbody_cg_height" ["m"] = 1.6, 0.01, 5.0;
     /// Bogie-frame centre-of-gravity height above the rail top [m] (default 0.50, railway-data.md §2 [M]).
-    bogie_cg_height: "geometry.bogie_cg_height" ["m"] = 0.50, Above(0.0), 2.0;
+    bogie_cg_height: "geometry.bogie_cg_height" ["m"] = 0.50, 0.01, 2.0;
     /// Half lateral spacing of primary springs and dampers [m] (default 1.0, railway-data.md §2 [M]).
-    primary_half_spacing: "geometry.primary_half_spacing" ["m"] = 1.0, Above(0.0), 2.0;
+    primary_half_spacing: "geometry.primary_half_spacing" ["m"] = 1.0, 0.01, 2.0;
     /// Half lateral spacing of the air springs [m] (default 1.0, range 1.0–1.23, railway-data.md §2 [L]).
-    secondary_half_spacing: "geometry.secondary_half_spacing" ["m"] = 1.0, Above(0.0), 2.0;
+    secondary_half_spacing: "geometry.secondary_half_spacing" ["m"] = 1.0, 0.01, 2.0;
     /// Half lateral spacing of the secondary vertical dampers [m] (default 1.32, railway-data.md §2 [L]).
-    vertical_damper_half_spacing: "geometry.vertical_damper_half_spacing" ["m"] = 1.32, Above(0.0), 2.0;
+    vertical_damper_half_spacing: "geometry.vertical_damper_half_spacing" ["m"] = 1.32, 0.01, 2.0;
     /// Half lateral spacing of the yaw dampers [m] (default 1.3, railway-data.md §2 [M/L]).
-    yaw_damper_half_spacing: "geometry.yaw_damper_half_spacing" ["m"] = 1.3, Above(0.0), 2.0;
+    yaw_damper_half_spacing: "geometry.yaw_damper_half_spacing" ["m"] = 1.3, 0.01, 2.0;
     /// Height of the secondary suspension's upper attachment (car body side) above the rail top [m]
     /// (default 0.95, range 0.9–1.0, railway-data.md §2 [M]).
-    secondary_top_height: "geometry.secondary_top_height" ["m"] = 0.95, Above(0.0), 3.0;
+    secondary_top_height: "geometry.secondary_top_height" ["m"] = 0.95, 0.01, 3.0;
     /// Height of the secondary suspension's lower attachment (bogie side), also of the yaw dampers and the lateral bump
     /// stop, above the rail top [m] (default 0.70, range 0.63–0.8, railway-data.md §2 [M]).
-    secondary_bottom_height: "geometry.secondary_bottom_height" ["m"] = 0.70, Above(0.0), 3.0;
+    secondary_bottom_height: "geometry.secondary_bottom_height" ["m"] = 0.70, 0.01, 3.0;
     /// Anti-roll bar torsional stiffness per bogie [N·m/rad] (default 2.5e6, railway-data.md §2 generic [M/L]).
-    anti_roll_stiffness: "secondary.anti_roll_stiffness" ["N.m/rad"] = 2.5e6, AtLeast(0.0), BIG;
+    anti_roll_stiffness: "secondary.anti_roll_stiffness" ["N.m/rad"] = 2.5e6, 0.0, BIG;
     /// Free lateral clearance of the secondary lateral bump stop per bogie [m] (default 0.04; no source in
     /// railway-data.md, engineering estimate [L]; inactive in static and small-amplitude runs).
-    lateral_stop_clearance: "secondary.lateral_stop_clearance" ["m"] = 0.04, Above(0.0), 1.0;
+    lateral_stop_clearance: "secondary.lateral_stop_clearance" ["m"] = 0.04, 0.0, 1.0;
     /// Stiffness of the secondary lateral bump stop beyond its clearance [N/m] (default 5e6, engineering estimate [L]).
-    lateral_stop_stiffness: "secondary.lateral_stop_stiffness" ["N/m"] = 5.0e6, AtLeast(0.0), BIG;
+    lateral_stop_stiffness: "secondary.lateral_stop_stiffness" ["N/m"] = 5.0e6, 0.0, BIG;
     /// Gravitational acceleration [m/s²] (default 9.81, the value behind the data sheet's 78.48 kN per wheel).
-    gravity: "gravity" ["m/s2"] = 9.81, AtLeast(0.0), 100.0;
+    gravity: "gravity" ["m/s2"] = 9.81, 0.0, 100.0;
     /// Running speed [m/s] (default 83.33 = 300 km/h, the paper's case).
-    speed: "speed" ["m/s"] = 83.33, AtLeast(0.0), 150.0;
+    speed: "speed" ["m/s"] = 83.33, 0.0, 150.0;
     /// Initial longitudinal track position of wheelset 1 [m] (default 25.0: the whole vehicle starts on the paper's
     /// 120 m model with 5 m to spare behind the last wheelset).
-    x0: "x0" ["m"] = 25.0, AtLeast(-1e7), 1e7;
+    x0: "x0" ["m"] = 25.0, -1e7, 1e7;
 }
 
 impl VehicleParams {
@@ -256,6 +241,18 @@ mod tests {
         p.validate().unwrap();
         assert_eq!(p.total_mass(), 64_000.0);
         assert!((p.static_wheelset_load() / 2.0 - 78_480.0).abs() < 1e-6);
+    }
+
+    /// The declared range is the accepted one, to the last bit at both ends (issue 18: `carbody.mass` declared
+    /// `min="0.0"` but refused 0).
+    #[test]
+    fn validation_accepts_exactly_the_declared_range() {
+        for s in SPECS {
+            assert!(s.check(s.min).is_ok() && s.check(s.upper).is_ok(), "{}", s.name);
+            assert!(s.check(s.min.next_down()).is_err() && s.check(s.upper.next_up()).is_err(), "{}", s.name);
+            assert!(s.min <= s.default && s.default <= s.upper, "{}", s.name);
+            assert_eq!(s.doc, s.doc.trim(), "{}", s.name);
+        }
     }
 
     #[test]

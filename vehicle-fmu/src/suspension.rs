@@ -224,6 +224,8 @@ pub struct Element {
     j_upper: [f64; 6],
     j_lower: [f64; 6],
     law: ElementLaw,
+    /// Elongation added before the spring law, d + d_ref (levelling: [`CompiledSuspension::shift_references`]) [m].
+    d_ref: f64,
 }
 
 /// A linear element along one axis: F = k·d + c·ḋ. Its kinematic rows have three non-zeros each — the translation
@@ -354,7 +356,7 @@ impl Suspension {
                             c,
                         });
                     }
-                    law => groups[at].elements.push(Element { j_upper, j_lower, law }),
+                    law => groups[at].elements.push(Element { j_upper, j_lower, law, d_ref: 0.0 }),
                 }
             }
         }
@@ -376,7 +378,7 @@ impl CompiledSuspension {
             add_linear_axis::<1, 3, 5>(&g.linear[1], state, &mut fu, &mut fl);
             add_linear_axis::<2, 3, 4>(&g.linear[2], state, &mut fu, &mut fl);
             for e in &g.elements {
-                let d = dot6(&e.j_upper, &qu) - dot6(&e.j_lower, &ql);
+                let d = dot6(&e.j_upper, &qu) - dot6(&e.j_lower, &ql) + e.d_ref;
                 let dv = dot6(&e.j_upper, &vu) - dot6(&e.j_lower, &vl);
                 let force = match &e.law {
                     ElementLaw::Linear { k, c } => k * d + c * dv,
@@ -397,6 +399,18 @@ impl CompiledSuspension {
             let m = r.k * (q[u][3] - q[l][3]);
             f[u][3] -= m;
             f[l][3] += m;
+        }
+    }
+
+    /// Shift the reference length of every nonlinear element so that its spring sees at pose 0 the elongation it has
+    /// at pose `q_ref`: d → d + d(q_ref). The linear elements are left alone (their shift is a constant generalized
+    /// force, which [`crate::vehicle::Vehicle`] folds into its static load).
+    pub fn shift_references(&mut self, q_ref: &Pose) {
+        for g in &mut self.groups {
+            let (qu, ql) = (q_ref[g.upper], q_ref[g.lower]);
+            for e in &mut g.elements {
+                e.d_ref += dot6(&e.j_upper, &qu) - dot6(&e.j_lower, &ql);
+            }
         }
     }
 

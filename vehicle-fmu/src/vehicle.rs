@@ -4,6 +4,14 @@
 //! gravity), F_susp from [`crate::suspension`], F_grav = −m·g along z, F_wr the wheel–rail wrench input on each wheelset
 //! (track frame, about the wheelset centre) and F_gyro the gyroscopic moments of the spinning wheelsets,
 //! H = I_y·Ω0 about the axle: I_x·φ̈ = M_x + H·ψ̇ and I_z·ψ̈ = M_z − H·φ̇ (from I·ω̇ + ω × H = M, small angles).
+//!
+//! Levelling ([`VehicleParams::levelling`]): with q_s the static equilibrium of the unlevelled vehicle, every spring's
+//! reference length is shifted by its elongation there, so F_susp,lev(q, q̇) = F_susp(q + q_s, q̇) for the spring
+//! parts. For the linear elements this is F_susp,lin(q, q̇) + F_susp,lin(q_s, 0), a constant added to the gravity
+//! load once ([`Vehicle::static_load`]); the nonlinear ones carry the shift inside ([`CompiledSuspension::shift_references`]).
+//! The design pose q = 0 is then the static equilibrium, and the dynamics about it are those of the unlevelled vehicle
+//! about q_s.
+//!
 //! Wheelset x is prescribed (x = x0 − offset + V·t), so its longitudinal force is reacted by that constraint; the spin
 //! slot obeys I_y·β̈ = M_y.
 
@@ -32,6 +40,8 @@ pub struct Vehicle {
     pub nominal: [[f64; 3]; NUM_BODIES],
     /// Spin angular momentum of a wheelset, I_y·V/r0 [kg·m²/s].
     spin_momentum: f64,
+    /// Generalized forces that do not depend on the state: gravity and, with levelling, the springs' preload [N, N·m].
+    static_load: Pose,
 }
 
 impl Vehicle {
@@ -56,25 +66,52 @@ impl Vehicle {
                 }
             }
         }
-        Ok(Self {
+        let mut static_load = [[0.0; 6]; NUM_BODIES];
+        for b in 0..NUM_BODIES {
+            static_load[b][2] = -mass[b][0] * p.gravity;
+        }
+        let mut vehicle = Self {
             compiled: Suspension::new(p).compile(),
             suspension: Suspension::new(p),
             nominal: nominal_positions(p),
             spin_momentum: p.wheelset_iyy * p.nominal_spin_rate(),
             mass,
             inverse_mass,
+            static_load,
             params,
-        })
+        };
+        if vehicle.params.levelling {
+            let (sag, _) = crate::equilibrium::static_equilibrium(&vehicle)?;
+            vehicle.level(&sag);
+        }
+        Ok(vehicle)
+    }
+
+    /// Shift the springs' reference lengths so that pose `q_s` of the unlevelled vehicle becomes pose 0 (module doc).
+    fn level(&mut self, q_s: &Pose) {
+        let zero = [[0.0; 6]; NUM_BODIES];
+        let mut at_sag = zero;
+        self.compiled.add_forces(q_s, &zero, &mut at_sag);
+        self.compiled.shift_references(q_s);
+        let mut shifted = zero;
+        self.compiled.add_forces(&zero, &zero, &mut shifted);
+        for b in 0..NUM_BODIES {
+            for k in 0..6 {
+                self.static_load[b][k] += at_sag[b][k] - shifted[b][k];
+            }
+        }
+    }
+
+    /// The generalized forces that do not depend on the state: gravity and the levelling preload [N, N·m].
+    pub fn static_load(&self) -> &Pose {
+        &self.static_load
     }
 
     /// Generalized forces (forces and moments about each centre of gravity) for poses `q`, rates `v` and wheel–rail
     /// wrenches `wr`, written into `f`.
     #[inline]
     pub fn generalized_forces(&self, q: &Pose, v: &Pose, wr: &Wrenches, f: &mut Pose) {
-        let g = self.params.gravity;
-        for b in 0..NUM_BODIES {
-            f[b] = [0.0, 0.0, -self.mass[b][0] * g, 0.0, 0.0, 0.0];
-        }
+        *f = self.static_load;
         self.compiled.add_forces(q, v, f);
         for (k, w) in Body::WHEELSETS.iter().enumerate() {
             let i = w.index();
@@ -129,7 +166,8 @@ impl Vehicle {
         (c[2] - c[4] * x, c[1] + c[5] * x)
     }
 
-    /// The same vehicle with a different suspension (e.g. [`Suspension::stiffest`]).
+    /// The same vehicle with a different suspension (e.g. [`Suspension::stiffest`]), for linearisation: the static load
+    /// is kept as it is and nonlinear elements lose their levelling shift, so only its derivatives are meaningful.
     pub fn with_suspension(&self, suspension: Suspension) -> Self {
         let mut v = self.clone();
         v.compiled = suspension.compile();
@@ -169,7 +207,7 @@ mod tests {
 
     #[test]
     fn gravity_alone_pulls_every_body_down_at_g() {
-        let v = Vehicle::new(VehicleParams::default()).unwrap();
+        let v = Vehicle::new(VehicleParams { levelling: false, ..Default::default() }).unwrap();
         let mut a = [[0.0; 6]; 7];
         v.accelerations(&[[0.0; 6]; 7], &[[0.0; 6]; 7], &[[0.0; 6]; 4], &mut a);
         for b in Body::ALL {

@@ -342,10 +342,17 @@ fn do_step_checks_time_step_and_stop_time() {
 }
 
 /// Static equilibrium: with each wheelset's vertical input equal to its share of the weight (64,000 kg · g / 4 =
-/// 156.96 kN upward), every body's acceleration stays below 1e-6 m/s² (and rad/s²) over 2 s.
-#[test]
-fn static_wheel_loads_hold_every_body_still_for_two_seconds() {
-    let i = Inst::stepping("static");
+/// 156.96 kN upward), every body's acceleration stays below 1e-6 m/s² (and rad/s²) over 2 s; returns the instance
+/// at 2 s.
+fn hold_still_for_two_seconds(levelling: bool) -> Inst {
+    let i = Inst::new("static");
+    assert_eq!(i.set_bool("levelling", levelling), FMI2_OK);
+    assert_eq!(i.setup(), FMI2_OK);
+    // SAFETY: live instance.
+    unsafe {
+        assert_eq!(fmu::fmi2EnterInitializationMode(i.c), FMI2_OK);
+        assert_eq!(fmu::fmi2ExitInitializationMode(i.c), FMI2_OK, "{:?}", i.book.errors());
+    }
     i.static_loads();
     let accelerations: Vec<String> = ["wheelset1", "wheelset2", "wheelset3", "wheelset4"]
         .iter()
@@ -365,14 +372,36 @@ fn static_wheel_loads_hold_every_body_still_for_two_seconds() {
             worst = worst.max(i.get(a).abs());
         }
     }
-    assert!(worst < 1e-6, "largest acceleration {worst} m/s²");
-    // The sag is the computed one: car body 48 t on four 0.40 MN/m air springs plus the bogie sag.
-    let bogie_sag = (24_000.0 + 3_200.0) * 9.81 / (4.0 * 1.04e6);
-    assert!((i.get("bogie1.z") + bogie_sag).abs() < 1e-9);
-    assert!((i.get("carbody.z") + 48_000.0 * 9.81 / 1.6e6 + bogie_sag).abs() < 1e-9);
+    assert!(worst < 1e-6, "levelling {levelling}: largest acceleration {worst} m/s²");
     assert!((i.get("wheelset1.x") - (25.0 + 83.33 * 2.0)).abs() < 1e-9);
     assert!((i.get("wheelset4.x") - (25.0 - 19.875 + 83.33 * 2.0)).abs() < 1e-9);
     assert!((i.get("wheelset1.omega") - 83.33 / 0.46).abs() < 1e-9);
+    i
+}
+
+/// With levelling (the default) the car body and both bogie frames rest at their design pose: every displacement
+/// within 1 mm (and 1 mrad) of it.
+#[test]
+fn a_levelled_vehicle_holds_its_design_heights_under_static_wheel_loads() {
+    let i = hold_still_for_two_seconds(true);
+    for body in ["carbody", "bogie1", "bogie2"] {
+        for slot in ["x", "y", "z", "roll", "pitch", "yaw"] {
+            let x = i.get(&format!("{body}.{slot}"));
+            assert!(x.abs() < 1e-3, "{body}.{slot} = {x}");
+        }
+    }
+}
+
+/// Without levelling the sag is the computed one (0.358 m): the car body's 48 t on four 0.40 MN/m air springs plus
+/// the bogie sag, (24 t + 3.2 t) on four 1.04 MN/m axle boxes.
+#[test]
+fn without_levelling_the_bodies_sag_by_the_hand_calculation() {
+    let i = hold_still_for_two_seconds(false);
+    let bogie_sag = (24_000.0 + 3_200.0) * 9.81 / (4.0 * 1.04e6);
+    let car_sag = 48_000.0 * 9.81 / 1.6e6 + bogie_sag;
+    assert!((i.get("bogie1.z") + bogie_sag).abs() < 1e-9);
+    assert!((i.get("carbody.z") + car_sag).abs() < 1e-9);
+    assert!((car_sag - 0.358).abs() < 5e-4, "{car_sag}");
 }
 
 fn run(i: &Inst, from: usize, to: usize, h: f64) -> Vec<f64> {

@@ -5,6 +5,8 @@
 //! - `model-descriptions [--check]`: write (or check) the committed modelDescription.xml files.
 //! - `bench-report`: collect criterion's estimates from `target/criterion` into `docs/benchmarks.md`.
 
+#![forbid(unsafe_code)]
+
 mod bench_report;
 mod package;
 

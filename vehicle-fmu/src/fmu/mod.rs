@@ -167,7 +167,7 @@ impl CoSimulation for VehicleFmu {
             Role::InitialRate(b, a) => Ok(self.initial_rate[b.index()][a as usize]),
             Role::Input(k, c) => Ok(self.inputs[k][c]),
             Role::Output(o) => self.output(o),
-            Role::YawDamperCurve => Err(error("secondary.yaw_damper_curve is an Integer")),
+            Role::YawDamperCurve | Role::Levelling => Err(error(format!("value reference {vr} is not a Real"))),
         }
     }
 
@@ -187,7 +187,9 @@ impl CoSimulation for VehicleFmu {
                 self.running = None;
             }
             Role::Input(k, c) => self.inputs[k][c] = value,
-            Role::Output(_) | Role::YawDamperCurve => return Err(error("not a settable real")),
+            Role::Output(_) | Role::YawDamperCurve | Role::Levelling => {
+                return Err(error(format!("value reference {vr} is not a settable Real")));
+            }
         }
         self.accelerations = None;
         Ok(())
@@ -208,6 +210,25 @@ impl CoSimulation for VehicleFmu {
                 Ok(())
             }
             _ => Err(error(format!("value reference {vr} is not an integer"))),
+        }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, CallError> {
+        match interface().roles[vr as usize] {
+            Role::Levelling => Ok(self.params.levelling),
+            _ => Err(error(format!("value reference {vr} is not a Boolean"))),
+        }
+    }
+
+    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), CallError> {
+        match interface().roles[vr as usize] {
+            Role::Levelling => {
+                self.params.levelling = value;
+                self.running = None;
+                self.accelerations = None;
+                Ok(())
+            }
+            _ => Err(error(format!("value reference {vr} is not a Boolean"))),
         }
     }
 
@@ -245,6 +266,18 @@ impl CoSimulation for VehicleFmu {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Regression (issue 18): `wheelsetK.az` moved by 1e4 N / 2400 kg when `wheelsetK.Fz` was raised without a step,
+    /// while `<Outputs>` declared no dependency. Every output must move under exactly the inputs it declares.
+    #[test]
+    fn the_declared_output_dependencies_are_true() {
+        use fmi2_export::testing::{Value, check_feedthrough};
+        let static_loads = |d: &fmi2_export::testing::Driver<VehicleFmu>| {
+            (1..=4).try_for_each(|k| d.set_by_name(&format!("wheelset{k}.Fz"), &Value::Real(156_960.0)))
+        };
+        let report = check_feedthrough::<VehicleFmu>(static_loads, 1e-4).unwrap();
+        assert!(report.is_exact(), "{report:#?}");
+    }
 
     #[test]
     fn the_variable_table_follows_the_rules() {

@@ -3,7 +3,7 @@
 
 use crate::dof::{Axis, Body, Dof};
 use crate::params::{SPECS, VehicleParams};
-use fmi2_export::{Kind, Variable, variable::number};
+use fmi2_export::{Dependency, DependencyKind, Kind, Variable, variable::number};
 use std::sync::OnceLock;
 
 /// Wrench components of the wheel–rail input.
@@ -42,6 +42,8 @@ pub enum Role {
     Parameter(usize),
     /// `secondary.yaw_damper_curve`.
     YawDamperCurve,
+    /// `levelling` (Boolean).
+    Levelling,
     /// Initial displacement offset from static equilibrium.
     InitialOffset(Body, Axis),
     /// Initial rate.
@@ -67,7 +69,7 @@ fn build() -> Interface {
     let mut roles = Vec::new();
     let defaults = VehicleParams::default();
     for (i, s) in SPECS.iter().enumerate() {
-        vars.push(Variable::real_parameter(s.name, s.unit, (s.get)(&defaults), s.min(), s.upper, s.doc));
+        vars.push(Variable::real_parameter(s.name, s.unit, (s.get)(&defaults), s.min, s.upper, s.doc));
         roles.push(Role::Parameter(i));
     }
     vars.push(Variable::integer_parameter(
@@ -78,6 +80,13 @@ fn build() -> Interface {
         "Yaw-damper law: 0 = linear with secondary.cx (Table 1), 1 = generic EMU curve of railway-data.md §2",
     ));
     roles.push(Role::YawDamperCurve);
+    vars.push(Variable::boolean_parameter(
+        "levelling",
+        defaults.levelling,
+        "Suspension levelling: true = air springs and primary springs set so that car body and bogie frames sit at \
+their design heights in static equilibrium; false = unloaded spring lengths at the design pose (car body sags 0.358 m)",
+    ));
+    roles.push(Role::Levelling);
     for d in Dof::all() {
         let what = format!("Initial {} offset from the static equilibrium (free-decay tests; default 0)", d.name());
         vars.push(Variable::real_parameter(format!("initial.{}", d.name()), d.unit(), 0.0, -1.0, 1.0, what));
@@ -87,8 +96,10 @@ fn build() -> Interface {
         vars.push(Variable::real_parameter(format!("initial.{}_rate", d.name()), unit, 0.0, -100.0, 100.0, what));
         roles.push(Role::InitialRate(d.body, d.axis));
     }
+    let mut input_vr = [[0_u32; 6]; 4];
     for (k, w) in Body::WHEELSETS.iter().enumerate() {
         for (c, (comp, unit, what)) in WRENCH.iter().enumerate() {
+            input_vr[k][c] = vars.len() as u32;
             vars.push(Variable::real_input(
                 format!("{}.{comp}", w.name()),
                 unit,
@@ -137,7 +148,7 @@ fn build() -> Interface {
             out(
                 format!("{n}.a{s}"),
                 "m/s2",
-                format!("Acceleration of the {n} centre along {s}"),
+                format!("Acceleration of the {n} centre along {s} (depends directly on {n}.F{s}, by 1/mass)"),
                 Output::Acceleration(*w, axis),
             );
         }
@@ -150,7 +161,7 @@ fn build() -> Interface {
             out(
                 format!("{n}.{s}"),
                 unit,
-                format!("{n} {s} displacement from its nominal (unloaded) position"),
+                format!("{n} {s} displacement from its design position (0 in static equilibrium with levelling)"),
                 Output::Position(b, axis),
             );
         }
@@ -187,6 +198,15 @@ fn build() -> Interface {
             );
         }
     }
+    // Direct feed-through: a wheelset's lateral and vertical accelerations at the communication point include the
+    // wheel–rail force set for the coming step, a = a_int(q, v) + F/m; nothing else reads an input before a step.
+    for (v, role) in vars.iter_mut().zip(&roles) {
+        if let Role::Output(Output::Acceleration(b, axis @ (Axis::Y | Axis::Z))) = role
+            && let Some(k) = Body::WHEELSETS.iter().position(|w| w == b)
+        {
+            v.dependencies = vec![Dependency { input: input_vr[k][*axis as usize], kind: DependencyKind::Fixed }];
+        }
+    }
     Interface { variables: number(vars), roles }
 }
 
@@ -201,7 +221,7 @@ pub fn value_reference(name: &str) -> Option<u32> {
     interface().variables.iter().find(|v| v.name == name).map(|v| v.value_reference)
 }
 
-/// Whether a variable is an output without direct feed-through (all of this FMU's outputs).
+/// Whether a variable is a Real output.
 pub fn is_output(v: &Variable) -> bool {
     matches!(v.kind, Kind::Real { .. }) && v.causality == fmi2_export::Causality::Output
 }

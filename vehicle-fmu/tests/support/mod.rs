@@ -66,6 +66,13 @@ impl Inst {
         unsafe { fmu::fmi2SetReal(self.c, &r, 1, &value) }
     }
 
+    pub fn set_bool(&self, name: &str, value: bool) -> fmi2Status {
+        let r = vr(name);
+        let x = if value { FMI2_TRUE } else { FMI2_FALSE };
+        // SAFETY: one value reference, one value.
+        unsafe { fmu::fmi2SetBoolean(self.c, &r, 1, &x) }
+    }
+
     pub fn get(&self, name: &str) -> f64 {
         let r = vr(name);
         let mut x = f64::NAN;

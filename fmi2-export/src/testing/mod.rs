@@ -1,9 +1,17 @@
-//! Support for tests that drive an FMU's C API in-process: a logger that records every message.
+//! Support for tests that drive an FMU's C API in-process: a logger that records every message ([`callbacks`]), a
+//! driver of one instance through the layer's C-API bodies ([`driver::Driver`]), and checks every FMU built on the
+//! layer should pass ([`feedthrough::check_feedthrough`]: the declared output dependencies are true).
 //!
 //! A Rust function cannot be defined variadic on stable Rust, so [`callbacks`] installs a six-argument
 //! `extern "C" fn` as the variadic logger. That is sound on the x86-64 System V and AArch64 (Linux) calling conventions,
 //! where the first variadic argument travels exactly like a sixth fixed argument, and this layer always calls the logger
 //! with the format `"%s"` and one string argument. It is test support only: real masters provide C loggers.
+
+pub mod driver;
+pub mod feedthrough;
+
+pub use driver::{Driver, Value};
+pub use feedthrough::{FeedthroughReport, check_feedthrough};
 
 use crate::types::*;
 use std::ffi::{CStr, c_char, c_void};

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# The project's test command (README): package the FMUs, check the committed model descriptions, run every Rust test,
-# compile the benchmarks, and validate the packaged FMUs with FMPy.
+# The project's test command (README): check format and lints, package the FMUs, check the committed model
+# descriptions, run every Rust test, compile the benchmarks, and validate the packaged FMUs with FMPy.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+source scripts/setup.sh
+
+cargo fmt --all -- --check
+cargo clippy --workspace --all-targets -- -D warnings
 
 cargo xtask dist
 cargo xtask model-descriptions --check

@@ -1,5 +1,5 @@
-//! Modal check: natural frequencies and damping ratios of car-body bounce, pitch and roll and of bogie bounce and pitch,
-//! identified from free-decay runs of the packaged FMU, against an eigen-analysis of the linearised model.
+//! Modal check: every vibration mode of the vehicle below 20 Hz, from an eigen-analysis of the linearised model, against
+//! free-decay runs of the packaged FMU.
 //!
 //! Reference system: the vehicle on a stiff linear wheel–rail support, the same in both analyses — per wheelset a
 //! vertical and a lateral spring of 2 × 1.52e9 N/m (the linearised Hertz stiffness at the static load of 78.48 kN per
@@ -7,17 +7,22 @@
 //! damping on the wheelset mass; spin free. In the free-decay runs the test closes this support through the FMU's
 //! wrench inputs at every 1e-4 s communication point, from the outputs at that point.
 //!
-//! Free decay: initial offsets and rates (the FMU's `initial.*` parameters) from the mode's own initial state
-//! ([`Mode::initial_displacement`], [`Mode::initial_rate`]), so one mode decays alone — ringing when it is
-//! oscillatory, creeping back as two exponentials when it is overdamped (the bogie modes with Table 1's primary
-//! dampers). Identification: least-squares Prony of order 2 on the dominant DOF's signal, whose two roots z give
-//! λ = ln(z)/Δt, complex or real, and so ω_n and ζ. Tolerance: 1% on frequency and on damping ratio. Set
-//! `UPDATE_DOCS=1` to write the tables to docs/modal-check.md.
+//! Two free decays per mode:
+//! - from the mode's own initial state ([`Mode::initial_displacement`], [`Mode::initial_rate`], through the FMU's
+//!   `initial.*` parameters), so the mode decays alone — ringing when it is oscillatory, creeping back as two
+//!   exponentials when it is overdamped. Identification: least-squares Prony of order 2 on the dominant DOF's signal,
+//!   whose two roots z give λ = ln(z)/Δt, complex or real, and so ω_n and ζ. Tolerance: 1% on both.
+//! - from a pure 1 mm (or 1 mrad) offset of the mode's dominant DOF alone, which excites every mode that DOF takes
+//!   part in. Its signal is compared, sample by sample, with the modal superposition of the eigen-analysis
+//!   ([`ModalBasis::free_response`]); tolerance 1% of the offset. An order-2 fit of that signal is reported beside it:
+//!   it is what reading such a decay as one mode gives.
+//!
+//! Set `UPDATE_DOCS=1` to write the tables to docs/modal-check.md.
 
 use crh3_vehicle::dof::{Axis, Body, Dof};
 use crh3_vehicle::equilibrium::static_equilibrium;
 use crh3_vehicle::linearise::linearise;
-use crh3_vehicle::modal::{Mode, add_ground_support, modes};
+use crh3_vehicle::modal::{ModalBasis, Mode, add_ground_support, modes};
 use crh3_vehicle::{Vehicle, VehicleParams};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -27,7 +32,12 @@ use system_tests::{packaged_fmu, root};
 
 const HERTZ: f64 = 1.52e9;
 const B0: f64 = 0.7465;
+/// Communication step of the free decays [s]; modes of the wheelsets, which the stiff support closed one step late
+/// would detune, use [`H_WHEELSET`].
 const H: f64 = 1e-4;
+/// Communication step for modes dominated by a wheelset DOF [s]: the support's own modes (≈ 190 Hz) then see
+/// ω·h ≈ 0.002 instead of 0.1.
+const H_WHEELSET: f64 = 2e-6;
 
 /// (DOF, stiffness, damping) of the support on one wheelset.
 fn support(w: Body, mass: f64, inertia: f64) -> Vec<(Dof, f64, f64)> {
@@ -42,19 +52,8 @@ fn support(w: Body, mass: f64, inertia: f64) -> Vec<(Dof, f64, f64)> {
     ]
 }
 
-struct Target {
-    label: &'static str,
-    bodies: &'static [Body],
-    axis: Axis,
-}
-
-const TARGETS: [Target; 5] = [
-    Target { label: "car-body bounce", bodies: &[Body::CarBody], axis: Axis::Z },
-    Target { label: "car-body pitch", bodies: &[Body::CarBody], axis: Axis::Pitch },
-    Target { label: "car-body roll", bodies: &[Body::CarBody], axis: Axis::Roll },
-    Target { label: "bogie bounce", bodies: &[Body::Bogie1, Body::Bogie2], axis: Axis::Z },
-    Target { label: "bogie pitch", bodies: &[Body::Bogie1, Body::Bogie2], axis: Axis::Pitch },
-];
+/// Upper end of the frequency band the check covers [Hz].
+const BAND: f64 = 20.0;
 
 /// Least-squares Prony of order 2: x[n+2] = a1·x[n+1] + a2·x[n]; returns (f_n [Hz], ζ).
 fn prony(x: &[f64], dt: f64) -> (f64, f64) {
@@ -83,20 +82,45 @@ fn prony(x: &[f64], dt: f64) -> (f64, f64) {
     (wn / (2.0 * std::f64::consts::PI), -sum / (2.0 * wn))
 }
 
-/// Free decay of `mode` through the packaged FMU; returns the identified (frequency, damping ratio) from `signal`.
-fn free_decay(import: &Fmi2Import, vehicle: &Vehicle, mode: &Mode, dofs: &[Dof], signal: Dof) -> (f64, f64) {
+/// How to sample and how long to run a free decay dominated by eigenvalues `eigenvalues`: (sample interval in
+/// communication steps, number of steps) — 40 samples per period, or 0.3/|λ| for the fast root of an overdamped mode;
+/// three time constants of the slowest root, at most six periods.
+fn sampling(eigenvalues: &[(f64, f64); 2], h: f64) -> (usize, usize) {
+    let rates: Vec<f64> = eigenvalues.iter().map(|(re, _)| -re).collect();
+    let (fast, slow) = (rates[0].max(rates[1]), rates[0].min(rates[1]));
+    let period =
+        if eigenvalues[0].1 != 0.0 { 2.0 * std::f64::consts::PI / eigenvalues[0].1.abs() } else { f64::INFINITY };
+    let sample_dt = (period / 40.0).min(0.3 / fast);
+    let sample_every = (sample_dt / h).round().max(1.0) as usize;
+    let duration = (3.0 / slow).min(6.0 * period).max(1.5 * period.min(3.0 / slow));
+    (sample_every, (duration / h).round() as usize)
+}
+
+/// Free decay through the packaged FMU from initial offsets `q0` and rates `v0` (in the order of `dofs`, added to
+/// the static equilibrium): `signal`'s displacement from its equilibrium, every `sample_every` steps for `steps`
+/// communication steps of `h`.
+fn free_decay(
+    import: &Fmi2Import,
+    vehicle: &Vehicle,
+    dofs: &[Dof],
+    q0: &[f64],
+    v0: &[f64],
+    signal: Dof,
+    (sample_every, steps, h): (usize, usize, f64),
+) -> Vec<f64> {
     let md = import.model_description();
     let vr = |n: &str| md.model_variable_by_name(n).unwrap_or_else(|_| panic!("no {n}")).value_reference;
     let mut inst = import.instantiate_cs("decay", false, true).unwrap();
     Common::setup_experiment(&mut inst, None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut inst).unwrap();
-    // Scale: 1 mm (or 1 mrad) on the dominant DOF.
-    let scale = 1e-3;
     for (k, d) in dofs.iter().enumerate() {
-        let (q0, v0) = (scale * mode.initial_displacement[k], scale * mode.initial_rate[k]);
         let name = d.name();
-        Common::set_real(&mut inst, &[vr(&format!("initial.{name}")), vr(&format!("initial.{name}_rate"))], &[q0, v0])
-            .unwrap();
+        Common::set_real(
+            &mut inst,
+            &[vr(&format!("initial.{name}")), vr(&format!("initial.{name}_rate"))],
+            &[q0[k], v0[k]],
+        )
+        .unwrap();
     }
     Common::exit_initialization_mode(&mut inst).unwrap();
     // Support through the inputs.
@@ -123,19 +147,6 @@ fn free_decay(import: &Fmi2Import, vehicle: &Vehicle, mode: &Mode, dofs: &[Dof],
     let signal_vr = vr(&signal.name());
     let (equilibrium, _) = static_equilibrium(vehicle).unwrap();
     let offset = equilibrium[signal.body.index()][signal.axis as usize];
-    // Sampling: 40 samples per period, or 0.3/|λ| for the fast root of an overdamped mode; duration: three time
-    // constants of the slowest root, at most six periods.
-    let rates: Vec<f64> = mode.eigenvalues.iter().map(|(re, _)| -re).collect();
-    let (fast, slow) = (rates[0].max(rates[1]), rates[0].min(rates[1]));
-    let period = if mode.eigenvalues[0].1 != 0.0 {
-        2.0 * std::f64::consts::PI / mode.eigenvalues[0].1.abs()
-    } else {
-        f64::INFINITY
-    };
-    let sample_dt = (period / 40.0).min(0.3 / fast);
-    let sample_every = (sample_dt / H).round().max(1.0) as usize;
-    let duration = (3.0 / slow).min(6.0 * period).max(1.5 * period.min(3.0 / slow));
-    let steps = (duration / H).round() as usize;
     let (mut y, mut u) = (vec![0.0; outs.len()], vec![0.0; ins.len()]);
     let mut samples = Vec::new();
     let mut s = [0.0];
@@ -149,13 +160,24 @@ fn free_decay(import: &Fmi2Import, vehicle: &Vehicle, mode: &Mode, dofs: &[Dof],
             Common::get_real(&mut inst, &[signal_vr], &mut s).unwrap();
             samples.push(s[0] - offset);
         }
-        inst.do_step(n as f64 * H, H, true).unwrap();
+        inst.do_step(n as f64 * h, h, true).unwrap();
     }
-    prony(&samples, sample_every as f64 * H)
+    samples
+}
+
+/// The shares of at least 5%, as "bogie1.pitch 50%, bogie2.pitch 50%".
+fn shares(mode: &Mode) -> String {
+    let listed: Vec<String> = mode
+        .shares
+        .iter()
+        .filter(|(_, s)| *s >= 0.05)
+        .map(|(d, s)| format!("{} {:.0}%", d.name(), 100.0 * s))
+        .collect();
+    listed.join(", ")
 }
 
 #[test]
-fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
+fn every_mode_below_20_hz_matches_the_fmu_free_decay() {
     let vehicle = Vehicle::new(VehicleParams::default()).unwrap();
     let (equilibrium, _) = static_equilibrium(&vehicle).unwrap();
     let mut lin = linearise(&vehicle, &equilibrium);
@@ -166,44 +188,72 @@ fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
         }
     }
     let all = modes(&lin);
+    let listed: Vec<&Mode> = all.iter().filter(|m| m.frequency < BAND).collect();
+    let basis = ModalBasis::new(&lin).expect("eigendecomposition");
     let import: Fmi2Import = fmi::import::from_path(packaged_fmu("CRH3Vehicle")).expect("import");
     let mut eigen_table = String::from(
-        "| mode | natural frequency [Hz] | damping ratio [1] | dominant DOF (share of kinetic energy) | eigenvalues, real parts [1/s] |\n|---|---|---|---|---|\n",
+        "| # | mode | natural frequency [Hz] | damping ratio [1] | eigenvalues [1/s] | DOF shares of modal kinetic energy (≥ 5%) |\n|---|---|---|---|---|---|\n",
     );
-    let mut decay_table = String::from(
-        "| mode | eigen f [Hz] | free-decay f [Hz] | Δf | eigen ζ | free-decay ζ | Δζ |\n|---|---|---|---|---|---|---|\n",
+    let mut decay_table =
+        String::from("| # | mode | free-decay f [Hz] | Δf | free-decay ζ | Δζ |\n|---|---|---|---|---|---|\n");
+    let mut offset_table = String::from(
+        "| pure offset of | largest deviation from the modal superposition [% of the offset] | order-2 fit of that decay: f [Hz], ζ |\n|---|---|---|\n",
     );
     let mut failures = Vec::new();
-    for t in &TARGETS {
-        let mode = all
-            .iter()
-            .find(|m| t.bodies.contains(&m.dominant.body) && m.dominant.axis == t.axis)
-            .unwrap_or_else(|| panic!("no {} mode among {} modes", t.label, all.len()));
-        let kind = if mode.eigenvalues[0].1 == 0.0 { "overdamped: two real eigenvalues" } else { "complex pair" };
+    let mut offsets_done: Vec<Dof> = Vec::new();
+    let scale = 1e-3;
+    for (number, mode) in listed.iter().enumerate() {
+        let number = number + 1;
+        let (re, im) = (mode.eigenvalues[0], mode.eigenvalues[1]);
+        let eigenvalues = if re.1 == 0.0 {
+            format!("{:.2}, {:.2} (overdamped)", re.0, im.0)
+        } else {
+            format!("{:.2} ± {:.2}i", re.0, re.1.abs())
+        };
         eigen_table += &format!(
-            "| {} | {:.4} | {:.4} | {} ({:.0}%) | {kind} {:.4e}, {:.4e} |\n",
-            t.label,
+            "| {number} | {} | {:.4} | {:.4} | {eigenvalues} | {} |\n",
+            mode.name,
             mode.frequency,
             mode.damping_ratio,
-            mode.dominant.name(),
-            100.0 * mode.dominance,
-            mode.eigenvalues[0].0,
-            mode.eigenvalues[1].0
+            shares(mode)
         );
-        let (f, z) = free_decay(&import, &vehicle, mode, &lin.dofs, mode.dominant);
+        let h = if mode.dominant.body.is_wheelset() { H_WHEELSET } else { H };
+        let (every, steps) = sampling(&mode.eigenvalues, h);
+        let q0: Vec<f64> = mode.initial_displacement.iter().map(|x| scale * x).collect();
+        let v0: Vec<f64> = mode.initial_rate.iter().map(|x| scale * x).collect();
+        let samples = free_decay(&import, &vehicle, &lin.dofs, &q0, &v0, mode.dominant, (every, steps, h));
+        let (f, z) = prony(&samples, every as f64 * h);
         let (df, dz) = ((f - mode.frequency) / mode.frequency, (z - mode.damping_ratio) / mode.damping_ratio);
-        decay_table += &format!(
-            "| {} | {:.4} | {:.4} | {:+.3}% | {:.4} | {:.4} | {:+.3}% |\n",
-            t.label,
-            mode.frequency,
-            f,
-            100.0 * df,
-            mode.damping_ratio,
-            z,
-            100.0 * dz
-        );
+        decay_table +=
+            &format!("| {number} | {} | {f:.4} | {:+.3}% | {z:.4} | {:+.3}% |\n", mode.name, 100.0 * df, 100.0 * dz);
         if df.abs() > 0.01 || dz.abs() > 0.01 {
-            failures.push(format!("{}: f {f} vs {}, ζ {z} vs {}", t.label, mode.frequency, mode.damping_ratio));
+            failures.push(format!(
+                "mode {number} {}: f {f} vs {}, ζ {z} vs {}",
+                mode.name, mode.frequency, mode.damping_ratio
+            ));
+        }
+        // A pure offset of the dominant DOF, once per DOF.
+        if offsets_done.contains(&mode.dominant) {
+            continue;
+        }
+        offsets_done.push(mode.dominant);
+        let i = lin.dofs.iter().position(|d| *d == mode.dominant).unwrap();
+        let mut q0 = vec![0.0; lin.dofs.len()];
+        q0[i] = scale;
+        let v0 = vec![0.0; lin.dofs.len()];
+        let samples = free_decay(&import, &vehicle, &lin.dofs, &q0, &v0, mode.dominant, (every, steps, h));
+        let times: Vec<f64> = (0..samples.len()).map(|k| (k * every) as f64 * h).collect();
+        let reference = basis.free_response(&q0, &v0, i, &times);
+        let worst = samples.iter().zip(&reference).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / scale;
+        let (fit_f, fit_z) = prony(&samples, every as f64 * h);
+        offset_table +=
+            &format!("| {} | {:.3}% | {fit_f:.3} Hz, ζ = {fit_z:.3} |\n", mode.dominant.name(), 100.0 * worst);
+        if worst > 0.01 {
+            failures.push(format!(
+                "pure {} offset: {:.3}% off the modal superposition",
+                mode.dominant.name(),
+                100.0 * worst
+            ));
         }
     }
     // Table 1 prints the car-body pitch and yaw inertia as 2.70e5 kg·m²; railway-data.md §2 asks what that reading does.
@@ -234,12 +284,46 @@ fn free_decay_of_the_fmu_matches_the_eigen_analysis_within_one_percent() {
             );
         }
     }
+    // The two bogie-pitch modes with and without the yaw dampers (secondary.cx = 0): the dampers, mounted 0.2 m above
+    // the bogie's centre of gravity, tie its pitch to its own and the car body's longitudinal motion.
+    let pitch_modes = |params: VehicleParams| {
+        let v = Vehicle::new(params).unwrap();
+        let (eq, _) = static_equilibrium(&v).unwrap();
+        let mut l = linearise(&v, &eq);
+        for w in Body::WHEELSETS {
+            for (d, k, c) in support(w, p.wheelset_mass, p.wheelset_ixx) {
+                add_ground_support(&mut l, d, k, c);
+            }
+        }
+        modes(&l)
+            .into_iter()
+            .filter(|m| m.name.starts_with("bogie pitch"))
+            .map(|m| format!("{}: {:.3} Hz, ζ = {:.3}", m.name, m.frequency, m.damping_ratio))
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    let yaw_damper_table = format!(
+        "| yaw dampers | bogie-pitch modes |\n|---|---|\n| on (secondary.cx = 500 kN·s/m, Table 1) | {} |\n| off (secondary.cx = 0) | {} |\n",
+        pitch_modes(VehicleParams::default()),
+        pitch_modes(VehicleParams { secondary_cx: 0.0, ..Default::default() })
+    );
     let report = format!(
         "# Modal check of the CRH3 vehicle FMU\n\nWritten by `UPDATE_DOCS=1 cargo test -p system-tests --test integration modal` \
-(tests/integration/modal.rs), default parameters, vehicle on the stiff linear wheel–rail support described there \
-(2 × 1.52e9 N/m vertical and lateral per wheelset, roll and yaw 2 × 1.52e9 · 0.7465² N·m/rad, 5% damping). Tolerance 1%.\n\n\
-## Eigen-analysis of the linearised model (faer, first-order form)\n\n{eigen_table}\n\
-## Free decay of the packaged FMU (1e-4 s communication step, support closed through the inputs)\n\n{decay_table}\n\
+(tests/integration/modal.rs), default parameters (levelled), vehicle on the stiff linear wheel–rail support described there \
+(2 × 1.52e9 N/m vertical and lateral per wheelset, roll and yaw 2 × 1.52e9 · 0.7465² N·m/rad, 5% damping). Every mode \
+below {BAND} Hz; tolerance 1%.\n\n\
+## Eigen-analysis of the linearised model (faer, first-order form)\n\nNamed by the largest motion summed over bodies of \
+one kind, its phase between the two bodies, and the second motion where it holds at least 20% \
+(`vehicle-fmu/src/modal.rs`).\n\n{eigen_table}\n\
+## Free decay of the packaged FMU from each mode's own shape (1e-4 s communication step, 2e-6 s for modes dominated by a wheelset DOF; support closed through the inputs)\n\n{decay_table}\n\
+## Free decay from a pure offset of one DOF\n\n1 mm or 1 mrad on the DOF alone, all else at rest: it excites every mode \
+the DOF takes part in, so the signal is compared with the modal superposition of the eigen-analysis; the order-2 fit \
+is what reading the decay as a single mode gives.\n\n{offset_table}\n\
+## Bogie pitch and the yaw dampers\n\nA bogie frame alone on its eight primary springs and dampers pitches at \
+√(4·kz·(a/2)²/Iyy)/2π = 4.8 Hz. In the vehicle the yaw dampers (longitudinal, 0.2 m above the bogie's centre of \
+gravity) tie the pitch of each bogie to its own and the car body's longitudinal motion, and the two bogies' pitch splits \
+into an in-phase and an anti-phase mode; a pure offset of one bogie's pitch excites both, and a single-mode fit of \
+that decay lands between them (table above).\n\n{yaw_damper_table}\n\
 ## Car-body inertia as printed in Table 1\n\nEigen-analysis only; the effect on car-body acceleration under track excitation \
 needs the coupled run.\n\n{inertia_table}"
     );

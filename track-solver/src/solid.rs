@@ -10,12 +10,10 @@
 //! (`element::row_avx2::Avx2`), and a row batch's 15 numbers per edge line are moved in and out of them
 //! with AVX2 shuffles; where it also has AVX-512VL, the same code is compiled with its 32 vector registers, and runs
 //! of eight box elements along a row go through the kernel together in 512-bit registers
-//! (`element::row_avx512`; bitwise the forces of two four-element batches). (Written on arrays of four, the
-//! kernel had been compiled into 128-bit operations whose halves the scatter then read back as one 256-bit load, a
-//! store-forwarding stall: the registers made the element loop ≈ 14% faster, AVX-512VL's registers another ≈ 8%,
-//! the eight-element rows another ≈ 10%, each measured when it was made by running the old and the new build
-//! alternately on a 1e5-element block. The committed benches compare the kernels as they are now:
-//! `track/hex8_element_cycle_block_1e5` against its `_avx2` and `_scalar` variants in `docs/benchmarks.md`.)
+//! (`element::row_avx512`; bitwise the forces of two four-element batches). The kernel is written on registers, not on
+//! arrays of four, because arrays are compiled into 128-bit halves that the scatter reads back as one 256-bit load (a
+//! store-forwarding stall). The benches compare the kernels (`track/hex8_element_cycle_block_1e5` and its `_avx2` and
+//! `_scalar` variants, `docs/benchmarks.md`).
 //!
 //! In an explicit step the node update is fused into the element loop ([`Solid::add_forces_and_update`]): every
 //! [`CHECKPOINT_ELEMENTS`] elements, the nodes that no later element of the block touches are updated while their
@@ -378,7 +376,7 @@ impl Solid {
 
     /// [`Self::block_body_avx2`] compiled with AVX-512VL as well: the same 256-bit operations (bitwise the same
     /// results), but 32 vector registers instead of 16, so the kernel's 24 lane vectors of displacements and then
-    /// of forces spill less to the stack (measured: the element loop ≈ 8% faster); and rows of eight box elements
+    /// of forces spill less to the stack; and rows of eight box elements
     /// through the kernel in 512-bit registers (`WIDE`, bitwise the same results again).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f,avx512vl")]

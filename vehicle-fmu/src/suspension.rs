@@ -267,8 +267,7 @@ fn add_linear_axis<const T: usize, const R1: usize, const R2: usize>(
 }
 
 /// The elements between one pair of bodies. Accumulating a group's forces in locals and writing each body once
-/// keeps the loop free of store-to-load dependencies through the force array (measured: 17% faster than writing
-/// per element).
+/// keeps the loop free of store-to-load dependencies through the force array.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Group {
     upper: usize,

@@ -239,8 +239,7 @@ pub struct ExplicitState {
     initial_energy: Option<f64>,
     elastic: StoredEnergy,
     /// The inverse masses and the internal and external force vectors of the last call, kept so that a call does
-    /// not allocate (and page in) three vectors of the structure's size — measured on a 1e5-element block at 10
-    /// steps per call: ≈ 5 ns per element-cycle.
+    /// not allocate (and page in) three vectors of the structure's size.
     work: Workspace,
 }
 

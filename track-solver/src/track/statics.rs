@@ -13,9 +13,8 @@
 //!
 //! The fixed-point iteration converges linearly where friction slips (the stick springs are stiffer than the slipping
 //! contact). Where a plate unit is refactorised anyway (its normal status changed), its slipping contacts get their
-//! secant stick springs from the last pass (`StaticSolver::secant_springs`) — measured on the 10 m / 10 mm preload:
-//! 160 equilibrium iterations instead of 198 on the paper-class mesh, 77 instead of 116 on the coarse one, the same
-//! factorisations and profiles. Anderson acceleration (Walker & Ni, SIAM J. Numer. Anal. 49:1715, 2011; depth 6, restarted when the
+//! secant stick springs from the last pass (`StaticSolver::secant_springs`), which saves equilibrium iterations
+//! without extra factorisations (the iteration counts are in `docs/preload/`). Anderson acceleration (Walker & Ni, SIAM J. Numer. Anal. 49:1715, 2011; depth 6, restarted when the
 //! contact set changes) speeds it up without extra factorisations.
 //!
 //! With the environment variable `TRACK_STATICS_TRACE` set, each status pass prints one line to stderr (out-of-balance,

@@ -196,6 +196,20 @@ pub struct Dependency {
 }
 
 impl Variable {
+    /// A fixed parameter of kind `kind` (its start value the value until set).
+    fn parameter(name: impl Into<String>, kind: Kind, description: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            value_reference: 0,
+            description: description.into(),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Exact),
+            kind,
+            dependencies: Vec::new(),
+        }
+    }
+
     /// A real parameter with a unit, a start value and an inclusive range.
     pub fn real_parameter(
         name: impl Into<String>,
@@ -205,16 +219,7 @@ impl Variable {
         max: f64,
         description: impl Into<String>,
     ) -> Self {
-        Self {
-            name: name.into(),
-            value_reference: 0,
-            description: description.into(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            kind: Kind::Real { unit, start: Some(start), min: Some(min), max: Some(max) },
-            dependencies: Vec::new(),
-        }
+        Self::parameter(name, Kind::Real { unit, start: Some(start), min: Some(min), max: Some(max) }, description)
     }
 
     /// An integer parameter with a start value and an inclusive range.
@@ -225,30 +230,12 @@ impl Variable {
         max: i32,
         description: impl Into<String>,
     ) -> Self {
-        Self {
-            name: name.into(),
-            value_reference: 0,
-            description: description.into(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            kind: Kind::Integer { start: Some(start), min: Some(min), max: Some(max) },
-            dependencies: Vec::new(),
-        }
+        Self::parameter(name, Kind::Integer { start: Some(start), min: Some(min), max: Some(max) }, description)
     }
 
     /// A boolean parameter with a start value.
     pub fn boolean_parameter(name: impl Into<String>, start: bool, description: impl Into<String>) -> Self {
-        Self {
-            name: name.into(),
-            value_reference: 0,
-            description: description.into(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            kind: Kind::Boolean { start: Some(start) },
-            dependencies: Vec::new(),
-        }
+        Self::parameter(name, Kind::Boolean { start: Some(start) }, description)
     }
 
     /// A continuous real input with start value 0.

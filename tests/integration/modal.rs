@@ -302,8 +302,12 @@ fn every_mode_below_20_hz_matches_the_fmu_free_decay() {
             .collect::<Vec<_>>()
             .join("; ")
     };
+    let single_pitch =
+        (4.0 * p.primary_kz * (p.axle_distance / 2.0).powi(2) / p.bogie_iyy).sqrt() / (2.0 * std::f64::consts::PI);
+    let lever = p.secondary_bottom_height - p.bogie_cg_height;
     let yaw_damper_table = format!(
-        "| yaw dampers | bogie-pitch modes |\n|---|---|\n| on (secondary.cx = 500 kN·s/m, Table 1) | {} |\n| off (secondary.cx = 0) | {} |\n",
+        "| yaw dampers | bogie-pitch modes |\n|---|---|\n| on (secondary.cx = {:.0} kN·s/m, Table 1) | {} |\n| off (secondary.cx = 0) | {} |\n",
+        p.secondary_cx * 1e-3,
         pitch_modes(VehicleParams::default()),
         pitch_modes(VehicleParams { secondary_cx: 0.0, ..Default::default() })
     );
@@ -320,7 +324,7 @@ one kind, its phase between the two bodies, and the second motion where it holds
 the DOF takes part in, so the signal is compared with the modal superposition of the eigen-analysis; the order-2 fit \
 is what reading the decay as a single mode gives.\n\n{offset_table}\n\
 ## Bogie pitch and the yaw dampers\n\nA bogie frame alone on its eight primary springs and dampers pitches at \
-√(4·kz·(a/2)²/Iyy)/2π = 4.8 Hz. In the vehicle the yaw dampers (longitudinal, 0.2 m above the bogie's centre of \
+√(4·kz·(a/2)²/Iyy)/2π = {single_pitch:.2} Hz. In the vehicle the yaw dampers (longitudinal, {lever:.2} m above the bogie's centre of \
 gravity) tie the pitch of each bogie to its own and the car body's longitudinal motion, and the two bogies' pitch splits \
 into an in-phase and an anti-phase mode; a pure offset of one bogie's pitch excites both, and a single-mode fit of \
 that decay lands between them (table above).\n\n{yaw_damper_table}\n\

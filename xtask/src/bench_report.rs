@@ -152,7 +152,20 @@ fn cpu_features() -> String {
     {
         let yes = |b: bool| if b { "yes" } else { "no" };
         let avx512 = std::is_x86_feature_detected!("avx512f") && std::is_x86_feature_detected!("avx512vl");
-        format!("AVX2: {}, AVX-512VL: {}", yes(std::is_x86_feature_detected!("avx2")), yes(avx512))
+        let model = std::fs::read_to_string("/proc/cpuinfo")
+            .ok()
+            .and_then(|t| {
+                t.lines()
+                    .find(|l| l.starts_with("model name"))
+                    .map(|l| l.split(':').nth(1).unwrap_or("").trim().to_string())
+            })
+            .unwrap_or_else(|| "CPU model unknown".to_string());
+        format!(
+            "{model}; AVX2: {}, FMA: {}, AVX-512VL: {}",
+            yes(std::is_x86_feature_detected!("avx2")),
+            yes(std::is_x86_feature_detected!("fma")),
+            yes(avx512)
+        )
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

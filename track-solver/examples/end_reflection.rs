@@ -105,6 +105,7 @@ fn deviation(a: &[[f64; 3]], reference: &[[f64; 3]]) -> [f64; 2] {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    env_logger::init();
     let window: f64 = std::env::args().nth(1).map(|s| s.parse()).transpose()?.unwrap_or(0.15);
     let defaults = TrackParameters::default();
     let short = 11.0 * defaults.slab_period() * defaults.slabs_per_plate as f64;

@@ -8,6 +8,7 @@ use track_solver::track::statics::StaticSolver;
 use track_solver::track::{SlabTrack, TrackParameters};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    env_logger::init();
     let mesh = std::env::args().nth(1).unwrap_or_else(|| "paper".into());
     let parameters = match mesh.as_str() {
         "coarse" => TrackParameters::default(),

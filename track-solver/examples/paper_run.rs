@@ -63,6 +63,7 @@ fn plot(
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    env_logger::init();
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mesh = args.first().map(String::as_str).unwrap_or("paper");
     let wavelength: f64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(5.0);

@@ -161,7 +161,7 @@ pub struct HistoryEnergy {
 }
 
 /// Energy stored in the structure [J].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct StoredEnergy {
     /// Strain energy of the physical stresses (and of springs).
     pub strain: f64,
@@ -209,8 +209,10 @@ pub fn stable_step<S: Structure>(structure: &S) -> f64 {
     2.0 / lambda.sqrt() * (1.0 - 1e-3)
 }
 
-/// The state of an explicit run.
-#[derive(Debug, Clone)]
+/// The state of an explicit run: everything that evolves and nothing else, so that a clone or a serialised copy is
+/// a complete, restorable state (the work vectors of the last call live in a [`Workspace`] that is neither cloned
+/// nor saved).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct ExplicitState {
     /// Displacements u_n [m or rad].
     pub displacement: Vec<f64>,
@@ -218,9 +220,10 @@ pub struct ExplicitState {
     pub velocity: Vec<f64>,
     /// Steps taken.
     pub step: u64,
-    /// Start time t0 [s].
+    /// Time of step [`Self::segment_step`] [s]: the start time t0, or the start of the last communication interval
+    /// ([`Self::advance_interval`]).
     pub start_time: f64,
-    /// Time step Δt [s].
+    /// Time step Δt of the current segment [s].
     pub dt: f64,
     /// Energies after the last step [J].
     pub energy: Energies,
@@ -231,28 +234,102 @@ pub struct ExplicitState {
     pub acceleration: Vec<f64>,
     /// Constant external forces [N or N·m] acting at every step besides those of the `external` closure of
     /// [`Self::advance`] (empty: none; otherwise one per degree of freedom) — gravity, say, which the update then
-    /// reads in parallel instead of the closure copying it into the load vector every step.
+    /// reads in parallel instead of the closure copying it into the load vector every step. A model whose steady
+    /// load is part of the model, not of the state, passes it to [`Self::advance_interval`] instead.
     pub steady_load: Vec<f64>,
     /// ½F_{n−1}·Δu_n: the half of the last trapezoid of the external work that the current step books (the
     /// trapezoid sum ½(F_{n−1}+F_n)·Δu_n, regrouped so no copy of F_{n−1} is kept).
     pending_work: f64,
     initial_energy: Option<f64>,
     elastic: StoredEnergy,
-    /// The inverse masses and the internal and external force vectors of the last call, kept so that a call does
-    /// not allocate (and page in) three vectors of the structure's size.
+    /// The step count at which the current segment (of constant Δt) began: t_n = start_time + (n − segment_step)·Δt.
+    segment_step: u64,
+    /// Δt of the step before, Δt_{n−½} (Δu_n = Δt_{n−½}·u̇_{n−½}; zero before the first step).
+    last_dt: f64,
+    /// The work vectors of [`Self::advance`] (not of [`Self::advance_interval`], whose caller keeps its own).
+    #[serde(skip)]
     work: Workspace,
 }
 
-/// Vectors [`ExplicitState::advance`] reuses from call to call.
-#[derive(Debug, Clone, Default)]
-struct Workspace {
-    inverse: Vec<f64>,
+/// Vectors an advance reuses from call to call: the internal and external force vectors (zero between calls). Never
+/// saved or cloned: a clone or a deserialised state starts with an empty one, which the next call sizes.
+#[derive(Debug, Default)]
+pub struct Workspace {
     internal: Vec<f64>,
     external: Vec<f64>,
 }
 
+impl Clone for Workspace {
+    /// An empty workspace: the vectors are scratch, not state.
+    fn clone(&self) -> Self {
+        Self::default()
+    }
+}
+
+/// The per-structure set-up of a step, computed once ([`Setup::of`]): inverse masses with zeros on the fixed degrees
+/// of freedom, the fixed degrees of freedom and the grounded dashpots, each checked.
+#[derive(Debug, Clone)]
+pub struct Setup {
+    inverse: Vec<f64>,
+    fixed: Vec<usize>,
+    dashpots: Vec<(usize, f64)>,
+}
+
+impl Setup {
+    /// The set-up of `structure`.
+    pub fn of<S: Structure>(structure: &S) -> Result<Self, TrackError> {
+        let n = structure.dofs();
+        let mut inverse = Vec::new();
+        structure.inverse_masses(&mut inverse);
+        if inverse.len() != n {
+            return Err(TrackError::InvalidParameter {
+                name: "number of masses",
+                value: inverse.len() as f64,
+                range: "the structure's number of degrees of freedom",
+            });
+        }
+        let fixed = structure.fixed_dofs();
+        if let Some(&d) = fixed.iter().find(|&&d| d >= n) {
+            return Err(TrackError::InvalidParameter {
+                name: "fixed degree of freedom",
+                value: d as f64,
+                range: "a degree of freedom of the structure",
+            });
+        }
+        for &d in &fixed {
+            inverse[d] = 0.0;
+        }
+        let dashpots = structure.grounded_dashpots();
+        if let Some(&(d, c)) = dashpots.iter().find(|&&(d, c)| d >= n || !(c.is_finite() && c >= 0.0)) {
+            return Err(TrackError::InvalidParameter {
+                name: "grounded dashpot (degree of freedom, coefficient)",
+                value: if d >= n { d as f64 } else { c },
+                range: "a degree of freedom of the structure and a finite coefficient ≥ 0",
+            });
+        }
+        Ok(Self { inverse, fixed, dashpots })
+    }
+
+    /// Number of degrees of freedom.
+    pub fn dofs(&self) -> usize {
+        self.inverse.len()
+    }
+}
+
+/// What the external-load closure of an advance sees at the start of each step: the time t_n and the state
+/// (u_n, u̇_{n−½}) — the rails' displacement and velocity a wheel–rail contact needs at every step.
+#[derive(Debug, Clone, Copy)]
+pub struct Moment<'a> {
+    /// Time t_n [s].
+    pub time: f64,
+    /// Displacements u_n [m or rad].
+    pub displacement: &'a [f64],
+    /// Velocities u̇_{n−½} [m/s or rad/s] (u̇_0 on the first step).
+    pub velocity: &'a [f64],
+}
+
 /// Energy account [J].
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 pub struct Energies {
     /// Kinetic energy.
     pub kinetic: f64,
@@ -350,13 +427,16 @@ impl ExplicitState {
             acceleration: Vec::new(),
             initial_energy: None,
             elastic: StoredEnergy::default(),
+            segment_step: 0,
+            last_dt: 0.0,
             work: Workspace::default(),
         })
     }
 
-    /// Time t_n = t0 + n·Δt [s].
+    /// Time t_n = t_s + (n − n_s)·Δt [s], counted in steps from the start of the current segment (t_s, n_s): the
+    /// start time and step 0, or the start of the last [`Self::advance_interval`] call.
     pub fn time(&self) -> f64 {
-        self.start_time + self.step as f64 * self.dt
+        self.start_time + (self.step - self.segment_step) as f64 * self.dt
     }
 
     /// Take `steps` steps; `external(t, f)` adds the external forces at time t into f (zeroed before), to which the
@@ -366,23 +446,76 @@ impl ExplicitState {
         structure: &S,
         steps: u64,
         checks: Checks,
-        external: impl FnMut(f64, &mut [f64]),
+        mut external: impl FnMut(f64, &mut [f64]),
     ) -> Result<(), TrackError> {
-        // A parallel structure's call runs with the pool's other workers kept from sleeping between its regions.
-        if structure.parallel() {
-            busy::with_workers_busy(|| self.advance_on(structure, steps, checks, external))
-        } else {
-            self.advance_on(structure, steps, checks, external)
-        }
+        self.advance_observing(structure, steps, checks, |m, f| external(m.time, f))
     }
 
-    /// [`Self::advance`] on this thread.
-    fn advance_on<S: Structure>(
+    /// [`Self::advance`] with the external-load closure seeing the state at each step ([`Moment`]).
+    pub fn advance_observing<S: Structure>(
         &mut self,
         structure: &S,
         steps: u64,
         checks: Checks,
-        mut external: impl FnMut(f64, &mut [f64]),
+        mut external: impl FnMut(&Moment<'_>, &mut [f64]),
+    ) -> Result<(), TrackError> {
+        let setup = Setup::of(structure)?;
+        let steady = std::mem::take(&mut self.steady_load);
+        let mut work = std::mem::take(&mut self.work);
+        let result = self.run(structure, &setup, &steady, steps, checks, &mut external, &mut work);
+        self.steady_load = steady;
+        self.work = work;
+        result
+    }
+
+    /// Advance over one communication interval from `start` to `end` in `substeps` steps of `dt`, with the set-up,
+    /// steady load and workspace the caller keeps (a model computes them once). `start` is the time the state is at
+    /// and `end` ≈ start + substeps·dt, both counted exactly by the caller (`dt` is the interval's exact length over
+    /// `substeps`, not the difference of the two rounded times, so equal intervals give equal steps); inside the
+    /// interval t = start + k·dt, and after the call [`Self::time`] is exactly `end`: communication points carry no
+    /// rounding drift. The step before the interval may have had another Δt; the velocity step across the change is
+    /// ½(Δt_{n−½} + Δt_{n+½}), the central difference on a non-uniform grid.
+    #[allow(clippy::too_many_arguments)] // the interval, what the caller keeps, and the load closure
+    pub fn advance_interval<S: Structure>(
+        &mut self,
+        structure: &S,
+        setup: &Setup,
+        steady: &[f64],
+        work: &mut Workspace,
+        (start, end, dt): (f64, f64, f64),
+        substeps: u64,
+        checks: Checks,
+        mut external: impl FnMut(&Moment<'_>, &mut [f64]),
+    ) -> Result<(), TrackError> {
+        if !(dt.is_finite() && dt > 0.0 && substeps > 0 && start.is_finite() && end > start) {
+            return Err(TrackError::InvalidParameter {
+                name: "communication interval's substep [s]",
+                value: dt,
+                range: "finite and > 0, in at least one substep, with an end after the start",
+            });
+        }
+        self.start_time = start;
+        self.segment_step = self.step;
+        self.dt = dt;
+        let result = self.run(structure, setup, steady, substeps, checks, &mut external, work);
+        if result.is_ok() {
+            self.start_time = end;
+            self.segment_step = self.step;
+        }
+        result
+    }
+
+    /// The steps of an advance: checks the sizes, sizes the workspace and runs the structure on the current pool.
+    #[allow(clippy::too_many_arguments)] // the set-up and what the caller keeps
+    fn run<S: Structure>(
+        &mut self,
+        structure: &S,
+        setup: &Setup,
+        steady: &[f64],
+        steps: u64,
+        checks: Checks,
+        external: &mut impl FnMut(&Moment<'_>, &mut [f64]),
+        work: &mut Workspace,
     ) -> Result<(), TrackError> {
         let n = structure.dofs();
         if self.displacement.len() != n || self.velocity.len() != n {
@@ -392,30 +525,26 @@ impl ExplicitState {
                 range: "the structure's number of degrees of freedom",
             });
         }
-        if !self.steady_load.is_empty() && self.steady_load.len() != n {
+        if setup.dofs() != n {
             return Err(TrackError::InvalidParameter {
-                name: "steady load length",
-                value: self.steady_load.len() as f64,
-                range: "0 or the structure's number of degrees of freedom",
-            });
-        }
-        // Inverse masses, zero on fixed degrees of freedom (whose velocity is held at zero); the kinetic energy uses
-        // their inverse, so no copy of the masses is kept.
-        let mut work = std::mem::take(&mut self.work);
-        structure.inverse_masses(&mut work.inverse);
-        if work.inverse.len() != n {
-            return Err(TrackError::InvalidParameter {
-                name: "number of masses",
-                value: work.inverse.len() as f64,
+                name: "set-up size (number of degrees of freedom)",
+                value: setup.dofs() as f64,
                 range: "the structure's number of degrees of freedom",
             });
         }
-        for d in structure.fixed_dofs() {
-            work.inverse[d] = 0.0;
+        if !steady.is_empty() && steady.len() != n {
+            return Err(TrackError::InvalidParameter {
+                name: "steady load length",
+                value: steady.len() as f64,
+                range: "0 or the structure's number of degrees of freedom",
+            });
+        }
+        // Fixed degrees of freedom hold their velocity at zero (their inverse mass is zero in the set-up).
+        for &d in &setup.fixed {
             self.velocity[d] = 0.0;
         }
         // The force vectors are zero between calls: every step's update zeroes each entry it reads, and a call ends
-        // only after a whole step (a panic inside a step drops the taken workspace, so the next call starts afresh).
+        // only after a whole step (a failed step leaves them dirty, so the workspace is cleared on failure).
         // They are zeroed here only when new or resized, which saves two passes over them per call.
         for v in [&mut work.internal, &mut work.external] {
             if v.len() != n {
@@ -424,23 +553,33 @@ impl ExplicitState {
             }
             debug_assert!(v.iter().all(|&x| x == 0.0), "force vectors left non-zero by the last call");
         }
-        let result = self.steps(structure, steps, checks, &mut external, &mut work);
-        self.work = work;
+        // A parallel structure's call runs with the pool's other workers kept from sleeping between its regions.
+        let result = if structure.parallel() {
+            busy::with_workers_busy(|| self.steps(structure, setup, steady, steps, checks, external, work))
+        } else {
+            self.steps(structure, setup, steady, steps, checks, external, work)
+        };
+        if result.is_err() {
+            *work = Workspace::default();
+        }
         result
     }
 
-    /// [`Self::advance`] with the work vectors set up: inverse masses (zero on fixed degrees of freedom), zeroed
-    /// internal and external forces.
+    /// The steps with the work vectors set up: zeroed internal and external forces.
+    #[allow(clippy::too_many_arguments)] // as `run`
     fn steps<S: Structure>(
         &mut self,
         structure: &S,
+        setup: &Setup,
+        steady: &[f64],
         steps: u64,
         checks: Checks,
-        external: &mut impl FnMut(f64, &mut [f64]),
+        external: &mut impl FnMut(&Moment<'_>, &mut [f64]),
         work: &mut Workspace,
     ) -> Result<(), TrackError> {
         let n = structure.dofs();
-        let (inverse, f_int, f_ext) = (&work.inverse, &mut work.internal, &mut work.external);
+        let (inverse, f_int, f_ext) = (&setup.inverse, &mut work.internal, &mut work.external);
+        let dashpots = &setup.dashpots;
         if self.history.len() != structure.history_len() {
             self.history = vec![0.0; structure.history_len()];
         }
@@ -455,14 +594,6 @@ impl ExplicitState {
                 range: "finite, ≥ 0 and < 1/Δt",
             });
         }
-        let dashpots = structure.grounded_dashpots();
-        if let Some(&(d, c)) = dashpots.iter().find(|&&(d, c)| d >= n || !(c.is_finite() && c >= 0.0)) {
-            return Err(TrackError::InvalidParameter {
-                name: "grounded dashpot (degree of freedom, coefficient)",
-                value: if d >= n { d as f64 } else { c },
-                range: "a degree of freedom of the structure and a finite coefficient ≥ 0",
-            });
-        }
         let mut before = vec![(0.0, 0.0); dashpots.len()]; // (u̇_{n−½}, F_ext) of each dashpot's degree of freedom
         let interval = checks.check_interval.max(1);
         for taken in 0..steps {
@@ -473,13 +604,14 @@ impl ExplicitState {
             let account = self.step == 0 || (self.step + 1).is_multiple_of(interval) || last;
             // The external forces first: a structure that fuses the update into its force loop updates nodes
             // before its loop ends. f_ext is zero here: allocated so, and zeroed by the update that read it.
-            external(t, f_ext);
+            external(&Moment { time: t, displacement: &self.displacement, velocity: &self.velocity }, f_ext);
             let first = self.step == 0;
-            let (dt, half) = (self.dt, if first { 0.5 * self.dt } else { self.dt });
-            // Δu_n = u_n − u_{n−1} = Δt·u̇_{n−½} (zero before the first step).
-            let shift = if first { 0.0 } else { dt };
-            for (b, &(d, _)) in before.iter_mut().zip(&dashpots) {
-                *b = (self.velocity[d], f_ext[d] + self.steady_load.get(d).copied().unwrap_or(0.0));
+            // The velocity step ½(Δt_{n−½} + Δt_{n+½}) (Δt at a constant step, exactly; ½Δt on the first step) and
+            // Δu_n = u_n − u_{n−1} = Δt_{n−½}·u̇_{n−½} (zero before the first step).
+            let dt = self.dt;
+            let (half, shift) = if first { (0.5 * dt, 0.0) } else { (0.5 * (self.last_dt + dt), self.last_dt) };
+            for (b, &(d, _)) in before.iter_mut().zip(dashpots) {
+                *b = (self.velocity[d], f_ext[d] + steady.get(d).copied().unwrap_or(0.0));
             }
             let update = NodeUpdate { pass: Pass { half, dt, shift, account, first, last, alpha } };
             let slices = UpdateSlices {
@@ -489,7 +621,7 @@ impl ExplicitState {
                 fe: f_ext,
                 fi: f_int,
                 w: inverse,
-                steady: &self.steady_load,
+                steady,
             };
             let step = structure.forces_and_update(slices, &mut self.history, &update, account);
             let mut stored = match step.elastic {
@@ -505,7 +637,7 @@ impl ExplicitState {
             // power at u̇_{n−½} times Δt.
             let damping_power = step.damping_power + step.sums.damping;
             let (behind, mut ahead, mut kinetic) = (step.sums.behind, step.sums.ahead, step.sums.kinetic);
-            let grounded = self.grounded_dashpot_correction(&dashpots, &before, inverse, half, account && !first);
+            let grounded = self.grounded_dashpot_correction(dashpots, &before, inverse, half, account && !first);
             ahead += dt * grounded.work;
             kinetic += grounded.kinetic;
             // Trapezoid ½(F_{n−1} + F_n)·Δu_n = (the pending ½F_{n−1}·Δu_n) + ½F_n·Δu_n; ½F_n·Δu_{n+1} is pending.
@@ -523,6 +655,7 @@ impl ExplicitState {
             let initial =
                 *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
             self.step += 1;
+            self.last_dt = dt;
             if self.step.is_multiple_of(interval) {
                 self.check(initial, checks)?;
             }

@@ -9,7 +9,9 @@
 //! - [`contacts`]: the interface passes, plate by plate in parallel (`contact_step`: the per-contact laws, and all
 //!   three in one pass for the explicit step; `unit_step`: that pass and the concrete in one parallel region);
 //! - [`preload`]: the frost-heave preload, explicit and implicit ([`statics`]), with [`predictor`] for fine meshes;
-//! - [`variants`]: the paper's no-frost case and Models A, B, C from the preload.
+//! - [`variants`]: the paper's no-frost case and Models A, B, C from the preload;
+//! - [`run`]: the one public way to run a track — an immutable model, a saved state and a workspace apart, advanced
+//!   over communication intervals.
 
 mod contact_step;
 pub mod contacts;
@@ -21,6 +23,7 @@ pub mod params;
 pub mod predictor;
 pub mod preload;
 pub mod probes;
+pub mod run;
 pub mod statics;
 mod unit_step;
 mod unit_team;
@@ -29,3 +32,4 @@ pub mod variants;
 
 pub use model::SlabTrack;
 pub use params::TrackParameters;
+pub use run::{TrackModel, TrackState};

@@ -13,7 +13,7 @@
 //! reach). The fine iteration still judges every later pass from its own displacements, so the
 //! prediction changes how many passes a step takes, not the equilibrium it converges to.
 //!
-//! Measured on the paper-class 124.7 m track, 10 m / 10 mm heave in two increments (`TRACK_STATICS_TRACE=1 cargo run
+//! Measured on the paper-class 124.7 m track, 10 m / 10 mm heave in two increments (`RUST_LOG=track_solver=debug cargo run
 //! --release -p track-solver --example preload_study -- paper 10 0.01`): 6 + 4 status passes instead of 22 + 15, 61
 //! equilibrium iterations instead of 160, 9 factorisations instead of 33; the implicit profiles moved by at most
 //! 3.4e-11 m (rail), 0.19 Pa (plate stress) and 6.4e-11 m (gap). The prediction took 3.9 s, run beside the fine
@@ -81,9 +81,9 @@ impl CoarseTrack {
             super::preload::heave_path(&mut self.track, &solver, &self.target, increments, tolerance, &[])
                 .map_err(why)?;
         let nearest = nearest_contacts(&self.track, fine);
-        if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
+        if log::log_enabled!(log::Level::Debug) {
             let contacts = self.track.isolation.len() + self.track.support.len();
-            eprintln!("contact status predicted on the coarse mesh ({contacts} contacts) in {:?}", started.elapsed());
+            log::debug!("contact status predicted on the coarse mesh ({contacts} contacts) in {:?}", started.elapsed());
         }
         Ok(status.iter().map(|s| nearest.iter().map(|&c| s[c]).collect()).collect())
     }

@@ -17,8 +17,8 @@
 //! without extra factorisations (the iteration counts are in `docs/preload/`). Anderson acceleration (Walker & Ni, SIAM J. Numer. Anal. 49:1715, 2011; depth 6, restarted when the
 //! contact set changes) speeds it up without extra factorisations.
 //!
-//! With the environment variable `TRACK_STATICS_TRACE` set, each status pass prints one line to stderr (out-of-balance,
-//! solves so far, contacts changed by gap size, time).
+//! At log level debug (the `log` crate; the examples print it with `RUST_LOG=track_solver=debug`), each status pass
+//! logs one line (out-of-balance, solves so far, contacts changed by gap size, time).
 //!
 //! The sparsity pattern holds every contact's entries whether active or not, so the symbolic factorisation and the
 //! order of the values are computed once. The stiffness is substructured by plate unit ([`crate::substructure`],
@@ -535,13 +535,13 @@ impl StaticSolver {
             last_history = Some(history.clone());
             let now = status_of(&u, &closed);
             let changed = now.iter().zip(&closed).filter(|(a, b)| a != b).count();
-            if std::env::var_os("TRACK_STATICS_TRACE").is_some() {
+            if log::log_enabled!(log::Level::Debug) {
                 let gaps: Vec<f64> = (0..closed.len())
                     .filter(|&c| now[c] != closed[c])
                     .map(|c| if c < ni { t.isolation_gap_of(&u, c) } else { t.support_gap_of(&u, c - ni) }.abs())
                     .collect();
                 let over = |e: f64| gaps.iter().filter(|g| **g > e).count();
-                eprintln!(
+                log::debug!(
                     "status pass {outer}: residual/load {residual_ratio:e} after {iterations} iterations, {changed} contacts changed (|gap| > 1e-9/1e-8/1e-7/1e-6 m: {}/{}/{}/{}; isolation {}), {:?} ({} at {factorised:?}; {} unit solves; so far {in_factorising:?} factorising, {in_solving:?} solving, {in_forces:?} forces)",
                     over(1e-9),
                     over(1e-8),

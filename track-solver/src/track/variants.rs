@@ -21,6 +21,7 @@ use wheel_rail::heave::HeaveShape;
 
 use super::model::SlabTrack;
 use super::preload;
+use super::statics::Equilibrium;
 use crate::error::TrackError;
 use crate::rail::RAIL_DOFS;
 
@@ -54,6 +55,18 @@ pub struct InitialState {
 }
 
 impl InitialState {
+    /// The no-frost state: `gravity`, the track's equilibrium under its own weight on the flat subgrade (from
+    /// [`super::statics::StaticSolver`] or [`super::preload`]), with no rail irregularity.
+    pub fn no_frost(track: &SlabTrack, gravity: &Equilibrium) -> Self {
+        Self {
+            variant: Variant::NoFrost,
+            displacement: gravity.displacement.clone(),
+            history: gravity.history.clone(),
+            surface: vec![0.0; track.support.len()],
+            rail_irregularity: std::array::from_fn(|r| vec![0.0; track.rails[r].nodes()]),
+        }
+    }
+
     /// Put this state's subgrade surface on `track` (the state's displacements go into the explicit state).
     pub fn apply_surface(&self, track: &mut SlabTrack) {
         track.surface.clone_from(&self.surface);
@@ -102,13 +115,7 @@ pub fn variants(
     });
     let none: [Vec<f64>; 2] = std::array::from_fn(|r| vec![0.0; track.rails[r].nodes()]);
     Ok([
-        InitialState {
-            variant: Variant::NoFrost,
-            displacement: gravity.displacement.clone(),
-            history: gravity.history.clone(),
-            surface: flat.clone(),
-            rail_irregularity: none.clone(),
-        },
+        InitialState::no_frost(track, &gravity),
         InitialState {
             variant: Variant::ModelA,
             displacement: gravity.displacement.clone(),

@@ -1,0 +1,306 @@
+//! The one public way to run a slab track: an immutable model, a state and a workspace kept apart (the split of
+//! rapier's `PhysicsPipeline` and of the FMI Reference FMUs' `setFMUState`, where the saved state is the model's data,
+//! not the instance).
+//!
+//! - [`TrackModel`]: the mesh, links and parameters ([`SlabTrack`]), the variant's subgrade surface and rail
+//!   irregularity (fixed while a variant runs: the preload is what moves the surface), the steady gravity load and
+//!   the step's set-up (inverse masses, fixed degrees of freedom, rail-end dashpots), all computed once. Shared by
+//!   reference: nothing in it changes while it runs.
+//! - [`TrackState`]: everything that evolves — displacements, velocities, friction history, the energy account and
+//!   the clock. `Clone` and serialisable, nothing else; a clone or a deserialised copy continues bitwise.
+//! - [`Workspace`]: the force vectors a call reuses; never saved, never cloned.
+//!
+//! [`TrackModel::advance`] covers a communication interval h in n equal substeps Δt = h/n, n the smallest count with
+//! Δt ≤ the model's largest substep (a safety factor times the stable step 2/ω_max). The clock counts communication
+//! points in whole picoseconds from the start time, t = t0 + k/10¹² s (k an integer, the division correctly
+//! rounded), so every communication point is hit exactly whatever the sequence of h: one interval of 1e-4 s and ten
+//! of 1e-5 s end at the same time to the last bit. An h is resolved to the picosecond (an h of 1/3 ms runs as
+//! 333 333 333 ps). Across a change of Δt the central difference takes the velocity step ½(Δt_{n−½} + Δt_{n+½}).
+//!
+//! The external-load closure sees the time and the state (u_n, u̇_{n−½}) at every substep ([`Moment`]), which is
+//! what a wheel–rail contact evaluated at the fine step needs; it adds its loads to a zeroed vector, on top of
+//! gravity.
+
+use super::model::SlabTrack;
+use super::variants::{InitialState, Variant};
+use crate::error::TrackError;
+use crate::integrator::{self, Checks, Energies, ExplicitState, Moment, Setup, Structure, stable_step};
+
+/// Communication-point resolution: ticks per second (1 ps).
+const TICKS_PER_SECOND: f64 = 1e12;
+
+/// The largest number of substeps one call may take (a guard against an h that would run for hours by mistake).
+const MAX_SUBSTEPS: u64 = 100_000_000;
+
+/// How a model is run: the substep's share of the stable step and the integrator's checks.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunControls {
+    /// Largest substep as a fraction of the stable step 2/ω_max (0.9, as every explicit run of this crate).
+    pub safety: f64,
+    /// The integrator's divergence checks ([`Checks`]; the energy blow-up factor is relative to the work done, and a
+    /// preloaded track starts with stored energy, so the default here is 1e6 as in the paper-class run).
+    pub checks: Checks,
+}
+
+impl Default for RunControls {
+    fn default() -> Self {
+        Self { safety: 0.9, checks: Checks { check_interval: 100, blow_up_factor: 1e6 } }
+    }
+}
+
+/// A track ready to run: model data only (module documentation).
+#[derive(Debug, Clone)]
+pub struct TrackModel {
+    track: SlabTrack,
+    variant: Variant,
+    rail_irregularity: [Vec<f64>; 2],
+    gravity: Vec<f64>,
+    setup: Setup,
+    stable_step: f64,
+    controls: RunControls,
+}
+
+/// The communication clock: the start time and the whole picoseconds since.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+struct Clock {
+    /// Start time t0, as its bits (so the clock is `Eq`).
+    start_bits: u64,
+    /// Picoseconds since t0.
+    ticks: u64,
+}
+
+impl Clock {
+    fn at(start: f64) -> Self {
+        Self { start_bits: start.to_bits(), ticks: 0 }
+    }
+
+    fn time_at(&self, ticks: u64) -> f64 {
+        f64::from_bits(self.start_bits) + ticks as f64 / TICKS_PER_SECOND
+    }
+
+    fn time(&self) -> f64 {
+        self.time_at(self.ticks)
+    }
+}
+
+/// Everything of a run that evolves (module documentation).
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct TrackState {
+    explicit: ExplicitState,
+    clock: Clock,
+    /// Degrees of freedom of the model it belongs to (checked on every call).
+    dofs: usize,
+}
+
+/// The vectors a call reuses; never saved, never cloned ([`integrator::Workspace`]).
+#[derive(Debug, Default, Clone)]
+pub struct Workspace {
+    explicit: integrator::Workspace,
+}
+
+/// What one [`TrackModel::advance`] did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Advanced {
+    /// Substeps taken.
+    pub substeps: u64,
+    /// Their length Δt [s].
+    pub dt: f64,
+    /// Time at the end, the next communication point [s].
+    pub time: f64,
+}
+
+impl TrackModel {
+    /// The model of `initial` (a variant from [`super::variants::variants`], or any state of the track) on `track`:
+    /// its subgrade surface goes on the track, its displacements and friction history into the returned state, at
+    /// rest at time `start_time`.
+    pub fn new(
+        mut track: SlabTrack,
+        initial: &InitialState,
+        start_time: f64,
+        controls: RunControls,
+    ) -> Result<(Self, TrackState), TrackError> {
+        let n = track.dofs();
+        if initial.displacement.len() != n || initial.surface.len() != track.support.len() {
+            return Err(TrackError::InvalidParameter {
+                name: "initial state size (degrees of freedom)",
+                value: initial.displacement.len() as f64,
+                range: "the track's number of degrees of freedom (a state of another mesh?)",
+            });
+        }
+        for r in 0..2 {
+            if initial.rail_irregularity[r].len() != track.rails[r].nodes() {
+                return Err(TrackError::InvalidParameter {
+                    name: "rail irregularity size (rail nodes)",
+                    value: initial.rail_irregularity[r].len() as f64,
+                    range: "the rail's number of nodes",
+                });
+            }
+        }
+        if !(controls.safety.is_finite() && controls.safety > 0.0 && controls.safety < 1.0) {
+            return Err(TrackError::InvalidParameter {
+                name: "substep safety factor",
+                value: controls.safety,
+                range: "(0, 1)",
+            });
+        }
+        if !start_time.is_finite() {
+            return Err(TrackError::InvalidParameter { name: "start time [s]", value: start_time, range: "finite" });
+        }
+        initial.apply_surface(&mut track);
+        let stable = stable_step(&track);
+        let setup = Setup::of(&track)?;
+        let gravity = track.gravity_loads();
+        let mut explicit = ExplicitState::new(initial.displacement.clone(), vec![0.0; n], start_time, stable)?;
+        explicit.history.clone_from(&initial.history);
+        let model = Self {
+            variant: initial.variant,
+            rail_irregularity: initial.rail_irregularity.clone(),
+            gravity,
+            setup,
+            stable_step: stable,
+            controls,
+            track,
+        };
+        Ok((model, TrackState { explicit, clock: Clock::at(start_time), dofs: n }))
+    }
+
+    /// The track (mesh, links, parameters, the variant's surface).
+    pub fn track(&self) -> &SlabTrack {
+        &self.track
+    }
+
+    /// The variant it runs.
+    pub fn variant(&self) -> Variant {
+        self.variant
+    }
+
+    /// The variant's vertical rail irregularity per node of rail `r` [m] (added to the rail where wheels meet it).
+    pub fn rail_irregularity(&self, r: usize) -> &[f64] {
+        &self.rail_irregularity[r]
+    }
+
+    /// The stable step 2/ω_max [s] ([`stable_step`]).
+    pub fn stable_step(&self) -> f64 {
+        self.stable_step
+    }
+
+    /// The largest substep, safety × the stable step [s].
+    pub fn max_substep(&self) -> f64 {
+        self.controls.safety * self.stable_step
+    }
+
+    /// The substeps an interval of `ticks` picoseconds takes: the smallest n with h/n ≤ [`Self::max_substep`].
+    /// (An h within 1e-12 of a whole multiple of the limit takes that multiple, so h = k × the limit is k
+    /// substeps, not k + 1 by rounding.)
+    fn substeps_of(&self, ticks: u64) -> u64 {
+        let h = ticks as f64 / TICKS_PER_SECOND;
+        ((h / self.max_substep()) * (1.0 - 1e-12)).ceil().max(1.0) as u64
+    }
+
+    /// The substeps an interval `h` [s] takes.
+    pub fn substeps(&self, h: f64) -> Result<u64, TrackError> {
+        Ok(self.substeps_of(ticks_of(h)?))
+    }
+
+    /// Advance `state` over the communication interval `h` [s] (module documentation). `loads` adds the external
+    /// loads at each substep (beside gravity) into a zeroed vector, seeing the time and the state. On failure the
+    /// state is where the failing substep left it and the error names the time, the step and the place.
+    pub fn advance(
+        &self,
+        state: &mut TrackState,
+        work: &mut Workspace,
+        h: f64,
+        loads: impl FnMut(&Moment<'_>, &mut [f64]),
+    ) -> Result<Advanced, TrackError> {
+        if state.dofs != self.track.dofs() {
+            return Err(TrackError::InvalidParameter {
+                name: "state size (degrees of freedom)",
+                value: state.dofs as f64,
+                range: "the model's number of degrees of freedom (a state of another model?)",
+            });
+        }
+        let ticks = ticks_of(h)?;
+        let n = self.substeps_of(ticks);
+        if n > MAX_SUBSTEPS {
+            return Err(TrackError::InvalidParameter {
+                name: "communication step h [s] (substeps)",
+                value: h,
+                range: "at most 1e8 substeps per call",
+            });
+        }
+        let end = state.clock.ticks.checked_add(ticks).ok_or(TrackError::InvalidParameter {
+            name: "communication step h [s] (time beyond the clock's range)",
+            value: h,
+            range: "an end time within 1.8e7 s of the start",
+        })?;
+        let dt = ticks as f64 / TICKS_PER_SECOND / n as f64;
+        let interval = (state.clock.time(), state.clock.time_at(end), dt);
+        state.explicit.advance_interval(
+            &self.track,
+            &self.setup,
+            &self.gravity,
+            &mut work.explicit,
+            interval,
+            n,
+            self.controls.checks,
+            loads,
+        )?;
+        state.clock.ticks = end;
+        Ok(Advanced { substeps: n, dt, time: interval.1 })
+    }
+}
+
+/// `h` in whole picoseconds, refused unless finite and at least 1 ps.
+fn ticks_of(h: f64) -> Result<u64, TrackError> {
+    let ticks = (h * TICKS_PER_SECOND).round();
+    if !(h.is_finite() && ticks >= 1.0 && ticks < u64::MAX as f64) {
+        return Err(TrackError::InvalidParameter {
+            name: "communication step h [s]",
+            value: h,
+            range: "finite, ≥ 1e-12 (the clock's resolution) and below 1.8e7",
+        });
+    }
+    Ok(ticks as u64)
+}
+
+impl TrackState {
+    /// Time of the last communication point [s].
+    pub fn time(&self) -> f64 {
+        self.clock.time()
+    }
+
+    /// Displacements u [m, rad] (degrees of freedom as [`SlabTrack`] numbers them).
+    pub fn displacement(&self) -> &[f64] {
+        &self.explicit.displacement
+    }
+
+    /// Velocities u̇_{n−½} [m/s, rad/s] of the last substep.
+    pub fn velocity(&self) -> &[f64] {
+        &self.explicit.velocity
+    }
+
+    /// Accelerations of the last substep [m/s², rad/s²] (empty before the first).
+    pub fn acceleration(&self) -> &[f64] {
+        &self.explicit.acceleration
+    }
+
+    /// Friction history (the interfaces' sticking-spring states).
+    pub fn history(&self) -> &[f64] {
+        &self.explicit.history
+    }
+
+    /// The energy account since the start [J].
+    pub fn energy(&self) -> Energies {
+        self.explicit.energy
+    }
+
+    /// Substeps taken since the start.
+    pub fn substeps(&self) -> u64 {
+        self.explicit.step
+    }
+
+    /// Degrees of freedom.
+    pub fn dofs(&self) -> usize {
+        self.dofs
+    }
+}

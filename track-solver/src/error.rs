@@ -33,6 +33,16 @@ pub enum TrackError {
         /// Why.
         why: String,
     },
+    /// A wheelset's input or contact that cannot be evaluated (outside the track, not finite).
+    #[error("wheelset {wheelset} at t = {time} s: {why}")]
+    Wheel {
+        /// Wheelset, numbered from 1 at the front.
+        wheelset: usize,
+        /// Time [s].
+        time: f64,
+        /// Why.
+        why: String,
+    },
     /// An element whose geometry is unusable.
     #[error("element {element}: {why}")]
     BadElement {

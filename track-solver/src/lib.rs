@@ -15,5 +15,6 @@ pub mod solid;
 pub mod statics;
 pub mod substructure;
 pub mod track;
+pub mod wheels;
 
 pub use error::TrackError;

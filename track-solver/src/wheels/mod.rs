@@ -1,0 +1,19 @@
+//! The wheel–rail contact inside the track (`../shared/reference/coupling-study.md`): the vehicle gives each
+//! wheelset's kinematics at a communication point (the vehicle slot of `modelDescription/README.md`), the track
+//! extrapolates them linearly across the interval, evaluates both wheels' contacts at every fine explicit step
+//! against the deformed rails, applies the contact forces to the rails as consistent nodal loads and returns the
+//! step-averaged wrench (impulse over the interval ÷ h) on each wheelset — the form that conserves momentum across
+//! the interface and is within 2% at a 1e-4 s macro step under plain Jacobi.
+//!
+//! - [`kinematics`]: the slot's wheelset state and its extrapolation;
+//! - [`geometry`]: what the wheels see of the rails besides their displacement (the variant's Model-A irregularity,
+//!   a spectrum's samples or a measured CSV);
+//! - [`coupling`]: one wheel's contact on its deformed rail and the interval's accumulation.
+
+pub mod coupling;
+pub mod geometry;
+pub mod kinematics;
+
+pub use coupling::{IntervalContact, WheelRail, WheelReport, WheelsetReport};
+pub use geometry::RailSurface;
+pub use kinematics::WheelsetKinematics;

@@ -8,6 +8,7 @@ pub mod fmu_state;
 pub mod instance;
 pub mod model;
 pub mod model_description;
+pub mod parameter;
 pub mod state;
 pub mod testing;
 pub mod types;
@@ -16,4 +17,5 @@ pub mod variable;
 
 pub use error::CallError;
 pub use model::{CoSimulation, Experiment, InstanceContext, ModelInfo};
+pub use parameter::{ParameterError, RealParameter};
 pub use variable::{Causality, Dependency, DependencyKind, Initial, Kind, Variability, Variable};

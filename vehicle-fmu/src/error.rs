@@ -15,6 +15,9 @@ pub enum VehicleError {
         /// The accepted range, in words.
         range: String,
     },
+    /// A parameter of the table outside its range.
+    #[error(transparent)]
+    Parameter(#[from] fmi2_export::ParameterError),
     /// The parameters are individually valid but inconsistent.
     #[error("inconsistent parameters: {0}")]
     Inconsistent(String),

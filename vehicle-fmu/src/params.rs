@@ -12,85 +12,15 @@
 
 use crate::error::VehicleError;
 
-/// The description of one real parameter.
-#[derive(Clone, Copy)]
-pub struct ParamSpec {
-    /// FMI name, e.g. `carbody.mass`.
-    pub name: &'static str,
-    /// SI unit.
-    pub unit: &'static str,
-    /// Default value.
-    pub default: f64,
-    /// Lower bound (inclusive): the smallest value validation accepts and modelDescription.xml declares as `min`.
-    pub min: f64,
-    /// Upper bound (inclusive), declared as `max`.
-    pub upper: f64,
-    /// Meaning and source.
-    pub doc: &'static str,
-    /// Read the field.
-    pub get: fn(&VehicleParams) -> f64,
-    /// Write the field.
-    pub set: fn(&mut VehicleParams, f64),
-}
-
-impl ParamSpec {
-    /// Check `value` against this parameter's range, [`ParamSpec::min`, `ParamSpec::upper`], exactly the range the
-    /// FMU declares.
-    pub fn check(&self, value: f64) -> Result<(), VehicleError> {
-        if value.is_finite() && value >= self.min && value <= self.upper {
-            return Ok(());
-        }
-        Err(VehicleError::InvalidParameter {
-            name: self.name.to_string(),
-            value,
-            unit: self.unit,
-            range: format!("finite, ≥ {} and ≤ {}", self.min, self.upper),
-        })
-    }
-}
-
-macro_rules! vehicle_params {
-    ($( $(#[doc = $doc:literal])+ $field:ident : $name:literal [$unit:literal] = $default:expr, $min:expr, $upper:expr; )*) => {
-        /// Validated vehicle parameters, SI units. Each field's doc states its unit, default and source.
-        #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-        pub struct VehicleParams {
-            $( $(#[doc = $doc])+ pub $field: f64, )*
-            /// Yaw-damper characteristic: 0 = linear with `secondary.cx` (Table 1), 1 = the generic EMU force–velocity
-            /// curve of railway-data.md §2 [M/L] (13.2 kN at 0.01 m/s, 20.5 kN at 0.03 m/s, 25.75 kN from 0.2 m/s).
-            pub yaw_damper_curve: i32,
-            /// Suspension levelling (default on): the reference lengths of the air springs (levelling valves) and of
-            /// the primary coil springs (their free length for the design load) are set so that the car body and the
-            /// bogie frames sit at their design heights in static equilibrium. Off, every spring has its unloaded
-            /// length at the design pose and the bodies sag under their weight (car body 0.358 m, bogie frames
-            /// 0.064 m with the defaults: [`crate::equilibrium`]).
-            pub levelling: bool,
-        }
-
-        impl Default for VehicleParams {
-            fn default() -> Self {
-                Self { $( $field: $default, )* yaw_damper_curve: 0, levelling: true }
-            }
-        }
-
-        /// Every real parameter, in FMI order.
-        pub const SPECS: &[ParamSpec] = &[
-            $( ParamSpec {
-                name: $name,
-                unit: $unit,
-                default: $default,
-                min: $min,
-                upper: $upper,
-                doc: concat!($($doc),+).trim_ascii(),
-                get: |p| p.$field,
-                set: |p, v| p.$field = v,
-            }, )*
-        ];
-    };
-}
+/// The description of one real parameter of [`VehicleParams`] (the export layer's table entry).
+pub type ParamSpec = fmi2_export::RealParameter<VehicleParams>;
 
 const BIG: f64 = 1e12;
 
-vehicle_params! {
+fmi2_export::parameter_table! {
+    /// Validated vehicle parameters, SI units. Each field's doc states its unit, default and source.
+    pub struct VehicleParams;
+    table SPECS;
     /// Car-body mass [kg] (default 48,000, Table 1).
     carbody_mass: "carbody.mass" ["kg"] = 48_000.0, 1.0, 1e6;
     /// Bogie-frame mass [kg] (default 3,200, Table 1).
@@ -179,6 +109,17 @@ vehicle_params! {
     /// Initial longitudinal track position of wheelset 1 [m] (default 25.0: the whole vehicle starts on the paper's
     /// 120 m model with 5 m to spare behind the last wheelset).
     x0: "x0" ["m"] = 25.0, -1e7, 1e7;
+    extra {
+        /// Yaw-damper characteristic: 0 = linear with `secondary.cx` (Table 1), 1 = the generic EMU force–velocity
+        /// curve of railway-data.md §2 [M/L] (13.2 kN at 0.01 m/s, 20.5 kN at 0.03 m/s, 25.75 kN from 0.2 m/s).
+        yaw_damper_curve: i32 = 0;
+        /// Suspension levelling (default on): the reference lengths of the air springs (levelling valves) and of
+        /// the primary coil springs (their free length for the design load) are set so that the car body and the
+        /// bogie frames sit at their design heights in static equilibrium. Off, every spring has its unloaded
+        /// length at the design pose and the bodies sag under their weight (car body 0.358 m, bogie frames
+        /// 0.064 m with the defaults: [`crate::equilibrium`]).
+        levelling: bool = true;
+    }
 }
 
 impl VehicleParams {
@@ -189,9 +130,7 @@ impl VehicleParams {
 
     /// Check every parameter and their consistency.
     pub fn validate(&self) -> Result<(), VehicleError> {
-        for s in SPECS {
-            s.check((s.get)(self))?;
-        }
+        fmi2_export::parameter::check_all(SPECS, self)?;
         if !(0..=1).contains(&self.yaw_damper_curve) {
             return Err(VehicleError::InvalidParameter {
                 name: "secondary.yaw_damper_curve".into(),
@@ -248,11 +187,10 @@ mod tests {
     #[test]
     fn validation_accepts_exactly_the_declared_range() {
         for s in SPECS {
-            assert!(s.check(s.min).is_ok() && s.check(s.upper).is_ok(), "{}", s.name);
-            assert!(s.check(s.min.next_down()).is_err() && s.check(s.upper.next_up()).is_err(), "{}", s.name);
-            assert!(s.min <= s.default && s.default <= s.upper, "{}", s.name);
-            assert_eq!(s.doc, s.doc.trim(), "{}", s.name);
+            assert!(s.check(s.min.next_down()).is_err() && s.check(s.max.next_up()).is_err(), "{}", s.name);
         }
+        let problems = fmi2_export::parameter::check_table(SPECS);
+        assert!(problems.is_empty(), "{problems:?}");
     }
 
     #[test]

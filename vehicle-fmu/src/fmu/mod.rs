@@ -174,8 +174,7 @@ impl CoSimulation for VehicleFmu {
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), CallError> {
         match interface().roles[vr as usize] {
             Role::Parameter(i) => {
-                SPECS[i].check(value).map_err(error)?;
-                (SPECS[i].set)(&mut self.params, value);
+                SPECS[i].apply(&mut self.params, value).map_err(error)?;
                 self.running = None;
             }
             Role::InitialOffset(b, a) => {

@@ -69,7 +69,7 @@ fn build() -> Interface {
     let mut roles = Vec::new();
     let defaults = VehicleParams::default();
     for (i, s) in SPECS.iter().enumerate() {
-        vars.push(Variable::real_parameter(s.name, s.unit, (s.get)(&defaults), s.min, s.upper, s.doc));
+        vars.push(s.variable());
         roles.push(Role::Parameter(i));
     }
     vars.push(Variable::integer_parameter(

@@ -5,8 +5,8 @@
 use track_solver::integrator::{Checks, ExplicitState};
 use track_solver::rail::RailLoad;
 use track_solver::track::run::{RunControls, Workspace};
-use track_solver::track::statics::{Equilibrium, StaticSolver};
-use track_solver::track::variants::InitialState;
+use track_solver::track::statics::Equilibrium;
+use track_solver::track::variants::{InitialState, Variant};
 use track_solver::track::{SlabTrack, TrackModel, TrackParameters, TrackState};
 
 /// Two plates of the coarse mesh, no frost, at its gravity equilibrium; no fastener or subgrade damping, so the
@@ -17,13 +17,7 @@ fn no_frost() -> (TrackModel, TrackState) {
     p.fastener.lateral_damping = 0.0;
     p.fastener.longitudinal_damping = 0.0;
     p.subgrade.damping = 0.0;
-    let track = SlabTrack::new(&p).unwrap();
-    let gravity = StaticSolver::new(&track)
-        .unwrap()
-        .solve(&track, &track.gravity_loads(), &Equilibrium::at_rest(&track), 1e-9)
-        .unwrap();
-    let initial = InitialState::no_frost(&track, &gravity);
-    TrackModel::new(track, &initial, 0.0, RunControls::default()).unwrap()
+    TrackModel::build(&p, Variant::NoFrost, None, 0.0, RunControls::default()).unwrap()
 }
 
 /// One wheel load of 100 kN on each rail, from x = 6 m at 300 km/h.
@@ -200,5 +194,15 @@ fn bad_intervals_and_foreign_states_are_refused() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("another mesh"), "{e}");
+    let e = TrackModel::build(&TrackParameters::default(), Variant::ModelC, None, 0.0, RunControls::default())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("heave"), "{e}");
+    let outside = wheel_rail::heave::CosineHeave::new(0.01, 5.0, 1.0).unwrap();
+    let e =
+        TrackModel::build(&TrackParameters::default(), Variant::ModelC, Some(&outside), 0.0, RunControls::default())
+            .unwrap_err()
+            .to_string();
+    assert!(e.contains("heave must lie inside the model"), "{e}");
     let _ = Checks::default();
 }

@@ -17,11 +17,19 @@
 //! of 1e-5 s end at the same time to the last bit. An h is resolved to the picosecond (an h of 1/3 ms runs as
 //! 333 333 333 ps). Across a change of Δt the central difference takes the velocity step ½(Δt_{n−½} + Δt_{n+½}).
 //!
+//! [`TrackModel::build`] is the one way from parameters to a runnable track: the variant's start state (gravity
+//! equilibrium, or the implicit preload and, for Model-B, the settling into the voids) wrapped in a model.
+//!
 //! The external-load closure sees the time and the state (u_n, u̇_{n−½}) at every substep ([`Moment`]), which is
 //! what a wheel–rail contact evaluated at the fine step needs; it adds its loads to a zeroed vector, on top of
 //! gravity.
 
+use wheel_rail::heave::HeaveShape;
+
 use super::model::SlabTrack;
+use super::params::TrackParameters;
+use super::preload::{self, ExplicitControls};
+use super::statics::{Equilibrium, StaticSolver};
 use super::variants::{InitialState, Variant};
 use crate::error::TrackError;
 use crate::integrator::{self, Checks, Energies, ExplicitState, Moment, Setup, Structure, stable_step};
@@ -162,6 +170,56 @@ impl TrackModel {
             track,
         };
         Ok((model, TrackState { explicit, clock: Clock::at(start_time), dofs: n }))
+    }
+
+    /// Build the track of `parameters` and bring it into the start state of `variant` under `heave` (required for
+    /// Models A, B and C, ignored for no frost): the one way to a runnable track. No frost: the gravity equilibrium by a static solve. Models A, B, C:
+    /// the implicit preload in two heave increments to 1e-6 of the largest load ([`super::variants::variants`]), and
+    /// for Model-B the settling of the plate into the imported voids under gravity ([`preload::settle`], the
+    /// explicit preload's default controls). The heave must lie inside the model (checked first).
+    pub fn build(
+        parameters: &TrackParameters,
+        variant: Variant,
+        heave: Option<&dyn HeaveShape>,
+        start_time: f64,
+        controls: RunControls,
+    ) -> Result<(Self, TrackState), TrackError> {
+        let mut track = SlabTrack::new(parameters)?;
+        let initial = match (variant, heave) {
+            (Variant::NoFrost, _) => {
+                let solver = StaticSolver::new(&track)?;
+                let gravity = solver.solve(&track, &track.gravity_loads(), &Equilibrium::at_rest(&track), 1e-9)?;
+                InitialState::no_frost(&track, &gravity)
+            }
+            (_, None) => {
+                return Err(TrackError::InvalidParameter {
+                    name: "heave (none given for a frost variant)",
+                    value: f64::NAN,
+                    range: "a heave shape for Models A, B and C",
+                });
+            }
+            (_, Some(heave)) => {
+                preload::check_heave(&track, heave)?;
+                let [_, a, b, c] = super::variants::variants(&mut track, heave, 2, 1e-6)?;
+                match variant {
+                    Variant::ModelA => a,
+                    Variant::ModelC => c,
+                    _ => {
+                        log::info!("settling Model-B's plates into the imported voids");
+                        b.apply_surface(&mut track);
+                        let settle = ExplicitControls::default();
+                        let n = track.dofs();
+                        let dt = settle.safety * stable_step(&track);
+                        let mut state = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, dt)?;
+                        state.steady_load = track.gravity_loads();
+                        state.history.clone_from(&b.history);
+                        preload::settle(&mut track, &mut state, &settle)?;
+                        InitialState { displacement: state.displacement, history: state.history, ..b }
+                    }
+                }
+            }
+        };
+        Self::new(track, &initial, start_time, controls)
     }
 
     /// The track (mesh, links, parameters, the variant's surface).

@@ -100,7 +100,8 @@ pub unsafe fn set_fmu_state<M: CoSimulation>(c: fmi2Component, state: fmi2FMUsta
     unsafe {
         enter::<M>(c, Call::SetFmuState, |inst| {
             let snap = snapshot_ref(inst, state)?;
-            let b = snap.body.clone();
+            let mut b = snap.body.clone();
+            b.model.restore(&inst.model);
             inst.state = b.state;
             inst.time = b.time;
             inst.terminated = b.terminated;

@@ -101,4 +101,8 @@ pub trait CoSimulation: Clone + Serialize + DeserializeOwned + 'static {
     fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), CallError>;
     /// Advance from `t` to exactly `t + h` with the inputs set since the last step.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError>;
+    /// Called by `fmi2SetFMUstate` on the state about to be restored, with the instance's current model: a model whose
+    /// saved state leaves out data it shares and can rebuild (a finite-element mesh, say, marked `#[serde(skip)]`)
+    /// takes it over from `current` here when it still fits (default: nothing to do).
+    fn restore(&mut self, _current: &Self) {}
 }

@@ -40,6 +40,9 @@ pub const UNITS: &[Unit] = &[
     u("Pa", 1, -1, -2, 0),
     u("N/m3", 1, -2, -2, 0),
     u("N.s/m3", 1, -2, -1, 0),
+    u("J", 1, 2, -2, 0),
+    u("1/m", 0, -1, 0, 0),
+    u("kg/m3", 1, -3, 0, 0),
 ];
 
 /// The unit with this name, if defined.

@@ -267,6 +267,28 @@ impl Variable {
         }
     }
 
+    /// A Boolean output computed by the model, without direct feed-through.
+    pub fn boolean_output(name: impl Into<String>, description: impl Into<String>) -> Self {
+        Self {
+            name: name.into(),
+            value_reference: 0,
+            description: description.into(),
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Boolean { start: None },
+            dependencies: Vec::new(),
+        }
+    }
+
+    /// The same variable with real start value `start` (an input's value before the master sets one).
+    pub fn with_start(mut self, start: f64) -> Self {
+        if let Kind::Real { start: s, .. } = &mut self.kind {
+            *s = Some(start);
+        }
+        self
+    }
+
     /// Whether `fmi2Set*` may change this variable while the instance is instantiated (before initialisation).
     pub fn settable_when_instantiated(&self) -> bool {
         self.variability != Variability::Constant

@@ -19,12 +19,20 @@ pub struct FmuCrate {
 
 /// Every FMU of the workspace.
 pub fn fmus() -> Vec<FmuCrate> {
-    vec![FmuCrate {
-        package: "vehicle-fmu",
-        lib_stem: "crh3_vehicle",
-        model_identifier: "CRH3Vehicle",
-        render: fmi2_export::model_description::render::<crh3_vehicle::fmu::VehicleFmu>,
-    }]
+    vec![
+        FmuCrate {
+            package: "vehicle-fmu",
+            lib_stem: "crh3_vehicle",
+            model_identifier: "CRH3Vehicle",
+            render: fmi2_export::model_description::render::<crh3_vehicle::fmu::VehicleFmu>,
+        },
+        FmuCrate {
+            package: "track-fmu",
+            lib_stem: "slab_track",
+            model_identifier: "SlabTrack",
+            render: fmi2_export::model_description::render::<slab_track::fmu::SlabTrackFmu>,
+        },
+    ]
 }
 
 /// The workspace root (parent of xtask/).

@@ -151,6 +151,60 @@ impl<M: CoSimulation> Driver<M> {
     }
 }
 
+/// A saved FMU state of a [`Driver`]'s instance, freed with it by [`Driver::free_state`].
+#[derive(Debug)]
+pub struct SavedState(fmi2FMUstate);
+
+impl<M: CoSimulation> Driver<M> {
+    /// `fmi2GetFMUstate` into a new state.
+    pub fn get_state(&self) -> Result<SavedState, String> {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `c` is live; `s` is a valid slot for one pointer.
+        self.check("fmi2GetFMUstate", unsafe { crate::fmu_state::get_fmu_state::<M>(self.c, &mut s) })?;
+        Ok(SavedState(s))
+    }
+
+    /// `fmi2SetFMUstate`.
+    pub fn set_state(&self, s: &SavedState) -> Result<(), String> {
+        // SAFETY: `s` is a live state of this FMU (only this driver's methods make them).
+        self.check("fmi2SetFMUstate", unsafe { crate::fmu_state::set_fmu_state::<M>(self.c, s.0) })
+    }
+
+    /// `fmi2FreeFMUstate`.
+    pub fn free_state(&self, mut s: SavedState) -> Result<(), String> {
+        // SAFETY: as above; the pointer is not used again.
+        self.check("fmi2FreeFMUstate", unsafe { crate::fmu_state::free_fmu_state::<M>(self.c, &mut s.0) })
+    }
+
+    /// `fmi2SerializedFMUstateSize` and `fmi2SerializeFMUstate`: the bytes of `s`.
+    pub fn serialize_state(&self, s: &SavedState) -> Result<Vec<u8>, String> {
+        let mut size = 0;
+        // SAFETY: as above; `size` is valid for writing and the buffer holds `size` bytes.
+        unsafe {
+            self.check(
+                "fmi2SerializedFMUstateSize",
+                crate::fmu_state::serialized_fmu_state_size::<M>(self.c, s.0, &mut size),
+            )?;
+            let mut bytes = vec![0u8; size];
+            self.check(
+                "fmi2SerializeFMUstate",
+                crate::fmu_state::serialize_fmu_state::<M>(self.c, s.0, bytes.as_mut_ptr() as *mut fmi2Byte, size),
+            )?;
+            Ok(bytes)
+        }
+    }
+
+    /// `fmi2DeSerializeFMUstate` into a new state.
+    pub fn deserialize_state(&self, bytes: &[u8]) -> Result<SavedState, String> {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        // SAFETY: `bytes` is valid for `len` bytes; `s` a valid slot.
+        self.check("fmi2DeSerializeFMUstate", unsafe {
+            crate::fmu_state::deserialize_fmu_state::<M>(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s)
+        })?;
+        Ok(SavedState(s))
+    }
+}
+
 impl<M: CoSimulation> Drop for Driver<M> {
     fn drop(&mut self) {
         // SAFETY: the instance is freed once, here; the book is dropped after it.

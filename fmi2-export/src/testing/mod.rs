@@ -10,7 +10,7 @@
 pub mod driver;
 pub mod feedthrough;
 
-pub use driver::{Driver, Value};
+pub use driver::{Driver, SavedState, Value};
 pub use feedthrough::{FeedthroughReport, check_feedthrough};
 
 use crate::types::*;

@@ -222,6 +222,13 @@ impl TrackModel {
         Self::new(track, &initial, start_time, controls)
     }
 
+    /// The same model with the explicit step's element loop run in parallel on the current rayon pool (or not);
+    /// results are bitwise the same either way.
+    pub fn with_parallel(mut self, parallel: bool) -> Self {
+        self.track.solid.parallel = parallel;
+        self
+    }
+
     /// The track (mesh, links, parameters, the variant's surface).
     pub fn track(&self) -> &SlabTrack {
         &self.track

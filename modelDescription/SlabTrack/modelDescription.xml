@@ -1,0 +1,800 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{828c5750-94cb-5f0c-9fc3-9c95d3a3895c}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="SlabTrack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1"><BaseUnit/></Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
+    <Unit name="N/m3"><BaseUnit kg="1" m="-2" s="-2"/></Unit>
+    <Unit name="N.s/m3"><BaseUnit kg="1" m="-2" s="-1"/></Unit>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Messages with status fmi2Fatal (always logged)"/>
+    <Category name="logCalls" description="Every FMI function call from the master"/>
+    <Category name="logInfo" description="Informational messages of the model (e.g. the computed static equilibrium)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="0.2" stepSize="0.0001"/>
+  <ModelVariables>
+    <ScalarVariable name="heave.amplitude" valueReference="0" description="Frost-heave amplitude [m] (default 0.010, the paper&apos;s 10 mm case; Eq. 1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.2" start="0.01"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave.wavelength" valueReference="1" description="Frost-heave wavelength [m] (default 5, the paper&apos;s 5 m case; Eq. 1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.5" max="500.0" start="5.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="heave.crest" valueReference="2" description="Position of the heave crest along the track [m] (default 59.535: the middle of the first slab on the sixth of the default model&apos;s eleven foundation plates, as the paper-class run places it)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="100000.0" start="59.535"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.length" valueReference="3" description="Model length [m], rounded to whole foundation plates (default 124.74: eleven plates, the paper&apos;s ≈ 120 m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="11.34" max="10000.0" start="124.74"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.young" valueReference="4" description="Track-slab Young&apos;s modulus [Pa] (default 36.5e9, C60, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="36500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.density" valueReference="5" description="Track-slab density [kg/m³] (default 2500, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1.0" max="100000.0" start="2500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="scc.young" valueReference="6" description="Self-compacting-concrete Young&apos;s modulus [Pa] (default 32.5e9, C40, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="32500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate.young" valueReference="7" description="Foundation-plate Young&apos;s modulus [Pa] (default 32.5e9, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="32500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate.depth" valueReference="8" description="Foundation-plate depth [m] (default 0.10 as Table 2 prints it; real plates are about 0.30 m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.02" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.vertical_stiffness" valueReference="9" description="Fastener vertical stiffness [N/m] (default 40e6, WJ-7, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1.0" max="10000000000000.0" start="40000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.vertical_damping" valueReference="10" description="Fastener vertical damping [N·s/m] (default 50e3, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.lateral_stiffness" valueReference="11" description="Fastener lateral stiffness [N/m] (default 30e6, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1.0" max="10000000000000.0" start="30000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.lateral_damping" valueReference="12" description="Fastener lateral damping [N·s/m] (default 50e3, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0.0" max="10000000000000.0" start="50000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.stiffness" valueReference="13" description="Subgrade stiffness per area [N/m³] (default 190e6, K30 of the HSR bed surface, railway-data.md §3 [L])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m3" min="1.0" max="10000000000000.0" start="190000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.damping" valueReference="14" description="Subgrade damping per area [N·s/m³] (default 80e3, railway-data.md §3 [L])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m3" min="0.0" max="10000000000000.0" start="80000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="subgrade.friction" valueReference="15" description="Plate–subgrade friction coefficient [1] (default 0.5 [L]: the paper gives none)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="10.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="isolation.friction" valueReference="16" description="Isolation-layer friction coefficient [1] (default 0.5, paper §2.1)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="10.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="groove.stiffness" valueReference="17" description="Groove-cushion stiffness per groove [N/m] (default 250e6, Table 2&apos;s 250 kN/mm)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="1.0" max="10000000000000.0" start="250000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.friction" valueReference="18" description="Wheel–rail friction coefficient [1] (default 0.3, dry rail, railway-data.md §4)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.conicity" valueReference="19" description="Equivalent conicity of the linearised contact geometry [1] (default 0.15, engineering estimate [L])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="1.0" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.contact_angle" valueReference="20" description="Tread contact angle of the linearised geometry [rad] (default 0.025, the 1:40 rail cant [L])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" min="-1.0" max="1.0" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.flange_clearance" valueReference="21" description="Lateral clearance before flange contact [m] (default 0.008 [L])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="0.1" start="0.008"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.flange_stiffness" valueReference="22" description="Flange contact stiffness [N/m] (default 15e6 [L])." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0.0" max="10000000000000.0" start="15000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheel.radius" valueReference="23" description="Nominal wheel rolling radius r0 [m] (default 0.46, Table 1), the reference of the wheelsets&apos; z." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.05" max="2.0" start="0.46"/>
+    </ScalarVariable>
+    <ScalarVariable name="variant" valueReference="24" description="Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss), 3 Model-C (the preloaded track), as the paper defines them (section 2.2)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh" valueReference="25" description="Mesh: 0 coarse (0.315 m along the track), 1 paper-class (0.105 m)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="threads" valueReference="26" description="Worker threads of the explicit step (0: one per core)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="256" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="contact.tread" valueReference="27" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.x" valueReference="28" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="25.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.vx" valueReference="29" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="83.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.y" valueReference="30" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.z" valueReference="31" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.roll" valueReference="32" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.yaw" valueReference="33" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.vy" valueReference="34" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.vz" valueReference="35" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.vroll" valueReference="36" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.vyaw" valueReference="37" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.omega" valueReference="38" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="181.15217391304347"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.x" valueReference="39" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="22.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.vx" valueReference="40" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="83.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.y" valueReference="41" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.z" valueReference="42" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.roll" valueReference="43" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.yaw" valueReference="44" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.vy" valueReference="45" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.vz" valueReference="46" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.vroll" valueReference="47" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.vyaw" valueReference="48" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.omega" valueReference="49" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="181.15217391304347"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.x" valueReference="50" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="7.625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.vx" valueReference="51" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="83.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.y" valueReference="52" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.z" valueReference="53" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.roll" valueReference="54" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.yaw" valueReference="55" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.vy" valueReference="56" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.vz" valueReference="57" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.vroll" valueReference="58" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.vyaw" valueReference="59" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.omega" valueReference="60" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="181.15217391304347"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.x" valueReference="61" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="5.125"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.vx" valueReference="62" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="83.33"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.y" valueReference="63" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.z" valueReference="64" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.roll" valueReference="65" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.yaw" valueReference="66" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.vy" valueReference="67" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.vz" valueReference="68" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.vroll" valueReference="69" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.vyaw" valueReference="70" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.omega" valueReference="71" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+      <Real unit="rad/s" start="181.15217391304347"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Fx" valueReference="72" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Fy" valueReference="73" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Fz" valueReference="74" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Mx" valueReference="75" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.My" valueReference="76" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Mz" valueReference="77" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fx" valueReference="78" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fy" valueReference="79" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fz" valueReference="80" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="81" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.compression" valueReference="82" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.creep_x" valueReference="83" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.creep_y" valueReference="84" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.spin" valueReference="85" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.rail_z" valueReference="86" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.in_contact" valueReference="87" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.Fx" valueReference="88" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.Fy" valueReference="89" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.Fz" valueReference="90" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="91" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.compression" valueReference="92" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.creep_x" valueReference="93" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.creep_y" valueReference="94" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.spin" valueReference="95" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.rail_z" valueReference="96" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.in_contact" valueReference="97" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Fx" valueReference="98" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Fy" valueReference="99" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Fz" valueReference="100" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Mx" valueReference="101" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.My" valueReference="102" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Mz" valueReference="103" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fx" valueReference="104" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fy" valueReference="105" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fz" valueReference="106" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="107" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.compression" valueReference="108" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.creep_x" valueReference="109" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.creep_y" valueReference="110" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.spin" valueReference="111" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.rail_z" valueReference="112" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.in_contact" valueReference="113" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.Fx" valueReference="114" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.Fy" valueReference="115" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.Fz" valueReference="116" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="117" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.compression" valueReference="118" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.creep_x" valueReference="119" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.creep_y" valueReference="120" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.spin" valueReference="121" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.rail_z" valueReference="122" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.in_contact" valueReference="123" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Fx" valueReference="124" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Fy" valueReference="125" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Fz" valueReference="126" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Mx" valueReference="127" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.My" valueReference="128" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Mz" valueReference="129" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fx" valueReference="130" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fy" valueReference="131" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fz" valueReference="132" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="133" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.compression" valueReference="134" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.creep_x" valueReference="135" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.creep_y" valueReference="136" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.spin" valueReference="137" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.rail_z" valueReference="138" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.in_contact" valueReference="139" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.Fx" valueReference="140" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.Fy" valueReference="141" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.Fz" valueReference="142" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="143" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.compression" valueReference="144" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.creep_x" valueReference="145" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.creep_y" valueReference="146" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.spin" valueReference="147" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.rail_z" valueReference="148" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.in_contact" valueReference="149" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Fx" valueReference="150" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Fy" valueReference="151" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Fz" valueReference="152" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Mx" valueReference="153" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.My" valueReference="154" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Mz" valueReference="155" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fx" valueReference="156" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fy" valueReference="157" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fz" valueReference="158" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="159" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.compression" valueReference="160" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.creep_x" valueReference="161" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.creep_y" valueReference="162" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.spin" valueReference="163" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.rail_z" valueReference="164" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.in_contact" valueReference="165" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.Fx" valueReference="166" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.Fy" valueReference="167" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.Fz" valueReference="168" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="169" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.compression" valueReference="170" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.creep_x" valueReference="171" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.creep_y" valueReference="172" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.spin" valueReference="173" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.rail_z" valueReference="174" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.in_contact" valueReference="175" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.kinetic" valueReference="176" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.stored" valueReference="177" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.external_work" valueReference="178" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="energy.dissipated" valueReference="179" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.substep" valueReference="180" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

@@ -1,0 +1,278 @@
+//! The slab track as an FMI 2.0 co-simulation model — the only module that sees the export layer.
+//!
+//! Initialisation (`fmi2ExitInitializationMode`): validate the parameters, build the track and bring it into the
+//! variant's start state ([`TrackModel::build`]: the gravity equilibrium, or the frost-heave preload for Models A, B
+//! and C), so that t = 0 is the start of the vehicle's settling and running. `fmi2DoStep(t, h)` advances the track
+//! over h in equal explicit substeps with the wheel–rail contact evaluated at each of them against the wheelsets'
+//! kinematics extrapolated from the inputs ([`track_solver::wheels`]); the outputs are the step's means.
+//!
+//! Saved states (`fmi2GetFMUstate`, serialised or not) hold the evolving state only — displacements, velocities,
+//! friction history, energies, the clock, the inputs and the last outputs — not the mesh: the model (mesh, links,
+//! preloaded variant) is shared by reference between an instance and its saved states, and a serialised state
+//! restored into an instance with the same parameters takes the instance's model over; otherwise the model is rebuilt
+//! from the parameters on the next step.
+
+use crate::params::{INTEGERS, SPECS, TrackFmuParams};
+use crate::variables::{Energy, Role, WHEELSETS, WheelQuantity, default_inputs, interface};
+use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInfo, Variable};
+use std::sync::Arc;
+use track_solver::track::run::{RunControls, Workspace};
+use track_solver::track::{TrackModel, TrackState};
+use track_solver::wheels::{IntervalContact, RailSurface, WheelRail, WheelsetKinematics, WheelsetReport};
+use wheel_rail::geometry::LinearGeometry;
+
+static INFO: ModelInfo = ModelInfo {
+    model_name: "SlabTrack",
+    model_identifier: "SlabTrack",
+    description: "CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; \
+no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the \
+wheelsets' kinematics, outputs their contact wrenches",
+    author: "frost-heave vehicle-track project",
+    version: env!("CARGO_PKG_VERSION"),
+    default_start_time: 0.0,
+    default_stop_time: 0.2,
+    default_step_size: 1e-4,
+};
+
+fn error(e: impl std::fmt::Display) -> CallError {
+    CallError::Error(e.to_string())
+}
+
+/// What the parameters build once: the track model, the contact law and the thread pool. Shared by an instance and
+/// its saved states; never saved.
+pub struct Shared {
+    params: TrackFmuParams,
+    model: TrackModel,
+    coupling: WheelRail<LinearGeometry>,
+    pool: rayon::ThreadPool,
+}
+
+impl std::fmt::Debug for Shared {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Shared").field("dofs", &self.model.track().masses_len()).finish()
+    }
+}
+
+impl Shared {
+    /// Build from validated parameters; returns the start state too.
+    fn build(params: &TrackFmuParams, start_time: f64) -> Result<(Self, TrackState), CallError> {
+        params.validate().map_err(error)?;
+        let threads = if params.threads == 0 {
+            std::thread::available_parallelism().map_or(1, |n| n.get())
+        } else {
+            params.threads as usize
+        };
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(error)?;
+        let contact = params.contact().map_err(error)?;
+        let heave = params.heave().map_err(error)?;
+        let track = params.track();
+        let variant = params.variant();
+        let (model, state) = pool
+            .install(|| TrackModel::build(&track, variant, Some(&heave), start_time, RunControls::default()))
+            .map_err(error)?;
+        let model = model.with_parallel(threads > 1);
+        // Model-A's imported irregularity is rail geometry the wheels see.
+        let rail_x = &model.track().rails[0].x;
+        let irregularity = [model.rail_irregularity(0).to_vec(), model.rail_irregularity(1).to_vec()];
+        let surface = RailSurface::flat().with_vertical(rail_x, &irregularity).map_err(error)?;
+        let coupling = WheelRail::new(contact, surface);
+        Ok((Self { params: params.clone(), model, coupling, pool }, state))
+    }
+}
+
+/// The running part.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Running {
+    /// The model, shared; absent in a deserialised state until adopted or rebuilt.
+    #[serde(skip)]
+    shared: Option<Arc<Shared>>,
+    /// Everything that evolves.
+    state: TrackState,
+}
+
+/// The FMU instance's model.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct SlabTrackFmu {
+    params: TrackFmuParams,
+    inputs: [WheelsetKinematics; WHEELSETS],
+    reports: [WheelsetReport; WHEELSETS],
+    substep: f64,
+    running: Option<Running>,
+    #[serde(skip)]
+    work: Workspace,
+}
+
+impl SlabTrackFmu {
+    fn energy(&self, e: Energy) -> f64 {
+        let Some(r) = &self.running else { return 0.0 };
+        let a = r.state.energy();
+        match e {
+            Energy::Kinetic => a.kinetic,
+            Energy::Stored => a.stored(),
+            Energy::ExternalWork => a.external_work,
+            Energy::Dissipated => a.dissipated,
+        }
+    }
+
+    fn wheel(&self, k: usize, w: usize, q: WheelQuantity) -> f64 {
+        let r = &self.reports[k].wheels[w];
+        match q {
+            WheelQuantity::Force(c) => r.force[c],
+            WheelQuantity::PeakFz => r.peak_vertical_force,
+            WheelQuantity::Compression => r.compression,
+            WheelQuantity::Creepage(c) => r.creepages[c],
+            WheelQuantity::RailZ => r.rail_displacement,
+            WheelQuantity::InContact => f64::from(u8::from(r.in_contact)),
+        }
+    }
+
+    fn not(vr: u32, what: &str) -> CallError {
+        error(format!("value reference {vr} is not {what}"))
+    }
+
+    /// The shared model, rebuilt from the parameters if this state came without it.
+    fn shared(&mut self) -> Result<Arc<Shared>, CallError> {
+        let running = self.running.as_mut().ok_or_else(|| error("not initialised"))?;
+        if let Some(s) = &running.shared {
+            return Ok(s.clone());
+        }
+        log::info!("rebuilding the track model for a restored state");
+        let (shared, fresh) = Shared::build(&self.params, 0.0)?;
+        if fresh.dofs() != running.state.dofs() {
+            return Err(error("the restored state does not fit the model its parameters build"));
+        }
+        let shared = Arc::new(shared);
+        running.shared = Some(shared.clone());
+        Ok(shared)
+    }
+}
+
+impl CoSimulation for SlabTrackFmu {
+    fn info() -> &'static ModelInfo {
+        &INFO
+    }
+
+    fn variables() -> &'static [Variable] {
+        &interface().variables
+    }
+
+    fn instantiate(_context: &InstanceContext) -> Result<Self, CallError> {
+        Ok(Self {
+            params: TrackFmuParams::default(),
+            inputs: default_inputs(),
+            reports: [WheelsetReport::default(); WHEELSETS],
+            substep: 0.0,
+            running: None,
+            work: Workspace::default(),
+        })
+    }
+
+    fn get_real(&mut self, vr: u32) -> Result<f64, CallError> {
+        match interface().roles[vr as usize] {
+            Role::Real(i) => Ok((SPECS[i].get)(&self.params)),
+            Role::Input(k, c) => Ok(self.inputs[k].values()[c]),
+            Role::Wrench(k, c) => Ok(self.reports[k].wrench[c]),
+            Role::Wheel(_, _, WheelQuantity::InContact) => Err(Self::not(vr, "a Real")),
+            Role::Wheel(k, w, q) => Ok(self.wheel(k, w, q)),
+            Role::Energy(e) => Ok(self.energy(e)),
+            Role::Substep => Ok(self.substep),
+            Role::Integer(_) => Err(Self::not(vr, "a Real")),
+        }
+    }
+
+    fn set_real(&mut self, vr: u32, value: f64) -> Result<(), CallError> {
+        match interface().roles[vr as usize] {
+            Role::Real(i) => {
+                SPECS[i].apply(&mut self.params, value).map_err(error)?;
+                self.running = None;
+                Ok(())
+            }
+            Role::Input(k, c) => {
+                let mut v = self.inputs[k].values();
+                v[c] = value;
+                self.inputs[k] = WheelsetKinematics::from_values(v);
+                Ok(())
+            }
+            _ => Err(Self::not(vr, "a settable Real")),
+        }
+    }
+
+    fn get_integer(&mut self, vr: u32) -> Result<i32, CallError> {
+        match interface().roles[vr as usize] {
+            Role::Integer(i) => Ok((INTEGERS[i].get)(&self.params)),
+            _ => Err(Self::not(vr, "an Integer")),
+        }
+    }
+
+    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), CallError> {
+        match interface().roles[vr as usize] {
+            Role::Integer(i) => {
+                INTEGERS[i].check(value).map_err(error)?;
+                (INTEGERS[i].set)(&mut self.params, value);
+                self.running = None;
+                Ok(())
+            }
+            _ => Err(Self::not(vr, "a settable Integer")),
+        }
+    }
+
+    fn get_boolean(&mut self, vr: u32) -> Result<bool, CallError> {
+        match interface().roles[vr as usize] {
+            Role::Wheel(k, w, WheelQuantity::InContact) => Ok(self.reports[k].wheels[w].in_contact),
+            _ => Err(Self::not(vr, "a Boolean")),
+        }
+    }
+
+    fn exit_initialization(&mut self, experiment: &Experiment) -> Result<(), CallError> {
+        let (shared, state) = Shared::build(&self.params, experiment.start_time)?;
+        log::info!(
+            "slab track built: {} degrees of freedom, substep ≤ {:e} s",
+            shared.model.track().masses_len(),
+            shared.model.max_substep()
+        );
+        self.running = Some(Running { shared: Some(Arc::new(shared)), state });
+        self.reports = [WheelsetReport::default(); WHEELSETS];
+        Ok(())
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError> {
+        let shared = self.shared()?;
+        let inputs = self.inputs;
+        let running = self.running.as_mut().ok_or_else(|| error("not initialised"))?;
+        let track = shared.model.track();
+        let mut contact = IntervalContact::new(&shared.coupling, track, &inputs, t, h).map_err(error)?;
+        let work = &mut self.work;
+        let done = shared
+            .pool
+            .install(|| shared.model.advance(&mut running.state, work, h, |m, f| contact.add_loads(track, m, f)))
+            .map_err(error)?;
+        let reports = contact.finish().map_err(error)?;
+        for (k, r) in reports.into_iter().enumerate() {
+            self.reports[k] = r;
+        }
+        self.substep = done.dt;
+        Ok(())
+    }
+
+    fn restore(&mut self, current: &Self) {
+        if let (Some(mine), Some(theirs)) = (self.running.as_mut(), current.running.as_ref())
+            && mine.shared.is_none()
+            && let Some(shared) = &theirs.shared
+            && shared.params == self.params
+            && shared.model.track().masses_len() == mine.state.dofs()
+        {
+            mine.shared = Some(shared.clone());
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_variable_table_follows_the_rules() {
+        let problems = fmi2_export::variable::check_table(SlabTrackFmu::variables());
+        assert!(problems.is_empty(), "{problems:#?}");
+    }
+}

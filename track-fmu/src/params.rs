@@ -1,0 +1,231 @@
+//! The track FMU's parameters: one table ([`SPECS`]) with each parameter's FMI name, unit, default, accepted range
+//! and source, mapped onto the solver's [`TrackParameters`] and the wheel–rail contact.
+//!
+//! Track defaults are those of [`TrackParameters::default`] (the paper's Table 2 and railway-data.md §3, with their
+//! marks there; a test checks that the two agree). Contact defaults: friction 0.3 (dry rail, railway-data.md §4);
+//! the linearised geometry's conicity 0.15, tread contact angle 0.025 rad, flange clearance 8 mm and flange stiffness
+//! 15 MN/m have no verified source for the CRH3's wheels (railway-data.md §2 [L]: compute the conicity from the
+//! profiles) and are engineering estimates to be set for the wheel–rail pair at hand.
+
+use track_solver::track::TrackParameters;
+use track_solver::track::variants::Variant;
+use wheel_rail::contact::ContactModel;
+use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::heave::CosineHeave;
+use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
+use wheel_rail::saturation::Friction;
+
+const BIG: f64 = 1e13;
+
+fmi2_export::parameter_table! {
+    /// Validated track-FMU parameters, SI units. Each field's doc states its unit, default and source.
+    pub struct TrackFmuParams;
+    table SPECS;
+    /// Frost-heave amplitude [m] (default 0.010, the paper's 10 mm case; Eq. 1).
+    heave_amplitude: "heave.amplitude" ["m"] = 0.010, 0.0, 0.2;
+    /// Frost-heave wavelength [m] (default 5, the paper's 5 m case; Eq. 1).
+    heave_wavelength: "heave.wavelength" ["m"] = 5.0, 0.5, 500.0;
+    /// Position of the heave crest along the track [m] (default 59.535: the middle of the first slab on the sixth of
+    /// the default model's eleven foundation plates, as the paper-class run places it).
+    heave_crest: "heave.crest" ["m"] = 59.535, 0.0, 1e5;
+    /// Model length [m], rounded to whole foundation plates (default 124.74: eleven plates, the paper's ≈ 120 m).
+    length: "track.length" ["m"] = 124.74, 11.34, 1e4;
+    /// Track-slab Young's modulus [Pa] (default 36.5e9, C60, Table 2).
+    slab_young: "slab.young" ["Pa"] = 36.5e9, 1e6, 1e12;
+    /// Track-slab density [kg/m³] (default 2500, Table 2).
+    slab_density: "slab.density" ["kg/m3"] = 2500.0, 1.0, 1e5;
+    /// Self-compacting-concrete Young's modulus [Pa] (default 32.5e9, C40, Table 2).
+    scc_young: "scc.young" ["Pa"] = 32.5e9, 1e6, 1e12;
+    /// Foundation-plate Young's modulus [Pa] (default 32.5e9, Table 2).
+    plate_young: "plate.young" ["Pa"] = 32.5e9, 1e6, 1e12;
+    /// Foundation-plate depth [m] (default 0.10 as Table 2 prints it; real plates are about 0.30 m).
+    plate_depth: "plate.depth" ["m"] = 0.10, 0.02, 2.0;
+    /// Fastener vertical stiffness [N/m] (default 40e6, WJ-7, railway-data.md §3 [M]).
+    fastener_kz: "fastener.vertical_stiffness" ["N/m"] = 4e7, 1.0, BIG;
+    /// Fastener vertical damping [N·s/m] (default 50e3, railway-data.md §3 [M]).
+    fastener_cz: "fastener.vertical_damping" ["N.s/m"] = 5e4, 0.0, BIG;
+    /// Fastener lateral stiffness [N/m] (default 30e6, railway-data.md §3 [M]).
+    fastener_ky: "fastener.lateral_stiffness" ["N/m"] = 3e7, 1.0, BIG;
+    /// Fastener lateral damping [N·s/m] (default 50e3, railway-data.md §3 [M]).
+    fastener_cy: "fastener.lateral_damping" ["N.s/m"] = 5e4, 0.0, BIG;
+    /// Subgrade stiffness per area [N/m³] (default 190e6, K30 of the HSR bed surface, railway-data.md §3 [L]).
+    subgrade_k: "subgrade.stiffness" ["N/m3"] = 1.9e8, 1.0, BIG;
+    /// Subgrade damping per area [N·s/m³] (default 80e3, railway-data.md §3 [L]).
+    subgrade_c: "subgrade.damping" ["N.s/m3"] = 8e4, 0.0, BIG;
+    /// Plate–subgrade friction coefficient [1] (default 0.5 [L]: the paper gives none).
+    subgrade_friction: "subgrade.friction" ["1"] = 0.5, 0.0, 10.0;
+    /// Isolation-layer friction coefficient [1] (default 0.5, paper §2.1).
+    isolation_friction: "isolation.friction" ["1"] = 0.5, 0.0, 10.0;
+    /// Groove-cushion stiffness per groove [N/m] (default 250e6, Table 2's 250 kN/mm).
+    groove_stiffness: "groove.stiffness" ["N/m"] = 2.5e8, 1.0, BIG;
+    /// Wheel–rail friction coefficient [1] (default 0.3, dry rail, railway-data.md §4).
+    friction: "contact.friction" ["1"] = 0.3, 0.0, 1.0;
+    /// Equivalent conicity of the linearised contact geometry [1] (default 0.15, engineering estimate [L]).
+    conicity: "contact.conicity" ["1"] = 0.15, 0.0, 1.0;
+    /// Tread contact angle of the linearised geometry [rad] (default 0.025, the 1:40 rail cant [L]).
+    contact_angle: "contact.contact_angle" ["rad"] = 0.025, -1.0, 1.0;
+    /// Lateral clearance before flange contact [m] (default 0.008 [L]).
+    flange_clearance: "contact.flange_clearance" ["m"] = 0.008, 0.0, 0.1;
+    /// Flange contact stiffness [N/m] (default 15e6 [L]).
+    flange_stiffness: "contact.flange_stiffness" ["N/m"] = 1.5e7, 0.0, BIG;
+    /// Nominal wheel rolling radius r0 [m] (default 0.46, Table 1), the reference of the wheelsets' z.
+    wheel_radius: "wheel.radius" ["m"] = 0.46, 0.05, 2.0;
+    extra {
+        /// Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss),
+        /// 3 Model-C (the preloaded track), as the paper defines them (§2.2, [`track_solver::track::variants`]).
+        variant: i32 = 0;
+        /// Mesh: 0 coarse (0.315 m along the track, the fast default), 1 paper-class (0.105 m).
+        mesh: i32 = 0;
+        /// Worker threads of the explicit step (0: one per core).
+        threads: i32 = 0;
+        /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
+        tread: i32 = 0;
+    }
+}
+
+/// An integer parameter: its FMI name, range, description.
+pub struct IntegerSpec {
+    /// FMI name.
+    pub name: &'static str,
+    /// Inclusive range.
+    pub range: (i32, i32),
+    /// Description.
+    pub doc: &'static str,
+    /// Read.
+    pub get: fn(&TrackFmuParams) -> i32,
+    /// Write.
+    pub set: fn(&mut TrackFmuParams, i32),
+}
+
+/// The integer parameters.
+pub const INTEGERS: &[IntegerSpec] = &[
+    IntegerSpec {
+        name: "variant",
+        range: (0, 3),
+        doc: "Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss), \
+3 Model-C (the preloaded track), as the paper defines them (section 2.2)",
+        get: |p| p.variant,
+        set: |p, v| p.variant = v,
+    },
+    IntegerSpec {
+        name: "mesh",
+        range: (0, 1),
+        doc: "Mesh: 0 coarse (0.315 m along the track), 1 paper-class (0.105 m)",
+        get: |p| p.mesh,
+        set: |p, v| p.mesh = v,
+    },
+    IntegerSpec {
+        name: "threads",
+        range: (0, 256),
+        doc: "Worker threads of the explicit step (0: one per core)",
+        get: |p| p.threads,
+        set: |p, v| p.threads = v,
+    },
+    IntegerSpec {
+        name: "contact.tread",
+        range: (0, 1),
+        doc: "Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread",
+        get: |p| p.tread,
+        set: |p, v| p.tread = v,
+    },
+];
+
+impl IntegerSpec {
+    /// Check `value` against the range.
+    pub fn check(&self, value: i32) -> Result<(), String> {
+        if value < self.range.0 || value > self.range.1 {
+            return Err(format!(
+                "parameter {} = {value} is invalid: it must be ≥ {} and ≤ {}",
+                self.name, self.range.0, self.range.1
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl TrackFmuParams {
+    /// Check every parameter: the reals against their table, the integers against theirs.
+    pub fn validate(&self) -> Result<(), String> {
+        fmi2_export::parameter::check_all(SPECS, self).map_err(|e| e.to_string())?;
+        INTEGERS.iter().try_for_each(|s| s.check((s.get)(self)))
+    }
+
+    /// The variant.
+    pub fn variant(&self) -> Variant {
+        match self.variant {
+            1 => Variant::ModelA,
+            2 => Variant::ModelB,
+            3 => Variant::ModelC,
+            _ => Variant::NoFrost,
+        }
+    }
+
+    /// The solver's track parameters.
+    pub fn track(&self) -> TrackParameters {
+        let mut t = if self.mesh == 1 { TrackParameters::paper_class() } else { TrackParameters::default() };
+        t.length = self.length;
+        t.slab.material.young = self.slab_young;
+        t.slab.material.density = self.slab_density;
+        t.scc.material.young = self.scc_young;
+        t.plate.material.young = self.plate_young;
+        t.plate.depth = self.plate_depth;
+        t.fastener.vertical_stiffness = self.fastener_kz;
+        t.fastener.vertical_damping = self.fastener_cz;
+        t.fastener.lateral_stiffness = self.fastener_ky;
+        t.fastener.lateral_damping = self.fastener_cy;
+        t.subgrade.stiffness = self.subgrade_k;
+        t.subgrade.damping = self.subgrade_c;
+        t.subgrade.friction = self.subgrade_friction;
+        t.isolation.friction = self.isolation_friction;
+        t.groove.stiffness = self.groove_stiffness;
+        t
+    }
+
+    /// The heave of Eq. 1 (amplitude, wavelength, crest).
+    pub fn heave(&self) -> Result<CosineHeave, String> {
+        CosineHeave::new(self.heave_amplitude, self.heave_wavelength, self.heave_crest).map_err(|e| e.to_string())
+    }
+
+    /// The wheel–rail contact: linearised geometry, Hertz law of the chosen tread, steel, friction.
+    pub fn contact(&self) -> Result<ContactModel<LinearGeometry>, String> {
+        let mut geometry =
+            LinearGeometry::crh3(self.conicity, self.contact_angle, self.flange_clearance, self.flange_stiffness)
+                .map_err(|e| e.to_string())?;
+        geometry.rolling_radius = self.wheel_radius;
+        let tread = if self.tread == 1 { Tread::Conical } else { Tread::Worn };
+        Ok(ContactModel {
+            geometry: geometry.validated().map_err(|e| e.to_string())?,
+            hertz: HertzLaw::new(tread, self.wheel_radius).map_err(|e| e.to_string())?,
+            material: Elastic::STEEL,
+            friction: Friction::new(self.friction).map_err(|e| e.to_string())?,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table's defaults are the solver's (so the FMU's defaults have the sources the solver documents).
+    #[test]
+    fn defaults_are_the_solvers_and_the_table_is_sound() {
+        let p = TrackFmuParams::default();
+        p.validate().unwrap();
+        assert_eq!(p.track(), TrackParameters::default());
+        assert!(
+            fmi2_export::parameter::check_table(SPECS).is_empty(),
+            "{:?}",
+            fmi2_export::parameter::check_table(SPECS)
+        );
+        let t = track_solver::track::SlabTrack::new(&p.track()).unwrap();
+        let plate = t.layout.plates[t.layout.plates.len() / 2];
+        assert!((p.heave_crest - (plate.0 + 0.5 * t.parameters.slab.length)).abs() < 1e-9, "{plate:?}");
+    }
+
+    #[test]
+    fn integers_out_of_range_are_refused_by_name() {
+        let p = TrackFmuParams { variant: 4, ..Default::default() };
+        let e = p.validate().unwrap_err();
+        assert!(e.contains("variant = 4") && e.contains("≤ 3"), "{e}");
+    }
+}

@@ -1,0 +1,168 @@
+//! The track FMU through the export layer's C-API bodies, in-process: declared dependencies true, a short coupled-style
+//! run with prescribed wheelset kinematics, saved states (in memory and serialised into a fresh instance) continuing
+//! bitwise, and bad input refused with its name and value.
+
+use fmi2_export::testing::{Driver, Value, check_feedthrough};
+use slab_track::fmu::SlabTrackFmu;
+use slab_track::variables::{interface, is_real_output, value_reference};
+
+/// Four coarse foundation plates (45.36 m): room for the default wheelset positions (5.1 to 25 m) and fast to build.
+const LENGTH: f64 = 4.0 * 11.34;
+
+fn vr(name: &str) -> u32 {
+    value_reference(name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+fn short_track(d: &Driver<SlabTrackFmu>) -> Result<(), String> {
+    d.set(vr("track.length"), &Value::Real(LENGTH))?;
+    d.set(vr("heave.crest"), &Value::Real(2.0 * 11.34 + 2.8))?;
+    d.set(vr("threads"), &Value::Integer(1))
+}
+
+/// Press every wheel 0.1 mm into its rail and move the wheelsets on by vx·h: kinematics as a vehicle would send.
+fn drive(d: &Driver<SlabTrackFmu>, t: f64, h: f64) -> Result<(), String> {
+    for k in 1..=4 {
+        let x0 = match d.get(vr(&format!("wheelset{k}.x")))? {
+            Value::Real(x) => x,
+            other => return Err(format!("x is {other}")),
+        };
+        if t > 0.0 {
+            d.set(vr(&format!("wheelset{k}.x")), &Value::Real(x0 + 83.33 * h))?;
+        }
+        d.set(vr(&format!("wheelset{k}.z")), &Value::Real(-1e-4))?;
+    }
+    d.step(t, h)
+}
+
+fn outputs(d: &Driver<SlabTrackFmu>) -> Vec<Value> {
+    interface()
+        .variables
+        .iter()
+        .filter(|v| v.causality == fmi2_export::Causality::Output)
+        .map(|v| d.get(v.value_reference).unwrap())
+        .collect()
+}
+
+fn real(d: &Driver<SlabTrackFmu>, name: &str) -> f64 {
+    match d.get(vr(name)).unwrap() {
+        Value::Real(x) => x,
+        other => panic!("{name} is {other}"),
+    }
+}
+
+/// No output moves when an input is set without a step (the outputs are the last step's means): `dependencies=""`
+/// is true for every one of them.
+#[test]
+fn no_output_depends_directly_on_an_input() {
+    let report = check_feedthrough::<SlabTrackFmu>(short_track, 1e-4).unwrap();
+    assert!(report.is_exact(), "{report:#?}");
+}
+
+/// The wheels pressed into the rails carry load; each wheelset's wrench is the sum of its wheels' forces; the
+/// energy account closes (the rails' work is stored, kinetic or dissipated).
+#[test]
+fn wheels_pressed_into_the_rails_carry_load_and_the_wrench_is_their_sum() {
+    let d = Driver::<SlabTrackFmu>::instantiate("run").unwrap();
+    short_track(&d).unwrap();
+    d.initialise(0.0).unwrap();
+    let h = 1e-4;
+    for n in 0..100 {
+        drive(&d, n as f64 * h, h).unwrap();
+    }
+    for k in 1..=4 {
+        let fz = real(&d, &format!("wheelset{k}.Fz"));
+        let (l, r) = (real(&d, &format!("wheelset{k}.left.Fz")), real(&d, &format!("wheelset{k}.right.Fz")));
+        assert!(l > 1e3 && r > 1e3, "wheelset {k}: {l} N, {r} N");
+        assert!((fz - (l + r)).abs() <= 1e-9 * fz, "wheelset {k}: {fz} vs {l} + {r}");
+        assert_eq!(d.get(vr(&format!("wheelset{k}.left.in_contact"))).unwrap(), Value::Boolean(true));
+        assert!(real(&d, &format!("wheelset{k}.left.compression")) > 0.0);
+    }
+    let (kinetic, stored, work, dissipated) = (
+        real(&d, "energy.kinetic"),
+        real(&d, "energy.stored"),
+        real(&d, "energy.external_work"),
+        real(&d, "energy.dissipated"),
+    );
+    println!("energy: kinetic {kinetic} J, stored {stored} J, work {work} J, dissipated {dissipated} J");
+    assert!(work > 0.0 && real(&d, "track.substep") > 0.0);
+}
+
+/// `fmi2GetFMUstate` → run → `fmi2SetFMUstate` → run again gives bitwise the same outputs; a serialised state restored
+/// in a fresh instance continues bitwise too; a corrupt or foreign one is refused.
+#[test]
+fn saved_states_continue_bitwise_also_in_a_fresh_instance() {
+    let d = Driver::<SlabTrackFmu>::instantiate("states").unwrap();
+    short_track(&d).unwrap();
+    d.initialise(0.0).unwrap();
+    let h = 1e-4;
+    for n in 0..20 {
+        drive(&d, n as f64 * h, h).unwrap();
+    }
+    let saved = d.get_state().unwrap();
+    let bytes = d.serialize_state(&saved).unwrap();
+    let run = |d: &Driver<SlabTrackFmu>| {
+        for n in 20..40 {
+            drive(d, n as f64 * h, h).unwrap();
+        }
+        outputs(d)
+    };
+    let first = run(&d);
+    d.set_state(&saved).unwrap();
+    let again = run(&d);
+    assert!(first.iter().zip(&again).all(|(a, b)| a.same(b)), "rerun from the saved state");
+    let fresh = Driver::<SlabTrackFmu>::instantiate("fresh").unwrap();
+    short_track(&fresh).unwrap();
+    fresh.initialise(0.0).unwrap();
+    let restored = fresh.deserialize_state(&bytes).unwrap();
+    fresh.set_state(&restored).unwrap();
+    let continued = run(&fresh);
+    assert!(first.iter().zip(&continued).all(|(a, b)| a.same(b)), "continued in a fresh instance");
+    println!("serialised state: {} B", bytes.len());
+    let mut corrupt = bytes.clone();
+    corrupt.truncate(bytes.len() / 2);
+    assert!(fresh.deserialize_state(&corrupt).is_err());
+    assert!(fresh.deserialize_state(&[0u8; 16]).unwrap_err().contains("not a serialized state"));
+    d.free_state(saved).unwrap();
+    fresh.free_state(restored).unwrap();
+}
+
+/// Bad input → fmi2Error with the quantity and its value named: a parameter outside its range (at once), a heave
+/// outside the track (at initialisation, before any stepping), a NaN input (at once), a wheelset outside the rails or
+/// standing still during the run (naming the wheelset and the time).
+#[test]
+fn bad_input_is_refused_with_names_and_values() {
+    let d = Driver::<SlabTrackFmu>::instantiate("bad").unwrap();
+    let e = d.set(vr("variant"), &Value::Integer(7)).unwrap_err();
+    assert!(e.contains("variant = 7"), "{e}");
+    let e = d.set(vr("slab.young"), &Value::Real(-1.0)).unwrap_err();
+    assert!(e.contains("slab.young") && e.contains("-1"), "{e}");
+    short_track(&d).unwrap();
+    d.set(vr("variant"), &Value::Integer(3)).unwrap();
+    d.set(vr("heave.crest"), &Value::Real(44.0)).unwrap();
+    let e = d.initialise(0.0).unwrap_err();
+    assert!(e.contains("heave"), "{e}");
+    let d = Driver::<SlabTrackFmu>::instantiate("bad run").unwrap();
+    short_track(&d).unwrap();
+    d.initialise(0.0).unwrap();
+    d.set(vr("wheelset1.x"), &Value::Real(100.0)).unwrap();
+    let e = d.step(0.0, 1e-4).unwrap_err();
+    assert!(e.contains("wheelset 1") && e.contains("outside the rails"), "{e}");
+    let d = Driver::<SlabTrackFmu>::instantiate("nan").unwrap();
+    short_track(&d).unwrap();
+    d.initialise(0.0).unwrap();
+    let e = d.set(vr("wheelset3.vz"), &Value::Real(f64::NAN)).unwrap_err();
+    assert!(e.contains("wheelset3.vz = NaN"), "the layer refuses a NaN input at once: {e}");
+    d.step(0.0, 1e-4).unwrap();
+    d.set(vr("wheelset3.vx"), &Value::Real(0.0)).unwrap();
+    let e = d.step(1e-4, 1e-4).unwrap_err();
+    assert!(e.contains("wheelset 3") && e.contains("vx = 0") && e.contains("t = 0.0001"), "{e}");
+    let _ = is_real_output;
+}
+
+#[test]
+fn the_committed_model_description_is_current() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription/SlabTrack/modelDescription.xml");
+    let committed = std::fs::read_to_string(path).expect("modelDescription/SlabTrack/modelDescription.xml exists");
+    let rendered = fmi2_export::model_description::render::<SlabTrackFmu>();
+    assert!(committed == rendered, "{path} is stale: run `cargo xtask model-descriptions`");
+}

@@ -125,6 +125,7 @@ pub unsafe fn instantiate<M: CoSimulation>(
             },
         };
         let context = InstanceContext { instance_name: name.clone(), resource_dir };
+        crate::log_bridge::install();
         let model = match M::instantiate(&context) {
             Ok(m) => m,
             Err(e) => return fail(e.to_string()),

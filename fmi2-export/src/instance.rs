@@ -61,7 +61,7 @@ pub fn reject<T>(message: impl Into<String>) -> Result<T, Failure> {
 
 /// The heap object behind an `fmi2Component`.
 pub struct Instance<M: CoSimulation> {
-    name_c: CString,
+    name_c: std::sync::Arc<CString>,
     callbacks: fmi2CallbackFunctions,
     categories: [bool; LOG_CATEGORIES.len()],
     pub(crate) state: State,
@@ -81,7 +81,7 @@ impl<M: CoSimulation> Instance<M> {
         guid: String,
         model: M,
     ) -> Self {
-        let name_c = c_string(&context.instance_name);
+        let name_c = std::sync::Arc::new(c_string(&context.instance_name));
         let mut categories = [logging_on; LOG_CATEGORIES.len()];
         categories[Category::Error as usize] = true;
         categories[Category::Fatal as usize] = true;
@@ -117,6 +117,11 @@ impl<M: CoSimulation> Instance<M> {
             return;
         }
         send_log(&self.callbacks, &self.name_c, status, LOG_CATEGORIES[category as usize].0, message);
+    }
+
+    /// Where the `log` crate's records of this instance's calls go ([`crate::log_bridge`]).
+    pub(crate) fn log_target(&self) -> crate::log_bridge::Target {
+        crate::log_bridge::Target { callbacks: self.callbacks, name: self.name_c.clone(), categories: self.categories }
     }
 
     /// Log an error message (always delivered).
@@ -203,6 +208,7 @@ pub unsafe fn enter<M: CoSimulation>(
                 &format!("{} (state {:?}, t = {} s)", call.c_name(), inst.state, inst.time),
             );
         }
+        let _routed = crate::log_bridge::route(inst.log_target());
         match body(inst) {
             Ok(status) => status,
             Err(Failure::Rejected(why)) => {

@@ -6,6 +6,7 @@ pub mod error;
 pub mod export;
 pub mod fmu_state;
 pub mod instance;
+mod log_bridge;
 pub mod model;
 pub mod model_description;
 pub mod parameter;

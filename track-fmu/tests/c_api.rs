@@ -166,3 +166,21 @@ fn the_committed_model_description_is_current() {
     let rendered = fmi2_export::model_description::render::<SlabTrackFmu>();
     assert!(committed == rendered, "{path} is stale: run `cargo xtask model-descriptions`");
 }
+
+/// The solver's and the FMU's messages (the `log` crate) reach the master's logger in `logInfo` when it is enabled,
+/// and not when it is off.
+#[test]
+fn library_messages_reach_the_fmi_logger() {
+    let quiet = Driver::<SlabTrackFmu>::instantiate("quiet").unwrap();
+    short_track(&quiet).unwrap();
+    quiet.initialise(0.0).unwrap();
+    assert!(quiet.log().entries().iter().all(|e| !e.message.contains("slab track built")));
+    let d = Driver::<SlabTrackFmu>::instantiate("talkative").unwrap();
+    d.set_debug_logging(true, &["logInfo"]).unwrap();
+    short_track(&d).unwrap();
+    d.initialise(0.0).unwrap();
+    let entries = d.log().entries();
+    let built = entries.iter().find(|e| e.message.contains("slab track built")).expect("the build is logged");
+    assert_eq!((built.category.as_str(), built.instance.as_str()), ("logInfo", "talkative"));
+    assert!(built.message.contains("degrees of freedom"), "{}", built.message);
+}

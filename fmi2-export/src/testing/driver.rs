@@ -97,6 +97,18 @@ impl<M: CoSimulation> Driver<M> {
         }
     }
 
+    /// `fmi2SetDebugLogging(on, categories)` (no categories: all of them).
+    pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Result<(), String> {
+        let owned: Vec<CString> =
+            categories.iter().map(|c| CString::new(*c)).collect::<Result<_, _>>().map_err(|e| e.to_string())?;
+        let pointers: Vec<fmi2String> = owned.iter().map(|c| c.as_ptr()).collect();
+        let flag = if on { FMI2_TRUE } else { FMI2_FALSE };
+        // SAFETY: `pointers` holds `len` valid strings (owned above) for the duration of the call.
+        self.check("fmi2SetDebugLogging", unsafe {
+            api::set_debug_logging::<M>(self.c, flag, pointers.len(), pointers.as_ptr())
+        })
+    }
+
     /// `fmi2DoStep(t, h)`.
     pub fn step(&self, t: f64, h: f64) -> Result<(), String> {
         // SAFETY: as above.

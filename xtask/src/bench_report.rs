@@ -26,6 +26,18 @@ const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[
         "(no target; the share of the step spent in the model)",
     ),
     (
+        "track_fmu/fmi2DoStep_1e-4s_coarse",
+        "one `fmi2DoStep` of the slab-track FMU at 1e-4 s on its default coarse track (124.74 m, 2 threads), four wheelsets at 300 km/h in contact (in-process C API call, inputs set as a master does)",
+        Some(1e-4),
+        "1 s of running at a 1e-4 s step ≤ 30 s on 2 cores (≥ 0.033× real time)",
+    ),
+    (
+        "track_fmu/facade_advance_1e-4s_coarse",
+        "the facade's own advance over the same interval with the same contact evaluation (`TrackModel::advance` + `IntervalContact`)",
+        Some(1e-4),
+        "the FMU's step ≤ 3% more than this",
+    ),
+    (
         "wheel_rail/one_wheel_contact",
         "one wheel's full contact evaluation: linearised geometry, Hertz force and ellipse, Kalker coefficients, creep, saturation",
         None,
@@ -201,6 +213,41 @@ of the pairs' ratios; quartiles {:.2}–{:.2}×).\n",
     ))
 }
 
+/// The track FMU's overhead over the facade from the interleaved pairs (`pairs.txt`: FMU seconds and facade seconds
+/// per line): the median and quartiles of the pairs' ratios, and the 1 s run the FMU's median step extrapolates to.
+fn overhead_line(path: &Path) -> Option<String> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let pairs: Vec<(f64, f64)> = text
+        .lines()
+        .filter_map(|l| {
+            let mut w = l.split_whitespace().map(|x| x.parse::<f64>().ok());
+            Some((w.next()??, w.next()??))
+        })
+        .filter(|(a, b)| *a > 0.0 && *b > 0.0)
+        .collect();
+    if pairs.len() < 4 {
+        return None;
+    }
+    let mut ratios: Vec<f64> = pairs.iter().map(|(a, b)| a / b).collect();
+    ratios.sort_by(f64::total_cmp);
+    let at = |q: f64| ratios[((ratios.len() - 1) as f64 * q).round() as usize];
+    let mut fmu: Vec<f64> = pairs.iter().map(|p| p.0).collect();
+    fmu.sort_by(f64::total_cmp);
+    let median_step = fmu[fmu.len() / 2];
+    Some(format!(
+        "\nTrack FMU against the facade in {} interleaved pairs (`track_fmu/pairs`: one `fmi2DoStep` and one facade advance \
+of 1e-4 s back to back, alternating which goes first): the FMU's step takes {:+.1}% (median of the pairs' ratios; \
+quartiles {:+.1}% to {:+.1}%; target ≤ +3%). At the pairs' median FMU step ({:.2} ms) 1 s of running at 1e-4 s takes \
+{:.0} s (target ≤ 30 s on 2 cores).\n",
+        ratios.len(),
+        (at(0.5) - 1.0) * 100.0,
+        (at(0.25) - 1.0) * 100.0,
+        (at(0.75) - 1.0) * 100.0,
+        median_step * 1e3,
+        median_step * 1e4
+    ))
+}
+
 /// Write the report.
 pub fn write() -> Result<()> {
     let root = crate::package::root();
@@ -263,6 +310,9 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
             );
         }
     }
+    if let Some(overhead) = overhead_line(&criterion.join("track_fmu/pairs/pairs.txt")) {
+        out.push_str(&overhead);
+    }
     if let Some(pairs) = pairs_line(&criterion.join("track/paper_class_step_pairs/pairs.txt")) {
         per_element.push_str(&pairs);
     }
@@ -280,8 +330,8 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
         anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());
     }
     out.push_str(
-        "\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo bench -p wheel-rail --bench contact && \
-cargo bench -p track-solver --bench explicit && cargo xtask bench-report`.\n",
+        "\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo bench -p track-fmu --bench do_step && \
+cargo bench -p wheel-rail --bench contact && cargo bench -p track-solver --bench explicit && cargo xtask bench-report`.\n",
     );
     let path = root.join("docs").join("benchmarks.md");
     std::fs::write(&path, out)?;

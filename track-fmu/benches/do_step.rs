@@ -1,0 +1,121 @@
+//! The track FMU's step cost on its default coarse track (124.74 m, the parameters' defaults, two threads): one
+//! `fmi2DoStep` at 1e-4 s with the four CRH3 wheelsets rolling at 300 km/h, against the facade's own advance over the
+//! same interval with the same contact evaluation ([`TrackModel::advance`] with [`IntervalContact`]): what the FMU
+//! adds. Also measured in interleaved pairs (one FMU step, then one facade step, alternating which goes first), so both
+//! see the machine in the same state; `pairs.txt` beside criterion's results holds the pairs for
+//! `cargo xtask bench-report`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use fmi2_export::testing::{Driver, Value};
+use slab_track::fmu::SlabTrackFmu;
+use slab_track::params::TrackFmuParams;
+use slab_track::variables::{default_inputs, value_reference};
+use std::path::PathBuf;
+use std::time::Instant;
+use track_solver::track::TrackModel;
+use track_solver::track::run::{RunControls, Workspace};
+use track_solver::wheels::{IntervalContact, RailSurface, WheelRail, WheelsetKinematics};
+
+const H: f64 = 1e-4;
+const SPEED: f64 = 83.33;
+const THREADS: usize = 2;
+
+/// The facade's side: the same track, contact and pool as the FMU builds, and a step that moves the wheelsets.
+struct Facade {
+    model: TrackModel,
+    coupling: WheelRail<wheel_rail::geometry::LinearGeometry>,
+    pool: rayon::ThreadPool,
+    state: track_solver::track::TrackState,
+    work: Workspace,
+    inputs: [WheelsetKinematics; 4],
+}
+
+impl Facade {
+    fn new() -> Self {
+        let p = TrackFmuParams::default();
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(THREADS).build().unwrap();
+        let heave = p.heave().unwrap();
+        let (model, state) = pool
+            .install(|| TrackModel::build(&p.track(), p.variant(), Some(&heave), 0.0, RunControls::default()))
+            .unwrap();
+        let model = model.with_parallel(true);
+        let coupling = WheelRail::new(p.contact().unwrap(), RailSurface::flat());
+        let mut inputs = default_inputs();
+        inputs.iter_mut().for_each(|k| k.z = -1e-4);
+        Self { model, coupling, pool, state, work: Workspace::default(), inputs }
+    }
+
+    fn step(&mut self) {
+        let t = self.state.time();
+        let track = self.model.track();
+        let mut contact = IntervalContact::new(&self.coupling, track, &self.inputs, t, H).unwrap();
+        let (state, work, model) = (&mut self.state, &mut self.work, &self.model);
+        self.pool.install(|| model.advance(state, work, H, |m, f| contact.add_loads(track, m, f))).unwrap();
+        contact.finish().unwrap();
+        self.inputs.iter_mut().for_each(|k| k.x += SPEED * H);
+    }
+}
+
+/// The FMU's side: an initialised instance and a step that sets the wheelsets' positions as a master would.
+struct Fmu {
+    driver: Driver<SlabTrackFmu>,
+    x: Vec<(u32, f64)>,
+    t: f64,
+}
+
+impl Fmu {
+    fn new() -> Self {
+        let driver = Driver::<SlabTrackFmu>::instantiate("bench").unwrap();
+        let vr = |n: &str| value_reference(n).unwrap();
+        driver.set(vr("threads"), &Value::Integer(THREADS as i32)).unwrap();
+        driver.initialise(0.0).unwrap();
+        let x = (1..=4)
+            .map(|k| {
+                driver.set(vr(&format!("wheelset{k}.z")), &Value::Real(-1e-4)).unwrap();
+                (vr(&format!("wheelset{k}.x")), default_inputs()[k - 1].x)
+            })
+            .collect();
+        Self { driver, x, t: 0.0 }
+    }
+
+    fn step(&mut self) {
+        for (vr, x) in &self.x {
+            self.driver.set(*vr, &Value::Real(*x + SPEED * self.t)).unwrap();
+        }
+        self.driver.step(self.t, H).unwrap();
+        self.t += H;
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let mut fmu = Fmu::new();
+    let mut facade = Facade::new();
+    let mut g = c.benchmark_group("track_fmu");
+    g.sample_size(20).measurement_time(std::time::Duration::from_secs(15));
+    g.bench_function("fmi2DoStep_1e-4s_coarse", |b| b.iter(|| fmu.step()));
+    g.bench_function("facade_advance_1e-4s_coarse", |b| b.iter(|| facade.step()));
+    g.finish();
+    // Interleaved pairs: (FMU seconds, facade seconds) per line.
+    let mut lines = String::new();
+    for pair in 0..200 {
+        let time = |f: &mut dyn FnMut()| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64()
+        };
+        let (a, b) = if pair % 2 == 0 {
+            let a = time(&mut || fmu.step());
+            (a, time(&mut || facade.step()))
+        } else {
+            let b = time(&mut || facade.step());
+            (time(&mut || fmu.step()), b)
+        };
+        lines.push_str(&format!("{a:e} {b:e}\n"));
+    }
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/criterion/track_fmu/pairs");
+    let _ = std::fs::create_dir_all(&dir);
+    let _ = std::fs::write(dir.join("pairs.txt"), lines);
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

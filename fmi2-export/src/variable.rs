@@ -233,6 +233,11 @@ impl Variable {
         Self::parameter(name, Kind::Integer { start: Some(start), min: Some(min), max: Some(max) }, description)
     }
 
+    /// A string parameter with a start value (a path, say).
+    pub fn string_parameter(name: impl Into<String>, start: &str, description: impl Into<String>) -> Self {
+        Self::parameter(name, Kind::String { start: Some(start.to_string()) }, description)
+    }
+
     /// A boolean parameter with a start value.
     pub fn boolean_parameter(name: impl Into<String>, start: bool, description: impl Into<String>) -> Self {
         Self::parameter(name, Kind::Boolean { start: Some(start) }, description)

@@ -111,3 +111,14 @@ def test_saved_states_continue_bitwise_in_the_same_and_in_a_fresh_instance(fmu):
     for x in (s, fresh):
         x.terminate()
         x.freeInstance()
+
+
+def test_a_preload_cache_hit_gives_the_cold_start_run_bitwise(fmu, tmp_path):
+    """Model-C with a preload cache: the second run reads the start state the first one wrote, and is the same run."""
+    start = dict(SHORT, **{"variant": 3, "preload.cache": str(tmp_path)})
+    outputs = ["wheelset1.Fz", "wheelset2.left.Fz_peak", "wheelset4.right.rail_z", "energy.stored"]
+    runs = [simulate_fmu(fmu, stop_time=0.01, step_size=1e-4, output_interval=1e-4, start_values=start,
+                         input=kinematics(0.01), output=outputs) for _ in range(2)]
+    assert len(list(tmp_path.iterdir())) == 1, "the first run wrote one cache file"
+    for name in outputs:
+        assert np.array_equal(runs[0][name], runs[1][name]), name

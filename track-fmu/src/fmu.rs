@@ -17,7 +17,7 @@ use crate::variables::{Energy, Role, WHEELSETS, WheelQuantity, default_inputs, i
 use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInfo, Variable};
 use std::sync::Arc;
 use track_solver::track::run::{RunControls, Workspace};
-use track_solver::track::{TrackModel, TrackState};
+use track_solver::track::{SlabTrack, TrackModel, TrackState};
 use track_solver::wheels::{IntervalContact, RailSurface, WheelRail, WheelsetKinematics, WheelsetReport};
 use wheel_rail::geometry::LinearGeometry;
 
@@ -67,8 +67,23 @@ impl Shared {
         let heave = params.heave().map_err(error)?;
         let track = params.track();
         let variant = params.variant();
+        let cache = (!params.preload_cache.is_empty()).then(|| std::path::PathBuf::from(&params.preload_cache));
+        let input = params.preload_input();
+        let cached = cache.as_deref().and_then(|dir| crate::cache::load(dir, &input));
         let (model, state) = pool
-            .install(|| TrackModel::build(&track, variant, Some(&heave), start_time, RunControls::default()))
+            .install(|| {
+                let (built, initial) = match cached {
+                    Some(initial) => (SlabTrack::new(&track)?, initial),
+                    None => {
+                        let (built, initial) = TrackModel::start_state(&track, variant, Some(&heave))?;
+                        if let Some(dir) = &cache {
+                            crate::cache::store(dir, &input, &initial);
+                        }
+                        (built, initial)
+                    }
+                };
+                TrackModel::new(built, &initial, start_time, RunControls::default())
+            })
             .map_err(error)?;
         let model = model.with_parallel(threads > 1);
         // Model-A's imported irregularity is rail geometry the wheels see.
@@ -176,7 +191,7 @@ impl CoSimulation for SlabTrackFmu {
             Role::Wheel(k, w, q) => Ok(self.wheel(k, w, q)),
             Role::Energy(e) => Ok(self.energy(e)),
             Role::Substep => Ok(self.substep),
-            Role::Integer(_) => Err(Self::not(vr, "a Real")),
+            Role::Integer(_) | Role::PreloadCache => Err(Self::not(vr, "a Real")),
         }
     }
 
@@ -213,6 +228,24 @@ impl CoSimulation for SlabTrackFmu {
                 Ok(())
             }
             _ => Err(Self::not(vr, "a settable Integer")),
+        }
+    }
+
+    fn get_string(&mut self, vr: u32) -> Result<String, CallError> {
+        match interface().roles[vr as usize] {
+            Role::PreloadCache => Ok(self.params.preload_cache.clone()),
+            _ => Err(Self::not(vr, "a String")),
+        }
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), CallError> {
+        match interface().roles[vr as usize] {
+            Role::PreloadCache => {
+                self.params.preload_cache = value.to_string();
+                self.running = None;
+                Ok(())
+            }
+            _ => Err(Self::not(vr, "a settable String")),
         }
     }
 

@@ -2,6 +2,7 @@
 #![deny(missing_docs)]
 #![deny(unsafe_code)] // the only unsafe code is the export layer's generated C symbols, which allow it
 
+pub mod cache;
 pub mod fmu;
 pub mod params;
 pub mod variables;

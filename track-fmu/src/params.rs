@@ -80,6 +80,8 @@ fmi2_export::parameter_table! {
         threads: i32 = 0;
         /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
         tread: i32 = 0;
+        /// Preload cache directory (empty: no cache), [`crate::cache`].
+        preload_cache: String = String::new();
     }
 }
 
@@ -179,6 +181,18 @@ impl TrackFmuParams {
         t.isolation.friction = self.isolation_friction;
         t.groove.stiffness = self.groove_stiffness;
         t
+    }
+
+    /// What the variant's start state depends on, the preload cache's key ([`crate::cache`]).
+    pub fn preload_input(&self) -> crate::cache::PreloadInput {
+        let heave =
+            if self.variant == 0 { [0.0; 3] } else { [self.heave_amplitude, self.heave_wavelength, self.heave_crest] };
+        crate::cache::PreloadInput {
+            version: env!("CARGO_PKG_VERSION").to_string(),
+            track: self.track(),
+            variant: self.variant(),
+            heave,
+        }
     }
 
     /// The heave of Eq. 1 (amplitude, wavelength, crest).

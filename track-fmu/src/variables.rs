@@ -82,6 +82,8 @@ pub enum Role {
     Energy(Energy),
     /// The last step's substep [s].
     Substep,
+    /// `preload.cache` (String).
+    PreloadCache,
 }
 
 /// The table and the roles, index-aligned.
@@ -116,6 +118,13 @@ fn build() -> Interface {
         vars.push(Variable::integer_parameter(s.name, default, s.range.0, s.range.1, s.doc));
         roles.push(Role::Integer(i));
     }
+    vars.push(Variable::string_parameter(
+        "preload.cache",
+        "",
+        "Preload cache directory: the variant's start state is kept there, keyed by a hash of every parameter it depends \
+on, and reused by the next run with the same track (empty: no cache)",
+    ));
+    roles.push(Role::PreloadCache);
     let starts = default_inputs();
     for (k, start) in starts.iter().enumerate() {
         for (c, (name, unit, what)) in KINEMATICS.iter().enumerate() {

@@ -184,3 +184,38 @@ fn library_messages_reach_the_fmi_logger() {
     assert_eq!((built.category.as_str(), built.instance.as_str()), ("logInfo", "talkative"));
     assert!(built.message.contains("degrees of freedom"), "{}", built.message);
 }
+
+/// Model-C on the short track with a preload cache: the first run preloads and writes the cache, the second finds it
+/// and runs bitwise as the cold start did; another heave does not use the file (its own key), and the cache files
+/// hold the start state only.
+#[test]
+fn a_preload_cache_hit_runs_bitwise_as_the_cold_start() {
+    let dir = std::env::temp_dir().join(format!("slabtrack-fmu-cache-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let run = |amplitude: f64| {
+        let d = Driver::<SlabTrackFmu>::instantiate("cached").unwrap();
+        d.set_debug_logging(true, &["logInfo", "logStatusWarning"]).unwrap();
+        short_track(&d).unwrap();
+        d.set(vr("variant"), &Value::Integer(3)).unwrap();
+        d.set(vr("heave.amplitude"), &Value::Real(amplitude)).unwrap();
+        d.set_string(vr("preload.cache"), dir.to_str().unwrap()).unwrap();
+        let started = std::time::Instant::now();
+        d.initialise(0.0).unwrap();
+        let took = started.elapsed().as_secs_f64();
+        let hit = d.log().entries().iter().any(|e| e.message.contains("preload cache hit"));
+        for n in 0..20 {
+            drive(&d, n as f64 * 1e-4, 1e-4).unwrap();
+        }
+        (outputs(&d), hit, took)
+    };
+    let (cold, hit_cold, t_cold) = run(0.010);
+    let (warm, hit_warm, t_warm) = run(0.010);
+    println!("initialisation: cold {t_cold:.2} s, from the cache {t_warm:.2} s ({:.1}×)", t_cold / t_warm);
+    assert!(!hit_cold && hit_warm);
+    assert!(cold.iter().zip(&warm).all(|(a, b)| a.same(b)), "the cache hit runs bitwise as the cold start");
+    let (_, hit_other, _) = run(0.012);
+    assert!(!hit_other, "another heave has another key");
+    let files = std::fs::read_dir(&dir).unwrap().count();
+    assert_eq!(files, 2, "one file per parameter set");
+    let _ = std::fs::remove_dir_all(&dir);
+}

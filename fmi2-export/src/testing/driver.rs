@@ -156,6 +156,14 @@ impl<M: CoSimulation> Driver<M> {
         }
     }
 
+    /// Set the String variable `vr` to `value`.
+    pub fn set_string(&self, vr: u32, value: &str) -> Result<(), String> {
+        let value = CString::new(value).map_err(|e| e.to_string())?;
+        let pointer: fmi2String = value.as_ptr();
+        // SAFETY: one value reference and one valid string that outlives the call.
+        self.check("fmi2SetString", unsafe { api::set_string::<M>(self.c, &vr, 1, &pointer) })
+    }
+
     /// Set the variable called `name`.
     pub fn set_by_name(&self, name: &str, value: &Value) -> Result<(), String> {
         let v = M::variables().iter().find(|v| v.name == name).ok_or_else(|| format!("no variable {name}"))?;

@@ -184,6 +184,17 @@ impl TrackModel {
         start_time: f64,
         controls: RunControls,
     ) -> Result<(Self, TrackState), TrackError> {
+        let (track, initial) = Self::start_state(parameters, variant, heave)?;
+        Self::new(track, &initial, start_time, controls)
+    }
+
+    /// The work of [`Self::build`] before the model is wrapped: the built track and the variant's start state (what a
+    /// preload cache keeps).
+    pub fn start_state(
+        parameters: &TrackParameters,
+        variant: Variant,
+        heave: Option<&dyn HeaveShape>,
+    ) -> Result<(SlabTrack, InitialState), TrackError> {
         let mut track = SlabTrack::new(parameters)?;
         let initial = match (variant, heave) {
             (Variant::NoFrost, _) => {
@@ -219,7 +230,7 @@ impl TrackModel {
                 }
             }
         };
-        Self::new(track, &initial, start_time, controls)
+        Ok((track, initial))
     }
 
     /// The same model with the explicit step's element loop run in parallel on the current rayon pool (or not);

@@ -39,7 +39,7 @@ pub enum Variant {
 }
 
 /// The initial state of a variant: what a dynamic run starts from.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct InitialState {
     /// Which variant.
     pub variant: Variant,

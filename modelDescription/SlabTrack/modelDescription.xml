@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{beb55289-5679-5253-89a0-6d6e2ec11ced}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{8abac3da-1178-5f8c-9944-cc90e7615618}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SlabTrack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -110,507 +110,717 @@
     <ScalarVariable name="threads" valueReference="26" description="Worker threads of the explicit step (0: one per core)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="256" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.tread" valueReference="27" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="coupling" valueReference="27" description="Coupling: 0 the wheel-rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state (wheel contact forces and positions in, rail surface position, velocity and slope out: for a vehicle with its own contact law)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="preload.cache" valueReference="28" description="Preload cache directory: the variant&apos;s start state is kept there, keyed by a hash of every parameter it depends on, and reused by the next run with the same track (empty: no cache)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.tread" valueReference="28" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="preload.cache" valueReference="29" description="Preload cache directory: the variant&apos;s start state is kept there, keyed by a hash of every parameter it depends on, and reused by the next run with the same track (empty: no cache)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.x" valueReference="29" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.x" valueReference="30" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vx" valueReference="30" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vx" valueReference="31" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.y" valueReference="31" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.y" valueReference="32" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.z" valueReference="32" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.z" valueReference="33" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.roll" valueReference="33" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.roll" valueReference="34" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.yaw" valueReference="34" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.yaw" valueReference="35" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vy" valueReference="35" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vy" valueReference="36" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vz" valueReference="36" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vz" valueReference="37" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vroll" valueReference="37" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vroll" valueReference="38" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vyaw" valueReference="38" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vyaw" valueReference="39" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.omega" valueReference="39" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.omega" valueReference="40" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.x" valueReference="40" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.x" valueReference="41" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vx" valueReference="41" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vx" valueReference="42" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.y" valueReference="42" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.y" valueReference="43" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.z" valueReference="43" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.z" valueReference="44" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.roll" valueReference="44" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.roll" valueReference="45" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.yaw" valueReference="45" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.yaw" valueReference="46" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vy" valueReference="46" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vy" valueReference="47" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vz" valueReference="47" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vz" valueReference="48" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vroll" valueReference="48" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vroll" valueReference="49" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vyaw" valueReference="49" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vyaw" valueReference="50" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.omega" valueReference="50" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.omega" valueReference="51" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.x" valueReference="51" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.x" valueReference="52" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vx" valueReference="52" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vx" valueReference="53" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.y" valueReference="53" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.y" valueReference="54" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.z" valueReference="54" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.z" valueReference="55" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.roll" valueReference="55" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.roll" valueReference="56" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.yaw" valueReference="56" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.yaw" valueReference="57" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vy" valueReference="57" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vy" valueReference="58" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vz" valueReference="58" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vz" valueReference="59" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vroll" valueReference="59" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vroll" valueReference="60" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vyaw" valueReference="60" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vyaw" valueReference="61" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.omega" valueReference="61" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.omega" valueReference="62" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.x" valueReference="62" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.x" valueReference="63" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vx" valueReference="63" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vx" valueReference="64" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.y" valueReference="64" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.y" valueReference="65" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.z" valueReference="65" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.z" valueReference="66" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.roll" valueReference="66" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.roll" valueReference="67" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.yaw" valueReference="67" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.yaw" valueReference="68" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vy" valueReference="68" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vy" valueReference="69" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vz" valueReference="69" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vz" valueReference="70" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vroll" valueReference="70" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vroll" valueReference="71" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vyaw" valueReference="71" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vyaw" valueReference="72" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.omega" valueReference="72" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.omega" valueReference="73" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fx" valueReference="73" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset1.left.force_x" valueReference="74" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fy" valueReference="74" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset1.left.force_y" valueReference="75" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fz" valueReference="75" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset1.left.force_z" valueReference="76" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mx" valueReference="76" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="wheelset1.left.contact_x" valueReference="77" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.My" valueReference="77" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="wheelset1.right.force_x" valueReference="78" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mz" valueReference="78" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="wheelset1.right.force_y" valueReference="79" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fx" valueReference="79" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset1.right.force_z" valueReference="80" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fy" valueReference="80" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset1.right.contact_x" valueReference="81" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+      <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz" valueReference="81" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset2.left.force_x" valueReference="82" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="82" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheelset2.left.force_y" valueReference="83" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.compression" valueReference="83" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.force_z" valueReference="84" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.contact_x" valueReference="85" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="m" start="22.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.force_x" valueReference="86" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.force_y" valueReference="87" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.force_z" valueReference="88" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.contact_x" valueReference="89" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+      <Real unit="m" start="22.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.force_x" valueReference="90" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.force_y" valueReference="91" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.force_z" valueReference="92" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.contact_x" valueReference="93" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="m" start="7.625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.force_x" valueReference="94" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.force_y" valueReference="95" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.force_z" valueReference="96" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.contact_x" valueReference="97" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+      <Real unit="m" start="7.625"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.force_x" valueReference="98" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.force_y" valueReference="99" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.force_z" valueReference="100" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.contact_x" valueReference="101" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="m" start="5.125"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.force_x" valueReference="102" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.force_y" valueReference="103" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.force_z" valueReference="104" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.contact_x" valueReference="105" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+      <Real unit="m" start="5.125"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.surface_y" valueReference="106" description="Under the left wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_x" valueReference="84" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_z" valueReference="107" description="Under the left wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.surface_vy" valueReference="108" description="Under the left wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.surface_vz" valueReference="109" description="Under the left wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.surface_slope_y" valueReference="110" description="Under the left wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_y" valueReference="85" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_slope_z" valueReference="111" description="Under the left wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.spin" valueReference="86" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_y" valueReference="112" description="Under the right wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.surface_z" valueReference="113" description="Under the right wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.surface_vy" valueReference="114" description="Under the right wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.surface_vz" valueReference="115" description="Under the right wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.surface_slope_y" valueReference="116" description="Under the right wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.right.surface_slope_z" valueReference="117" description="Under the right wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Fx" valueReference="118" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Fy" valueReference="119" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Fz" valueReference="120" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Mx" valueReference="121" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.My" valueReference="122" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.Mz" valueReference="123" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fx" valueReference="124" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fy" valueReference="125" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fz" valueReference="126" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="127" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.compression" valueReference="128" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.creep_x" valueReference="129" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.creep_y" valueReference="130" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.left.spin" valueReference="131" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.rail_z" valueReference="87" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.rail_z" valueReference="132" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.in_contact" valueReference="88" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.left.in_contact" valueReference="133" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fx" valueReference="89" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fx" valueReference="134" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fy" valueReference="90" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fy" valueReference="135" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz" valueReference="91" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz" valueReference="136" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="92" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="137" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.compression" valueReference="93" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.compression" valueReference="138" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_x" valueReference="94" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_x" valueReference="139" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_y" valueReference="95" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_y" valueReference="140" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.spin" valueReference="96" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.spin" valueReference="141" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.rail_z" valueReference="97" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.rail_z" valueReference="142" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.in_contact" valueReference="98" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.right.in_contact" valueReference="143" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fx" valueReference="99" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fy" valueReference="100" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fz" valueReference="101" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mx" valueReference="102" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.My" valueReference="103" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mz" valueReference="104" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fx" valueReference="105" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fy" valueReference="106" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz" valueReference="107" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="108" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.compression" valueReference="109" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_y" valueReference="144" description="Under the left wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_x" valueReference="110" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_z" valueReference="145" description="Under the left wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.surface_vy" valueReference="146" description="Under the left wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.surface_vz" valueReference="147" description="Under the left wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.surface_slope_y" valueReference="148" description="Under the left wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_y" valueReference="111" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_slope_z" valueReference="149" description="Under the left wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.spin" valueReference="112" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_y" valueReference="150" description="Under the right wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.surface_z" valueReference="151" description="Under the right wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.surface_vy" valueReference="152" description="Under the right wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.surface_vz" valueReference="153" description="Under the right wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.surface_slope_y" valueReference="154" description="Under the right wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.right.surface_slope_z" valueReference="155" description="Under the right wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Fx" valueReference="156" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Fy" valueReference="157" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Fz" valueReference="158" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Mx" valueReference="159" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.My" valueReference="160" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.Mz" valueReference="161" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fx" valueReference="162" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fy" valueReference="163" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fz" valueReference="164" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="165" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.compression" valueReference="166" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.creep_x" valueReference="167" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.creep_y" valueReference="168" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset2.left.spin" valueReference="169" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.rail_z" valueReference="113" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.rail_z" valueReference="170" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.in_contact" valueReference="114" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.left.in_contact" valueReference="171" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fx" valueReference="115" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fx" valueReference="172" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fy" valueReference="116" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fy" valueReference="173" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz" valueReference="117" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz" valueReference="174" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="118" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="175" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.compression" valueReference="119" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.compression" valueReference="176" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_x" valueReference="120" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_x" valueReference="177" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_y" valueReference="121" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_y" valueReference="178" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.spin" valueReference="122" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.spin" valueReference="179" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.rail_z" valueReference="123" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.rail_z" valueReference="180" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.in_contact" valueReference="124" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.right.in_contact" valueReference="181" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fx" valueReference="125" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fy" valueReference="126" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fz" valueReference="127" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mx" valueReference="128" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.My" valueReference="129" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mz" valueReference="130" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fx" valueReference="131" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fy" valueReference="132" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz" valueReference="133" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="134" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.compression" valueReference="135" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_y" valueReference="182" description="Under the left wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_x" valueReference="136" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_z" valueReference="183" description="Under the left wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.surface_vy" valueReference="184" description="Under the left wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.surface_vz" valueReference="185" description="Under the left wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.surface_slope_y" valueReference="186" description="Under the left wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_y" valueReference="137" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_slope_z" valueReference="187" description="Under the left wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.spin" valueReference="138" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_y" valueReference="188" description="Under the right wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.surface_z" valueReference="189" description="Under the right wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.surface_vy" valueReference="190" description="Under the right wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.surface_vz" valueReference="191" description="Under the right wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.surface_slope_y" valueReference="192" description="Under the right wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.right.surface_slope_z" valueReference="193" description="Under the right wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Fx" valueReference="194" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Fy" valueReference="195" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Fz" valueReference="196" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Mx" valueReference="197" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.My" valueReference="198" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.Mz" valueReference="199" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fx" valueReference="200" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fy" valueReference="201" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fz" valueReference="202" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="203" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.compression" valueReference="204" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.creep_x" valueReference="205" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.creep_y" valueReference="206" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset3.left.spin" valueReference="207" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.rail_z" valueReference="139" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.rail_z" valueReference="208" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.in_contact" valueReference="140" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.left.in_contact" valueReference="209" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fx" valueReference="141" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fx" valueReference="210" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fy" valueReference="142" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fy" valueReference="211" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz" valueReference="143" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz" valueReference="212" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="144" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="213" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.compression" valueReference="145" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.compression" valueReference="214" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_x" valueReference="146" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_x" valueReference="215" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_y" valueReference="147" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_y" valueReference="216" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.spin" valueReference="148" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.spin" valueReference="217" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.rail_z" valueReference="149" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.rail_z" valueReference="218" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.in_contact" valueReference="150" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.right.in_contact" valueReference="219" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fx" valueReference="151" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fy" valueReference="152" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fz" valueReference="153" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mx" valueReference="154" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.My" valueReference="155" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mz" valueReference="156" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fx" valueReference="157" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fy" valueReference="158" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz" valueReference="159" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="160" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.compression" valueReference="161" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_y" valueReference="220" description="Under the left wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_x" valueReference="162" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_z" valueReference="221" description="Under the left wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.surface_vy" valueReference="222" description="Under the left wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.surface_vz" valueReference="223" description="Under the left wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.surface_slope_y" valueReference="224" description="Under the left wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_y" valueReference="163" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_slope_z" valueReference="225" description="Under the left wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.spin" valueReference="164" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_y" valueReference="226" description="Under the right wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.surface_z" valueReference="227" description="Under the right wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.surface_vy" valueReference="228" description="Under the right wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.surface_vz" valueReference="229" description="Under the right wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.surface_slope_y" valueReference="230" description="Under the right wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.right.surface_slope_z" valueReference="231" description="Under the right wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Fx" valueReference="232" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Fy" valueReference="233" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Fz" valueReference="234" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Mx" valueReference="235" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.My" valueReference="236" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.Mz" valueReference="237" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fx" valueReference="238" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fy" valueReference="239" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fz" valueReference="240" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="241" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.compression" valueReference="242" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.creep_x" valueReference="243" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.creep_y" valueReference="244" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset4.left.spin" valueReference="245" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.rail_z" valueReference="165" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.rail_z" valueReference="246" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.in_contact" valueReference="166" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.left.in_contact" valueReference="247" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fx" valueReference="167" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fx" valueReference="248" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fy" valueReference="168" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fy" valueReference="249" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz" valueReference="169" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz" valueReference="250" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="170" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="251" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.compression" valueReference="171" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.compression" valueReference="252" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_x" valueReference="172" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_x" valueReference="253" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_y" valueReference="173" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_y" valueReference="254" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.spin" valueReference="174" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.spin" valueReference="255" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.rail_z" valueReference="175" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.rail_z" valueReference="256" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.in_contact" valueReference="176" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.right.in_contact" valueReference="257" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="177" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="258" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="178" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="259" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="179" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="260" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="180" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="261" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="track.substep" valueReference="181" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.substep" valueReference="262" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
       <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
@@ -687,41 +897,89 @@
       <Unknown index="180" dependencies=""/>
       <Unknown index="181" dependencies=""/>
       <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies=""/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies=""/>
+      <Unknown index="263" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
@@ -798,6 +1056,87 @@
       <Unknown index="180"/>
       <Unknown index="181"/>
       <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

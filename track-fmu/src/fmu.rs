@@ -18,6 +18,7 @@ use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInf
 use std::sync::Arc;
 use track_solver::track::run::{RunControls, Workspace};
 use track_solver::track::{SlabTrack, TrackModel, TrackState};
+use track_solver::wheels::rail_state::{self, SurfaceState, WheelLoad};
 use track_solver::wheels::{IntervalContact, RailSurface, WheelRail, WheelsetKinematics, WheelsetReport};
 use wheel_rail::geometry::LinearGeometry;
 
@@ -112,6 +113,10 @@ pub struct SlabTrackFmu {
     inputs: [WheelsetKinematics; WHEELSETS],
     reports: [WheelsetReport; WHEELSETS],
     substep: f64,
+    /// Rail-state inputs per wheelset and wheel: force x, y, z [N], contact x [m].
+    rail_inputs: [[[f64; 4]; 2]; WHEELSETS],
+    /// The rail surface under each wheel at the end of the last step.
+    surface: [[SurfaceState; 2]; WHEELSETS],
     running: Option<Running>,
     #[serde(skip)]
     work: Workspace,
@@ -177,6 +182,8 @@ impl CoSimulation for SlabTrackFmu {
             inputs: default_inputs(),
             reports: [WheelsetReport::default(); WHEELSETS],
             substep: 0.0,
+            rail_inputs: std::array::from_fn(|k| [[0.0, 0.0, 0.0, default_inputs()[k].x]; 2]),
+            surface: [[SurfaceState::default(); 2]; WHEELSETS],
             running: None,
             work: Workspace::default(),
         })
@@ -191,6 +198,11 @@ impl CoSimulation for SlabTrackFmu {
             Role::Wheel(k, w, q) => Ok(self.wheel(k, w, q)),
             Role::Energy(e) => Ok(self.energy(e)),
             Role::Substep => Ok(self.substep),
+            Role::RailInput(k, w, c) => Ok(self.rail_inputs[k][w][c]),
+            Role::Surface(k, w, c) => {
+                let s = &self.surface[k][w];
+                Ok([s.position[0], s.position[1], s.velocity[0], s.velocity[1], s.slope[0], s.slope[1]][c])
+            }
             Role::Integer(_) | Role::PreloadCache => Err(Self::not(vr, "a Real")),
         }
     }
@@ -206,6 +218,10 @@ impl CoSimulation for SlabTrackFmu {
                 let mut v = self.inputs[k].values();
                 v[c] = value;
                 self.inputs[k] = WheelsetKinematics::from_values(v);
+                Ok(())
+            }
+            Role::RailInput(k, w, c) => {
+                self.rail_inputs[k][w][c] = value;
                 Ok(())
             }
             _ => Err(Self::not(vr, "a settable Real")),
@@ -273,15 +289,54 @@ impl CoSimulation for SlabTrackFmu {
         let inputs = self.inputs;
         let running = self.running.as_mut().ok_or_else(|| error("not initialised"))?;
         let track = shared.model.track();
-        let mut contact = IntervalContact::new(&shared.coupling, track, &inputs, t, h).map_err(error)?;
         let work = &mut self.work;
-        let done = shared
-            .pool
-            .install(|| shared.model.advance(&mut running.state, work, h, |m, f| contact.add_loads(track, m, f)))
-            .map_err(error)?;
-        let reports = contact.finish().map_err(error)?;
-        for (k, r) in reports.into_iter().enumerate() {
-            self.reports[k] = r;
+        let state = &mut running.state;
+        // Where each wheel is at the end of the step, for the rail-surface outputs.
+        let mut ends = [[0.0; 2]; WHEELSETS];
+        let done = if self.params.coupling == 1 {
+            let loads: Vec<WheelLoad> = (0..WHEELSETS)
+                .flat_map(|k| {
+                    let (r, vx) = (&self.rail_inputs[k], inputs[k].vx);
+                    (0..2).map(move |w| WheelLoad { rail: w, x: r[w][3], vx, force: [r[w][0], r[w][1], r[w][2]] })
+                })
+                .collect();
+            rail_state::check_loads(track, &loads, t, h).map_err(error)?;
+            for (i, l) in loads.iter().enumerate() {
+                ends[i / 2][i % 2] = l.x + l.vx * h;
+            }
+            let done = shared
+                .pool
+                .install(|| shared.model.advance(state, work, h, |m, f| rail_state::add_loads(track, &loads, t, m, f)))
+                .map_err(error)?;
+            self.reports = [WheelsetReport::default(); WHEELSETS];
+            done
+        } else {
+            let mut contact = IntervalContact::new(&shared.coupling, track, &inputs, t, h).map_err(error)?;
+            let done = shared
+                .pool
+                .install(|| shared.model.advance(state, work, h, |m, f| contact.add_loads(track, m, f)))
+                .map_err(error)?;
+            let reports = contact.finish().map_err(error)?;
+            for (k, r) in reports.into_iter().enumerate() {
+                self.reports[k] = r;
+                let end = inputs[k].extrapolated(h);
+                ends[k] = [shared.coupling.contact_x(&end, 0), shared.coupling.contact_x(&end, 1)];
+            }
+            done
+        };
+        for (k, end) in ends.iter().enumerate() {
+            for (w, &x) in end.iter().enumerate() {
+                // A wheel that ran off the rails during the step was refused before it; at the end it is on them.
+                self.surface[k][w] = rail_state::surface_state(
+                    track,
+                    &shared.coupling.surface,
+                    w,
+                    x,
+                    state.displacement(),
+                    state.velocity(),
+                )
+                .map_err(error)?;
+            }
         }
         self.substep = done.dt;
         Ok(())

@@ -80,6 +80,9 @@ fmi2_export::parameter_table! {
         threads: i32 = 0;
         /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
         tread: i32 = 0;
+        /// Coupling: 0 the wheel–rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state
+        /// (wheel forces and positions in, rail surface out: for a vehicle with its own contact law).
+        coupling: i32 = 0;
         /// Preload cache directory (empty: no cache), [`crate::cache`].
         preload_cache: String = String::new();
     }
@@ -122,6 +125,15 @@ pub const INTEGERS: &[IntegerSpec] = &[
         doc: "Worker threads of the explicit step (0: one per core)",
         get: |p| p.threads,
         set: |p, v| p.threads = v,
+    },
+    IntegerSpec {
+        name: "coupling",
+        range: (0, 1),
+        doc: "Coupling: 0 the wheel-rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state \
+(wheel contact forces and positions in, rail surface position, velocity and slope out: for a vehicle with its own \
+contact law)",
+        get: |p| p.coupling,
+        set: |p, v| p.coupling = v,
     },
     IntegerSpec {
         name: "contact.tread",

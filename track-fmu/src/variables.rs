@@ -84,7 +84,29 @@ pub enum Role {
     Substep,
     /// `preload.cache` (String).
     PreloadCache,
+    /// Rail-state input `c` (force x, y, z; contact x) of wheel `w` of wheelset `k`.
+    RailInput(usize, usize, usize),
+    /// Rail-surface output `c` ([`SURFACE`]) under wheel `w` of wheelset `k`.
+    Surface(usize, usize, usize),
 }
+
+/// The rail-surface outputs: (suffix, unit, description).
+pub const SURFACE: [(&str, &str, &str); 6] = [
+    ("surface_y", "m", "lateral position of the rail surface (rail displacement plus irregularity)"),
+    ("surface_z", "m", "vertical position of the rail surface (rail displacement plus irregularity)"),
+    ("surface_vy", "m/s", "lateral velocity of the rail"),
+    ("surface_vz", "m/s", "vertical velocity of the rail"),
+    ("surface_slope_y", "1", "lateral slope of the rail surface along x"),
+    ("surface_slope_z", "1", "vertical slope of the rail surface along x"),
+];
+
+/// The rail-state inputs per wheel: (suffix, unit, description).
+const RAIL_INPUTS: [(&str, &str, &str); 4] = [
+    ("force_x", "N", "longitudinal force of the rail on the wheel"),
+    ("force_y", "N", "lateral force of the rail on the wheel"),
+    ("force_z", "N", "vertical force of the rail on the wheel (+ up: the wheel load)"),
+    ("contact_x", "m", "position of the wheel's contact point along the track"),
+];
 
 /// The table and the roles, index-aligned.
 pub struct Interface {
@@ -139,7 +161,33 @@ on, and reused by the next run with the same track (empty: no cache)",
             roles.push(Role::Input(k, c));
         }
     }
+    for (k, start) in starts.iter().enumerate() {
+        for (w, side) in ["left", "right"].iter().enumerate() {
+            for (c, (name, unit, what)) in RAIL_INPUTS.iter().enumerate() {
+                let value = if c == 3 { start.x } else { 0.0 };
+                vars.push(
+                    Variable::real_input(
+                        format!("wheelset{}.{side}.{name}", k + 1),
+                        unit,
+                        format!("Rail-state coupling (coupling = 1) only: {what}, {side} wheel of wheelset {}; held over the step, the position moved on with wheelset{}.vx", k + 1, k + 1),
+                    )
+                    .with_start(value),
+                );
+                roles.push(Role::RailInput(k, w, c));
+            }
+        }
+    }
     for k in 0..WHEELSETS {
+        for (w, side) in ["left", "right"].iter().enumerate() {
+            for (c, (name, unit, what)) in SURFACE.iter().enumerate() {
+                vars.push(Variable::real_output(
+                    format!("wheelset{}.{side}.{name}", k + 1),
+                    unit,
+                    format!("Under the {side} wheel of wheelset {} at the end of the step: {what}", k + 1),
+                ));
+                roles.push(Role::Surface(k, w, c));
+            }
+        }
         for (c, (name, unit, what)) in WRENCH.iter().enumerate() {
             vars.push(Variable::real_output(
                 format!("wheelset{}.{name}", k + 1),

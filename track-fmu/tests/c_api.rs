@@ -219,3 +219,38 @@ fn a_preload_cache_hit_runs_bitwise_as_the_cold_start() {
     assert_eq!(files, 2, "one file per parameter set");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Rail-state coupling (`coupling = 1`): the vehicle's wheel forces (78.48 kN up on each wheel, moving at 300 km/h)
+/// bend the rails under them by the order of a beam on the fasteners' foundation (Pβ/2k ≈ 0.8 mm); the surface
+/// outputs follow the wheels; no wrench is computed; a wheel off the rails is refused by name.
+#[test]
+fn the_rail_state_coupling_applies_wheel_forces_and_returns_the_rail_surface() {
+    let d = Driver::<SlabTrackFmu>::instantiate("rail state").unwrap();
+    short_track(&d).unwrap();
+    d.set(vr("coupling"), &Value::Integer(1)).unwrap();
+    d.initialise(0.0).unwrap();
+    let h = 1e-4;
+    let x0: Vec<f64> = (1..=4).map(|k| real(&d, &format!("wheelset{k}.x"))).collect();
+    for n in 0..300 {
+        let t = n as f64 * h;
+        for k in 1..=4 {
+            for side in ["left", "right"] {
+                d.set(vr(&format!("wheelset{k}.{side}.force_z")), &Value::Real(78_480.0)).unwrap();
+                d.set(vr(&format!("wheelset{k}.{side}.contact_x")), &Value::Real(x0[k - 1] + 83.33 * t)).unwrap();
+            }
+        }
+        d.step(t, h).unwrap();
+    }
+    for k in 1..=4 {
+        for side in ["left", "right"] {
+            let z = real(&d, &format!("wheelset{k}.{side}.surface_z"));
+            assert!(z < -3e-4 && z > -3e-3, "wheelset {k} {side}: rail surface at {z} m");
+            assert!(real(&d, &format!("wheelset{k}.{side}.surface_slope_z")).abs() < 0.01);
+        }
+        assert_eq!(real(&d, &format!("wheelset{k}.Fz")), 0.0, "no contact is evaluated in the track");
+    }
+    assert!(real(&d, "energy.external_work") > 0.0);
+    d.set(vr("wheelset2.right.contact_x"), &Value::Real(-5.0)).unwrap();
+    let e = d.step(300.0 * h, h).unwrap_err();
+    assert!(e.contains("wheelset 2") && e.contains("outside the rails"), "{e}");
+}

@@ -83,6 +83,11 @@ impl<G: ContactGeometry> WheelRail<G> {
         self.nominal_radius
     }
 
+    /// Where wheel `side` (0 left, 1 right) of a wheelset with kinematics `k` touches its rail: x_c = x − y_c0·ψ.
+    pub fn contact_x(&self, k: &WheelsetKinematics, side: usize) -> f64 {
+        k.x - self.contact.geometry.wheel(SIDES[side].0, 0.0).point.lateral_offset * k.yaw
+    }
+
     /// One wheel at kinematics `k` on the state `m`: (rail, x_c, force on the wheel, wrench contribution, report).
     #[inline]
     fn wheel(

@@ -13,9 +13,10 @@
 //! from the parameters on the next step.
 
 use crate::params::{INTEGERS, SPECS, TrackFmuParams};
-use crate::variables::{Energy, Role, WHEELSETS, WheelQuantity, default_inputs, interface};
+use crate::variables::{Energy, Probe, Role, WHEELSETS, WheelQuantity, default_inputs, interface};
 use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInfo, Variable};
 use std::sync::Arc;
+use track_solver::track::paper_probes::{PaperProbes, PressurePeak};
 use track_solver::track::run::{RunControls, Workspace};
 use track_solver::track::{SlabTrack, TrackModel, TrackState};
 use track_solver::wheels::rail_state::{self, SurfaceState, WheelLoad};
@@ -43,6 +44,7 @@ fn error(e: impl std::fmt::Display) -> CallError {
 /// its saved states; never saved.
 pub struct Shared {
     params: TrackFmuParams,
+    probes: PaperProbes,
     model: TrackModel,
     coupling: WheelRail<LinearGeometry>,
     pool: rayon::ThreadPool,
@@ -92,7 +94,8 @@ impl Shared {
         let irregularity = [model.rail_irregularity(0).to_vec(), model.rail_irregularity(1).to_vec()];
         let surface = RailSurface::flat().with_vertical(rail_x, &irregularity).map_err(error)?;
         let coupling = WheelRail::new(contact, surface);
-        Ok((Self { params: params.clone(), model, coupling, pool }, state))
+        let probes = PaperProbes::new(model.track(), params.heave_crest, state.displacement());
+        Ok((Self { params: params.clone(), probes, model, coupling, pool }, state))
     }
 }
 
@@ -104,6 +107,27 @@ pub struct Running {
     shared: Option<Arc<Shared>>,
     /// Everything that evolves.
     state: TrackState,
+    /// Position A's vertical displacement at the start of running [m].
+    a_start: f64,
+    /// The probe outputs at the end of the last step, in [`Probe`] order.
+    probes: [f64; 9],
+}
+
+/// The probe outputs of `state` after a step whose Position B peak was `peak` and Position A mean acceleration
+/// `a_mean`, in [`Probe`] order.
+fn probe_values(shared: &Shared, state: &TrackState, a_start: f64, a_mean: f64, peak: &PressurePeak) -> [f64; 9] {
+    let (p, u) = (&shared.probes, state.displacement());
+    let mut out = [0.0; 9];
+    out[Probe::AZ as usize] = p.a_displacement(u);
+    out[Probe::AZRunning as usize] = p.a_displacement(u) - a_start;
+    out[Probe::AAz as usize] = state.acceleration().get(3 * p.a_node + 2).copied().unwrap_or(0.0);
+    out[Probe::AAzStep as usize] = a_mean;
+    out[Probe::BPressure as usize] = peak.elastic;
+    out[Probe::BPressureDamped as usize] = peak.damped;
+    out[Probe::BX as usize] = peak.x;
+    out[Probe::BTime as usize] = peak.time;
+    out[Probe::BDeepest as usize] = p.deepest_pressure(shared.model.track(), u);
+    out
 }
 
 /// The FMU instance's model.
@@ -144,6 +168,10 @@ impl SlabTrackFmu {
             WheelQuantity::RailZ => r.rail_displacement,
             WheelQuantity::InContact => f64::from(u8::from(r.in_contact)),
         }
+    }
+
+    fn probe(&self, p: Probe) -> f64 {
+        self.running.as_ref().map_or(0.0, |r| r.probes[p as usize])
     }
 
     fn not(vr: u32, what: &str) -> CallError {
@@ -203,6 +231,7 @@ impl CoSimulation for SlabTrackFmu {
                 let s = &self.surface[k][w];
                 Ok([s.position[0], s.position[1], s.velocity[0], s.velocity[1], s.slope[0], s.slope[1]][c])
             }
+            Role::Probe(p) => Ok(self.probe(p)),
             Role::Integer(_) | Role::PreloadCache => Err(Self::not(vr, "a Real")),
         }
     }
@@ -279,7 +308,9 @@ impl CoSimulation for SlabTrackFmu {
             shared.model.track().masses_len(),
             shared.model.max_substep()
         );
-        self.running = Some(Running { shared: Some(Arc::new(shared)), state });
+        let a_start = shared.probes.a_displacement(state.displacement());
+        let probes = probe_values(&shared, &state, a_start, 0.0, &PressurePeak::default());
+        self.running = Some(Running { shared: Some(Arc::new(shared)), state, a_start, probes });
         self.reports = [WheelsetReport::default(); WHEELSETS];
         Ok(())
     }
@@ -291,6 +322,9 @@ impl CoSimulation for SlabTrackFmu {
         let track = shared.model.track();
         let work = &mut self.work;
         let state = &mut running.state;
+        let probes = &shared.probes;
+        let mut peak = PressurePeak::default();
+        let a_before = probes.a_velocity(state.velocity());
         // Where each wheel is at the end of the step, for the rail-surface outputs.
         let mut ends = [[0.0; 2]; WHEELSETS];
         let done = if self.params.coupling == 1 {
@@ -306,7 +340,12 @@ impl CoSimulation for SlabTrackFmu {
             }
             let done = shared
                 .pool
-                .install(|| shared.model.advance(state, work, h, |m, f| rail_state::add_loads(track, &loads, t, m, f)))
+                .install(|| {
+                    shared.model.advance(state, work, h, |m, f| {
+                        probes.sample(track, m, &mut peak);
+                        rail_state::add_loads(track, &loads, t, m, f)
+                    })
+                })
                 .map_err(error)?;
             self.reports = [WheelsetReport::default(); WHEELSETS];
             done
@@ -314,7 +353,12 @@ impl CoSimulation for SlabTrackFmu {
             let mut contact = IntervalContact::new(&shared.coupling, track, &inputs, t, h).map_err(error)?;
             let done = shared
                 .pool
-                .install(|| shared.model.advance(state, work, h, |m, f| contact.add_loads(track, m, f)))
+                .install(|| {
+                    shared.model.advance(state, work, h, |m, f| {
+                        probes.sample(track, m, &mut peak);
+                        contact.add_loads(track, m, f)
+                    })
+                })
                 .map_err(error)?;
             let reports = contact.finish().map_err(error)?;
             for (k, r) in reports.into_iter().enumerate() {
@@ -338,6 +382,8 @@ impl CoSimulation for SlabTrackFmu {
                 .map_err(error)?;
             }
         }
+        let a_mean = (probes.a_velocity(state.velocity()) - a_before) / h;
+        running.probes = probe_values(&shared, state, running.a_start, a_mean, &peak);
         self.substep = done.dt;
         Ok(())
     }

@@ -52,6 +52,30 @@ pub enum WheelQuantity {
     InContact,
 }
 
+/// The paper's probes ([`track_solver::track::paper_probes`]); the discriminant indexes the saved probe values.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(usize)]
+pub enum Probe {
+    /// Position A vertical displacement, total.
+    AZ,
+    /// Position A vertical displacement relative to the start of running.
+    AZRunning,
+    /// Position A vertical acceleration of the last substep.
+    AAz,
+    /// Position A vertical acceleration averaged over the step.
+    AAzStep,
+    /// Largest elastic pressure over the zone and the step.
+    BPressure,
+    /// The same with the dashpot term.
+    BPressureDamped,
+    /// Where the largest elastic pressure occurred.
+    BX,
+    /// When.
+    BTime,
+    /// The deepest-gap node's pressure at the end of the step.
+    BDeepest,
+}
+
 /// An energy of the track's account.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Energy {
@@ -84,6 +108,8 @@ pub enum Role {
     Substep,
     /// `preload.cache` (String).
     PreloadCache,
+    /// A probe of the paper (Positions A and B).
+    Probe(Probe),
     /// Rail-state input `c` (force x, y, z; contact x) of wheel `w` of wheelset `k`.
     RailInput(usize, usize, usize),
     /// Rail-surface output `c` ([`SURFACE`]) under wheel `w` of wheelset `k`.
@@ -260,6 +286,60 @@ on, and reused by the next run with the same track (empty: no cache)",
     ] {
         vars.push(Variable::real_output(name, "J", what));
         roles.push(Role::Energy(e));
+    }
+    for (name, unit, what, p) in [
+        (
+            "positionA.z",
+            "m",
+            "Position A (slab end over the plate end nearest the heave crest, paper Figure 7): vertical displacement from the undeformed mesh, end of step",
+            Probe::AZ,
+        ),
+        (
+            "positionA.z_running",
+            "m",
+            "Position A vertical displacement relative to the start of running (t = start time), end of step",
+            Probe::AZRunning,
+        ),
+        (
+            "positionA.az",
+            "m/s2",
+            "Position A vertical acceleration of the step's last substep (unfiltered)",
+            Probe::AAz,
+        ),
+        (
+            "positionA.az_step",
+            "m/s2",
+            "Position A vertical acceleration averaged over the step: velocity change / h",
+            Probe::AAzStep,
+        ),
+        (
+            "positionB.pressure",
+            "Pa",
+            "Position B: largest plate-subgrade contact pressure k_s*<-gap> over every support node with a start gap (the contact-loss zone) and over the step's substeps",
+            Probe::BPressure,
+        ),
+        (
+            "positionB.pressure_damped",
+            "Pa",
+            "Position B: the same with the subgrade dashpot term",
+            Probe::BPressureDamped,
+        ),
+        (
+            "positionB.x",
+            "m",
+            "Position B: where along the track the largest elastic pressure of the step occurred (0: the zone stayed open)",
+            Probe::BX,
+        ),
+        ("positionB.time", "s", "Position B: when in the step it occurred", Probe::BTime),
+        (
+            "positionB.deepest_pressure",
+            "Pa",
+            "Contact pressure at the support node with the deepest start gap, end of step",
+            Probe::BDeepest,
+        ),
+    ] {
+        vars.push(Variable::real_output(name, unit, what));
+        roles.push(Role::Probe(p));
     }
     vars.push(Variable::real_output("track.substep", "s", "The explicit substep of the last communication step"));
     roles.push(Role::Substep);

@@ -254,3 +254,41 @@ fn the_rail_state_coupling_applies_wheel_forces_and_returns_the_rail_surface() {
     let e = d.step(300.0 * h, h).unwrap_err();
     assert!(e.contains("wheelset 2") && e.contains("outside the rails"), "{e}");
 }
+
+/// The paper's probes on Model-C (5 m / 10 mm heave on the short track, wheels rolling over it): Position A relative
+/// to the start of running is zero at t = 0 and its total is the preloaded upturn plus that; Position B's largest
+/// pressure is found over the contact-loss zone at a substep of the step, where the heave is, the dashpot term only
+/// adding to it.
+#[test]
+fn the_paper_probes_read_positions_a_and_b_at_every_substep() {
+    let d = Driver::<SlabTrackFmu>::instantiate("probes").unwrap();
+    short_track(&d).unwrap();
+    d.set(vr("variant"), &Value::Integer(3)).unwrap();
+    d.initialise(0.0).unwrap();
+    assert_eq!(real(&d, "positionA.z_running"), 0.0);
+    let upturn = real(&d, "positionA.z");
+    let crest = 2.0 * 11.34 + 2.8;
+    let h = 1e-4;
+    let mut largest: f64 = 0.0;
+    for n in 0..300 {
+        let t = n as f64 * h;
+        drive(&d, t, h).unwrap();
+        let (p, damped, x, when) = (
+            real(&d, "positionB.pressure"),
+            real(&d, "positionB.pressure_damped"),
+            real(&d, "positionB.x"),
+            real(&d, "positionB.time"),
+        );
+        assert!(p >= 0.0 && damped >= p, "step {n}: {p} / {damped} Pa");
+        if p > 0.0 {
+            assert!((x - crest).abs() <= 5.0, "step {n}: the largest pressure at x = {x} m, outside the heave");
+            assert!(when >= t - 1e-12 && when < t + h, "step {n}: at t = {when} s, outside the step");
+        }
+        largest = largest.max(p);
+        assert!(real(&d, "positionA.az_step").is_finite() && real(&d, "positionA.az").is_finite());
+    }
+    let (z, running) = (real(&d, "positionA.z"), real(&d, "positionA.z_running"));
+    println!("Position A: upturn {upturn:e} m, now {z:e} m; Position B: largest pressure {largest:.0} Pa");
+    assert!(upturn > 0.0, "the preload lifts the slab end over the heave");
+    assert!((z - (upturn + running)).abs() < 1e-15);
+}

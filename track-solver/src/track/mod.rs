@@ -9,6 +9,7 @@
 //! - [`contacts`]: the interface passes, plate by plate in parallel (`contact_step`: the per-contact laws, and all
 //!   three in one pass for the explicit step; `unit_step`: that pass and the concrete in one parallel region);
 //! - [`preload`]: the frost-heave preload, explicit and implicit ([`statics`]), with [`predictor`] for fine meshes;
+//! - [`paper_probes`]: Positions A and B sampled at every substep;
 //! - [`variants`]: the paper's no-frost case and Models A, B, C from the preload;
 //! - [`run`]: the one public way to run a track — an immutable model, a saved state and a workspace apart, advanced
 //!   over communication intervals.
@@ -19,6 +20,7 @@ pub mod forces;
 pub mod layout;
 mod low_rank;
 pub mod model;
+pub mod paper_probes;
 pub mod params;
 pub mod predictor;
 pub mod preload;

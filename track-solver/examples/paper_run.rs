@@ -24,7 +24,9 @@ use std::time::Instant;
 use track_solver::integrator::{Checks, ExplicitState, Structure, stable_step};
 use track_solver::rail::RailLoad;
 use track_solver::track::preload::{self, ExplicitControls};
-use track_solver::track::{SlabTrack, TrackParameters, variants};
+use track_solver::track::run::{RunControls, Workspace};
+use track_solver::track::variants::Variant;
+use track_solver::track::{SlabTrack, TrackModel, TrackParameters, variants};
 use wheel_rail::heave::CosineHeave;
 
 /// Static wheel load of the CRH3 (64 t on 8 wheels) [N] (railway-data.md §2).
@@ -105,7 +107,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let preload_start = Instant::now();
     let controls = ExplicitControls::default();
     // (state, the start phase's row label, its steps, kinetic/stored and out-of-balance/load at its end)
-    let (mut state, start_phase, start_steps, (kinetic_ratio, residual_ratio)) = if model_b {
+    let (state, start_phase, start_steps, (kinetic_ratio, residual_ratio)) = if model_b {
         let states = variants::variants(&mut track, &heave, 2, 1e-6)?;
         let b = &states[2];
         b.apply_surface(&mut track);
@@ -149,13 +151,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let steps = (run_time / state.dt).ceil() as u64;
     let record_every = ((0.5e-3 / state.dt).round() as u64).max(1);
     let checks = Checks { check_interval: record_every, blow_up_factor: 1e6 };
+    // The moving-load phase runs through the facade, one record interval per call: record_every substeps of
+    // (record_every·Δt resolved to the picosecond)/record_every, the preload's Δt to within 1e-9.
+    let dt = state.dt;
+    let variant = if model_b { Variant::ModelB } else { Variant::ModelC };
+    let (model, mut run) =
+        TrackModel::continuing(track, variant, state, RunControls { safety: controls.safety, checks })?;
+    let track = model.track();
+    let mut work = Workspace::default();
     let mut rows: Vec<[f64; 11]> = Vec::new();
     // Position A's velocity u̇_{n−½} at the start and at every record, for its accelerations averaged over the last
     // record interval and over the last ten: (u̇ now − u̇ then)/(t now − t then) is exactly the mean of the steps'
     // accelerations in between — what an accelerometer read through a moving-average (box) filter of that length
     // reports, where the instantaneous nodal acceleration also carries the clapping's content up to the mesh's
     // highest frequencies.
-    let mut a_velocity = vec![(t0, state.velocity[3 * a_node + 2])];
+    let mut a_velocity = vec![(t0, run.velocity()[3 * a_node + 2])];
     let averaged = |history: &[(f64, f64)], intervals: usize| match history.len().checked_sub(intervals + 1) {
         Some(then) => {
             let ((t1, v1), (t2, v2)) = (history[then], history[history.len() - 1]);
@@ -165,14 +175,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     // The preload's heave does work through the rising ground that is not external work, so the balance is taken
     // over the moving-load phase: (change of the balance) / (external work in the phase).
-    let (balance0, work0) = (state.energy.balance(), state.energy.external_work);
+    let (balance0, work0) = (run.energy().balance(), run.energy().external_work);
     let run_start = Instant::now();
     let mut failure = None;
     let mut taken = 0;
     while taken < steps {
         let k = record_every.min(steps - taken);
         // Gravity is the preloaded state's steady load; the closure adds the wheel loads.
-        let result = state.advance(&track, k, checks, |t, f| {
+        let result = model.advance(&mut run, &mut work, k as f64 * dt, |m, f| {
+            let t = m.time;
             let s = ((t - t0) / RAMP).clamp(0.0, 1.0);
             let weight = s * s * (3.0 - 2.0 * s);
             let lead = START + SPEED * (t - t0);
@@ -195,21 +206,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             break;
         }
         taken += k;
-        let t = state.time() - t0;
+        let t = run.time() - t0;
         let lead = START + SPEED * t;
-        let rail = track.rail_point(0, lead, &state.displacement, &state.velocity)?;
-        let pressure = b_support.map_or(f64::NAN, |i| track.contact_pressure(&state.displacement, i));
-        let e = state.energy;
-        a_velocity.push((state.time(), state.velocity[3 * a_node + 2]));
+        let rail = track.rail_point(0, lead, run.displacement(), run.velocity())?;
+        let pressure = b_support.map_or(f64::NAN, |i| track.contact_pressure(run.displacement(), i));
+        let e = run.energy();
+        a_velocity.push((run.time(), run.velocity()[3 * a_node + 2]));
         rows.push([
             t,
-            state.displacement[3 * a_node + 2],
-            state.acceleration[3 * a_node + 2],
+            run.displacement()[3 * a_node + 2],
+            run.acceleration()[3 * a_node + 2],
             pressure,
             rail.displacement[2],
             (e.balance() - balance0) / (e.external_work - work0).abs().max(f64::MIN_POSITIVE),
-            track.isolation_gap_of(&state.displacement, a_pair),
-            track.support_gap_of(&state.displacement, a_support),
+            track.isolation_gap_of(run.displacement(), a_pair),
+            track.support_gap_of(run.displacement(), a_support),
             e.hourglass / (e.strain + e.hourglass).max(f64::MIN_POSITIVE),
             averaged(&a_velocity, 1),
             averaged(&a_velocity, AVERAGE_INTERVALS),
@@ -271,7 +282,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     // NaN (the averages' first rows) is skipped: f64::min and max return the other operand.
     let range = |c: usize| col(c).iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
-    let simulated = state.time();
+    let simulated = run.time();
     let mut md = String::new();
     writeln!(
         md,
@@ -289,11 +300,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     writeln!(md, "| phase | simulated [s] | steps | wall clock [s] |\n|---|---|---|---|")?;
     writeln!(md, "| {start_phase} | {preload_time:.4} | {start_steps} | {t_preload:.1} |")?;
     writeln!(md, "| moving loads | {:.4} | {taken} | {t_run:.1} |", simulated - preload_time)?;
-    writeln!(md, "| total (incl. building) | {simulated:.4} | {} | {total:.1} |\n", state.step)?;
+    writeln!(md, "| total (incl. building) | {simulated:.4} | {} | {total:.1} |\n", run.substeps())?;
     writeln!(
         md,
         "Δt = {:.4e} s (0.9 × the stable step), 2 threads; {:.1} µs per step, {:.1} ns per hex8 element-cycle in the moving-load phase.\n",
-        state.dt,
+        dt,
         t_run / taken.max(1) as f64 * 1e6,
         t_run / (taken.max(1) as f64 * hex as f64) * 1e9
     )?;
@@ -330,7 +341,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         w_lo * 1e3,
         w_hi * 1e3
     )?;
-    let interval = record_every as f64 * state.dt;
+    let interval = record_every as f64 * dt;
     writeln!(
         md,
         "Position A acceleration averaged over {:.2} ms (the record interval): {avg1_lo:.2} to {avg1_hi:.2} m/s²; over {:.1} ms: {avg10_lo:.2} to {avg10_hi:.2} m/s² (the mean of the steps' accelerations in each window, from the velocity: what a box-filtered accelerometer reads; the paper does not state how its accelerations were sampled or filtered).\n",

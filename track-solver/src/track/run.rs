@@ -172,6 +172,46 @@ impl TrackModel {
         Ok((model, TrackState { explicit, clock: Clock::at(start_time), dofs: n }))
     }
 
+    /// The model of `track` in the state an explicit run left it — the explicit preload ([`preload::explicit`]) or
+    /// the settling ([`preload::settle`]) — continuing that run: its displacements, velocities, friction history,
+    /// energy account and time (the clock starts there). The track's surface is the variant's (Model-C's heave, or
+    /// Model-B's voids); `variant` names it and `rail_irregularity` holds Model-A's imported geometry (none: zeros).
+    /// The state's own steady load, if any, is dropped: the model's gravity takes its place.
+    pub fn continuing(
+        track: SlabTrack,
+        variant: Variant,
+        mut explicit: ExplicitState,
+        controls: RunControls,
+    ) -> Result<(Self, TrackState), TrackError> {
+        let n = track.dofs();
+        if explicit.displacement.len() != n || explicit.velocity.len() != n {
+            return Err(TrackError::InvalidParameter {
+                name: "explicit state size (degrees of freedom)",
+                value: explicit.displacement.len() as f64,
+                range: "the track's number of degrees of freedom",
+            });
+        }
+        if !(controls.safety.is_finite() && controls.safety > 0.0 && controls.safety < 1.0) {
+            return Err(TrackError::InvalidParameter {
+                name: "substep safety factor",
+                value: controls.safety,
+                range: "(0, 1)",
+            });
+        }
+        explicit.steady_load = Vec::new();
+        let start = explicit.time();
+        let model = Self {
+            variant,
+            rail_irregularity: std::array::from_fn(|r| vec![0.0; track.rails[r].nodes()]),
+            gravity: track.gravity_loads(),
+            setup: Setup::of(&track)?,
+            stable_step: stable_step(&track),
+            controls,
+            track,
+        };
+        Ok((model, TrackState { explicit, clock: Clock::at(start), dofs: n }))
+    }
+
     /// Build the track of `parameters` and bring it into the start state of `variant` under `heave` (required for
     /// Models A, B and C, ignored for no frost): the one way to a runnable track. No frost: the gravity equilibrium by a static solve. Models A, B, C:
     /// the implicit preload in two heave increments to 1e-6 of the largest load ([`super::variants::variants`]), and

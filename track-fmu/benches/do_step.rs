@@ -3,7 +3,8 @@
 //! same interval with the same contact evaluation ([`TrackModel::advance`] with [`IntervalContact`]): what the FMU
 //! adds. Also measured in interleaved pairs (one FMU step, then one facade step, alternating which goes first), so both
 //! see the machine in the same state; `pairs.txt` beside criterion's results holds the pairs for
-//! `cargo xtask bench-report`.
+//! `cargo xtask bench-report`. Once per run also: the preload cache's cold and warm initialisation on the paper-class
+//! mesh and the serialised state's size per degree of freedom (`cache.txt`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi2_export::testing::{Driver, Value};
@@ -87,7 +88,45 @@ impl Fmu {
     }
 }
 
+/// Seconds of `fmi2ExitInitializationMode` for `params` with a preload cache in `dir`.
+fn initialisation_seconds(variant: i32, mesh: i32, dir: &std::path::Path) -> f64 {
+    let d = Driver::<SlabTrackFmu>::instantiate("cache bench").unwrap();
+    let vr = |n: &str| value_reference(n).unwrap();
+    d.set(vr("variant"), &Value::Integer(variant)).unwrap();
+    d.set(vr("mesh"), &Value::Integer(mesh)).unwrap();
+    d.set(vr("threads"), &Value::Integer(THREADS as i32)).unwrap();
+    d.set_string(vr("preload.cache"), dir.to_str().unwrap()).unwrap();
+    let start = Instant::now();
+    d.initialise(0.0).unwrap();
+    start.elapsed().as_secs_f64()
+}
+
+/// The preload cache on the paper-class mesh (Model-C, the default 5 m / 10 mm heave): a cold start that preloads and
+/// writes the cache, then a start that reads it; and the serialised FMU state's size per degree of freedom on both
+/// meshes. Written to `cache.txt` beside criterion's results.
+fn cache_and_state_size() {
+    let dir = std::env::temp_dir().join(format!("slabtrack-bench-cache-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let cold = initialisation_seconds(3, 1, &dir);
+    let warm = initialisation_seconds(3, 1, &dir);
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut sizes = Vec::new();
+    for mesh in [0, 1] {
+        let d = Driver::<SlabTrackFmu>::instantiate("size").unwrap();
+        d.set(value_reference("mesh").unwrap(), &Value::Integer(mesh)).unwrap();
+        d.initialise(0.0).unwrap();
+        let bytes = d.serialize_state(&d.get_state().unwrap()).unwrap().len();
+        let p = TrackFmuParams { mesh, ..Default::default() };
+        let dofs = track_solver::track::SlabTrack::new(&p.track()).unwrap().masses_len();
+        sizes.push(format!("{mesh} {bytes} {dofs}"));
+    }
+    let out = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/criterion/track_fmu/cache");
+    let _ = std::fs::create_dir_all(&out);
+    let _ = std::fs::write(out.join("cache.txt"), format!("{cold} {warm}\n{}\n", sizes.join("\n")));
+}
+
 fn bench(c: &mut Criterion) {
+    cache_and_state_size();
     let mut fmu = Fmu::new();
     let mut facade = Facade::new();
     let mut g = c.benchmark_group("track_fmu");

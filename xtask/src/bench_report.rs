@@ -248,6 +248,55 @@ quartiles {:+.1}% to {:+.1}%; target ≤ +3%). At the pairs' median FMU step ({:
     ))
 }
 
+/// The preload cache and the state size (`cache.txt`: cold and warm initialisation seconds on the paper-class mesh,
+/// then per mesh "mesh bytes dofs").
+fn cache_line(path: &Path) -> Option<String> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let mut lines = text.lines();
+    let mut first = lines.next()?.split_whitespace().map(|x| x.parse::<f64>().ok());
+    let (cold, warm) = (first.next()??, first.next()??);
+    let sizes: Vec<String> = lines
+        .filter_map(|l| {
+            let v: Vec<f64> = l.split_whitespace().filter_map(|x| x.parse().ok()).collect();
+            let name = if v.first()? == &0.0 { "coarse" } else { "paper-class" };
+            Some(format!(
+                "{name} {:.1} MB for {:.0} degrees of freedom, {:.1} B each",
+                v.get(1)? / 1e6,
+                v.get(2)?,
+                v.get(1)? / v.get(2)?
+            ))
+        })
+        .collect();
+    Some(format!(
+        "\nTrack FMU preload cache, paper-class mesh, Model-C 5 m / 10 mm (`track_fmu/cache`): initialisation {cold:.1} s cold \
+(preload and write), {warm:.2} s from the cache, {:.0}× faster. Serialised FMU state: {}.\n",
+        cold / warm,
+        sizes.join("; ")
+    ))
+}
+
+/// A duration given in ns, in the unit that reads best (ns below 10 µs, µs below 1 ms, then ms).
+fn duration(ns: f64) -> String {
+    if ns < 1e4 {
+        format!("{ns:.1} ns")
+    } else if ns < 1e6 {
+        format!("{:.1} µs", ns * 1e-3)
+    } else {
+        format!("{:.2} ms", ns * 1e-6)
+    }
+}
+
+/// A real-time factor: whole numbers from 10 on, two decimals from 1, three below.
+fn factor(x: f64) -> String {
+    if x >= 10.0 {
+        format!("{x:.0}×")
+    } else if x >= 1.0 {
+        format!("{x:.2}×")
+    } else {
+        format!("{x:.3}×")
+    }
+}
+
 /// Write the report.
 pub fn write() -> Result<()> {
     let root = crate::package::root();
@@ -264,8 +313,9 @@ machine's other tenants (targets are judged by the median).\n\n\
     for (id, what, simulated, target) in KNOWN {
         let Ok((median_ns, width)) = read_estimate(&criterion.join(id)) else { continue };
         found += 1;
-        let speed = simulated.map(|s| format!("{:.0}×", s / (median_ns * 1e-9))).unwrap_or_else(|| "–".into());
-        let _ = writeln!(out, "| `{id}` | {what} | {median_ns:.1} ns | {width:.1} ns | {speed} | {target} |");
+        let speed = simulated.map(|s| factor(s / (median_ns * 1e-9))).unwrap_or_else(|| "–".into());
+        let _ =
+            writeln!(out, "| `{id}` | {what} | {} | {} | {speed} | {target} |", duration(median_ns), duration(width));
     }
     let mut per_element = String::from(
         "\n## Explicit solver, per element-cycle\n\n| benchmark | what | median per element-cycle | 95% CI width | fastest sample | bytes per element | target |\n|---|---|---|---|---|---|---|\n",
@@ -312,6 +362,9 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
     }
     if let Some(overhead) = overhead_line(&criterion.join("track_fmu/pairs/pairs.txt")) {
         out.push_str(&overhead);
+    }
+    if let Some(cache) = cache_line(&criterion.join("track_fmu/cache/cache.txt")) {
+        out.push_str(&cache);
     }
     if let Some(pairs) = pairs_line(&criterion.join("track/paper_class_step_pairs/pairs.txt")) {
         per_element.push_str(&pairs);

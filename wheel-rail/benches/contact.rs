@@ -42,10 +42,9 @@ fn bench(c: &mut Criterion) {
                 .map(|r| r.force[2])
         })
     });
-    let pair = ProfilePair::manchester_benchmark(
-        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles"),
-    )
-    .unwrap();
+    let pair =
+        ProfilePair::manchester_benchmark(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles"))
+            .unwrap();
     let tabulated = ContactModel {
         geometry: TabulatedGeometry::new(contact_table(&pair, 0.010, 0.0001).unwrap()).unwrap(),
         hertz: model.hertz,

@@ -144,7 +144,7 @@ mod tests {
         }
         let report = format!(
             "# Equivalent conicity of S1002 on UIC60 1:40\n\nWritten by `UPDATE_DOCS=1 cargo test -p wheel-rail conicity` \
-(wheel-rail/src/conicity.rs) from the Manchester-benchmark profiles in `../shared/data/profiles` (S1002 wheel, UIC60 rail \
+(wheel-rail/src/conicity.rs) from the Manchester-benchmark profiles in `wheel-rail/data/profiles` (S1002 wheel, UIC60 rail \
 already canted 1:40), gauge 1435 mm, back-to-back 1360 mm, wheel radius 0.46 m at the tread datum (70 mm from the flange \
 back); contact table every 0.1 mm of lateral displacement, one contact point per wheel.\n\n{table}"
         );

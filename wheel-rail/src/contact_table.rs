@@ -280,10 +280,8 @@ pub(crate) mod tests {
     use super::*;
 
     pub(crate) fn benchmark_pair() -> ProfilePair {
-        ProfilePair::manchester_benchmark(
-            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles"),
-        )
-        .unwrap()
+        ProfilePair::manchester_benchmark(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles"))
+            .unwrap()
     }
 
     /// S1002 on UIC60 1:40, 1435 mm gauge, 1360 mm back-to-back: symmetric for the centred wheelset, rolling-radius

@@ -213,7 +213,7 @@ mod tests {
     use super::*;
 
     fn shared(name: &str) -> std::path::PathBuf {
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/profiles").join(name)
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles").join(name)
     }
 
     #[test]

@@ -11,7 +11,8 @@ cargo clippy --workspace --all-targets -- -D warnings
 cargo xtask dist
 cargo xtask model-descriptions --check
 cargo test --workspace
-cargo bench --workspace --no-run
+# xtask links both FMU crates, whose exported fmi2* symbols clash under the bench profile's LTO; it has no benches.
+cargo bench --workspace --exclude xtask --no-run
 
 venv="${VENV:-.venv}"
 if [ ! -x "$venv/bin/python" ]; then

@@ -50,6 +50,20 @@ pub struct RunControls {
     pub checks: Checks,
 }
 
+impl RunControls {
+    /// Refuse a safety factor outside (0, 1).
+    fn check(&self) -> Result<(), TrackError> {
+        if !(self.safety.is_finite() && self.safety > 0.0 && self.safety < 1.0) {
+            return Err(TrackError::InvalidParameter {
+                name: "substep safety factor",
+                value: self.safety,
+                range: "(0, 1)",
+            });
+        }
+        Ok(())
+    }
+}
+
 impl Default for RunControls {
     fn default() -> Self {
         Self { safety: 0.9, checks: Checks { check_interval: 100, blow_up_factor: 1e6 } }
@@ -144,13 +158,7 @@ impl TrackModel {
                 });
             }
         }
-        if !(controls.safety.is_finite() && controls.safety > 0.0 && controls.safety < 1.0) {
-            return Err(TrackError::InvalidParameter {
-                name: "substep safety factor",
-                value: controls.safety,
-                range: "(0, 1)",
-            });
-        }
+        controls.check()?;
         if !start_time.is_finite() {
             return Err(TrackError::InvalidParameter { name: "start time [s]", value: start_time, range: "finite" });
         }
@@ -191,13 +199,7 @@ impl TrackModel {
                 range: "the track's number of degrees of freedom",
             });
         }
-        if !(controls.safety.is_finite() && controls.safety > 0.0 && controls.safety < 1.0) {
-            return Err(TrackError::InvalidParameter {
-                name: "substep safety factor",
-                value: controls.safety,
-                range: "(0, 1)",
-            });
-        }
+        controls.check()?;
         explicit.steady_load = Vec::new();
         let start = explicit.time();
         let model = Self {

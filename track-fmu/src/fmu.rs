@@ -13,14 +13,15 @@
 //! from the parameters on the next step.
 
 use crate::params::{INTEGERS, SPECS, TrackFmuParams};
-use crate::variables::{Energy, Probe, Role, WHEELSETS, WheelQuantity, default_inputs, interface};
+use crate::variables::{Energy, Probe, Role, WHEELSETS, default_inputs, interface};
 use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInfo, Variable};
 use std::sync::Arc;
+use track_slot::SlotValues;
 use track_solver::track::paper_probes::{PaperProbes, PressurePeak};
 use track_solver::track::run::{RunControls, Workspace};
 use track_solver::track::{SlabTrack, TrackModel, TrackState};
 use track_solver::wheels::rail_state::{self, SurfaceState, WheelLoad};
-use track_solver::wheels::{IntervalContact, RailSurface, WheelRail, WheelsetKinematics, WheelsetReport};
+use track_solver::wheels::{IntervalContact, RailSurface, WheelRail};
 use wheel_rail::geometry::LinearGeometry;
 
 static INFO: ModelInfo = ModelInfo {
@@ -134,8 +135,7 @@ fn probe_values(shared: &Shared, state: &TrackState, a_start: f64, a_mean: f64, 
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct SlabTrackFmu {
     params: TrackFmuParams,
-    inputs: [WheelsetKinematics; WHEELSETS],
-    reports: [WheelsetReport; WHEELSETS],
+    slot: SlotValues,
     substep: f64,
     /// Rail-state inputs per wheelset and wheel: force x, y, z [N], contact x [m].
     rail_inputs: [[[f64; 4]; 2]; WHEELSETS],
@@ -155,18 +155,6 @@ impl SlabTrackFmu {
             Energy::Stored => a.stored(),
             Energy::ExternalWork => a.external_work,
             Energy::Dissipated => a.dissipated,
-        }
-    }
-
-    fn wheel(&self, k: usize, w: usize, q: WheelQuantity) -> f64 {
-        let r = &self.reports[k].wheels[w];
-        match q {
-            WheelQuantity::Force(c) => r.force[c],
-            WheelQuantity::PeakFz => r.peak_vertical_force,
-            WheelQuantity::Compression => r.compression,
-            WheelQuantity::Creepage(c) => r.creepages[c],
-            WheelQuantity::RailZ => r.rail_displacement,
-            WheelQuantity::InContact => f64::from(u8::from(r.in_contact)),
         }
     }
 
@@ -207,8 +195,7 @@ impl CoSimulation for SlabTrackFmu {
     fn instantiate(_context: &InstanceContext) -> Result<Self, CallError> {
         Ok(Self {
             params: TrackFmuParams::default(),
-            inputs: default_inputs(),
-            reports: [WheelsetReport::default(); WHEELSETS],
+            slot: SlotValues::default(),
             substep: 0.0,
             rail_inputs: std::array::from_fn(|k| [[0.0, 0.0, 0.0, default_inputs()[k].x]; 2]),
             surface: [[SurfaceState::default(); 2]; WHEELSETS],
@@ -220,10 +207,7 @@ impl CoSimulation for SlabTrackFmu {
     fn get_real(&mut self, vr: u32) -> Result<f64, CallError> {
         match interface().roles[vr as usize] {
             Role::Real(i) => Ok((SPECS[i].get)(&self.params)),
-            Role::Input(k, c) => Ok(self.inputs[k].values()[c]),
-            Role::Wrench(k, c) => Ok(self.reports[k].wrench[c]),
-            Role::Wheel(_, _, WheelQuantity::InContact) => Err(Self::not(vr, "a Real")),
-            Role::Wheel(k, w, q) => Ok(self.wheel(k, w, q)),
+            Role::Slot(role) => self.slot.get_real(role).map_err(|what| Self::not(vr, what)),
             Role::Energy(e) => Ok(self.energy(e)),
             Role::Substep => Ok(self.substep),
             Role::RailInput(k, w, c) => Ok(self.rail_inputs[k][w][c]),
@@ -243,12 +227,7 @@ impl CoSimulation for SlabTrackFmu {
                 self.running = None;
                 Ok(())
             }
-            Role::Input(k, c) => {
-                let mut v = self.inputs[k].values();
-                v[c] = value;
-                self.inputs[k] = WheelsetKinematics::from_values(v);
-                Ok(())
-            }
+            Role::Slot(role) => self.slot.set_real(role, value).map_err(|what| Self::not(vr, what)),
             Role::RailInput(k, w, c) => {
                 self.rail_inputs[k][w][c] = value;
                 Ok(())
@@ -296,7 +275,7 @@ impl CoSimulation for SlabTrackFmu {
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, CallError> {
         match interface().roles[vr as usize] {
-            Role::Wheel(k, w, WheelQuantity::InContact) => Ok(self.reports[k].wheels[w].in_contact),
+            Role::Slot(role) => self.slot.get_boolean(role).map_err(|what| Self::not(vr, what)),
             _ => Err(Self::not(vr, "a Boolean")),
         }
     }
@@ -311,13 +290,13 @@ impl CoSimulation for SlabTrackFmu {
         let a_start = shared.probes.a_displacement(state.displacement());
         let probes = probe_values(&shared, &state, a_start, 0.0, &PressurePeak::default());
         self.running = Some(Running { shared: Some(Arc::new(shared)), state, a_start, probes });
-        self.reports = [WheelsetReport::default(); WHEELSETS];
+        self.slot.clear_reports();
         Ok(())
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError> {
         let shared = self.shared()?;
-        let inputs = self.inputs;
+        let inputs = self.slot.inputs;
         let running = self.running.as_mut().ok_or_else(|| error("not initialised"))?;
         let track = shared.model.track();
         let work = &mut self.work;
@@ -347,7 +326,7 @@ impl CoSimulation for SlabTrackFmu {
                     })
                 })
                 .map_err(error)?;
-            self.reports = [WheelsetReport::default(); WHEELSETS];
+            self.slot.clear_reports();
             done
         } else {
             let mut contact = IntervalContact::new(&shared.coupling, track, &inputs, t, h).map_err(error)?;
@@ -362,7 +341,7 @@ impl CoSimulation for SlabTrackFmu {
                 .map_err(error)?;
             let reports = contact.finish().map_err(error)?;
             for (k, r) in reports.into_iter().enumerate() {
-                self.reports[k] = r;
+                self.slot.reports[k] = r;
                 let end = inputs[k].extrapolated(h);
                 ends[k] = [shared.coupling.contact_x(&end, 0), shared.coupling.contact_x(&end, 1)];
             }

@@ -3,54 +3,9 @@
 //! vehicle takes as inputs, per-wheel contact results and the track's energy account.
 
 use crate::params::{INTEGERS, SPECS};
-use fmi2_export::{Kind, Variable, variable::number};
+use fmi2_export::{Variable, variable::number};
 use std::sync::OnceLock;
-use track_solver::wheels::WheelsetKinematics;
-
-/// Wheelsets of the slot.
-pub const WHEELSETS: usize = 4;
-
-/// The slot's kinematics: (suffix, unit, description).
-const KINEMATICS: [(&str, &str, &str); 11] = [
-    ("x", "m", "longitudinal position of the centre from the start of the track model"),
-    ("vx", "m/s", "longitudinal velocity (> 0)"),
-    ("y", "m", "lateral displacement of the centre, +y left"),
-    ("z", "m", "vertical displacement of the centre from r0 above the undeformed rail, +z up"),
-    ("roll", "rad", "roll angle"),
-    ("yaw", "rad", "yaw angle"),
-    ("vy", "m/s", "lateral velocity"),
-    ("vz", "m/s", "vertical velocity"),
-    ("vroll", "rad/s", "roll rate"),
-    ("vyaw", "rad/s", "yaw rate"),
-    ("omega", "rad/s", "rolling angular velocity about the axle"),
-];
-
-/// The wrench components.
-const WRENCH: [(&str, &str, &str); 6] = [
-    ("Fx", "N", "longitudinal force"),
-    ("Fy", "N", "lateral force, +y left"),
-    ("Fz", "N", "vertical force, +z up"),
-    ("Mx", "N.m", "moment about x"),
-    ("My", "N.m", "moment about y"),
-    ("Mz", "N.m", "moment about z"),
-];
-
-/// A per-wheel output.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum WheelQuantity {
-    /// Mean force on the wheel over the last step, component 0..3 (x, y, z).
-    Force(usize),
-    /// Largest vertical force over the last step's substeps.
-    PeakFz,
-    /// Compression at the end of the step.
-    Compression,
-    /// Creepage component (longitudinal, lateral, spin) at the end of the step.
-    Creepage(usize),
-    /// Rail vertical displacement under the wheel at the end of the step.
-    RailZ,
-    /// In contact at the end of the step (Boolean).
-    InContact,
-}
+pub use track_slot::{SIDES, SlotRole, WHEELSETS, WheelQuantity, default_inputs, is_real_output};
 
 /// The paper's probes ([`track_solver::track::paper_probes`]); the discriminant indexes the saved probe values.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -96,12 +51,8 @@ pub enum Role {
     Real(usize),
     /// Index into [`INTEGERS`].
     Integer(usize),
-    /// Kinematic input `c` of wheelset `k`.
-    Input(usize, usize),
-    /// Wrench component `c` on wheelset `k`.
-    Wrench(usize, usize),
-    /// Quantity of wheel `w` (0 left, 1 right) of wheelset `k`.
-    Wheel(usize, usize, WheelQuantity),
+    /// A variable of the vehicle slot: kinematics in, wrenches and wheel results out ([`track_slot`]).
+    Slot(SlotRole),
     /// An energy.
     Energy(Energy),
     /// The last step's substep [s].
@@ -142,18 +93,6 @@ pub struct Interface {
     pub roles: Vec<Role>,
 }
 
-/// Start values of the inputs: the CRH3 of the vehicle FMU's defaults at rest on its wheels (wheelset 1 at 25 m,
-/// 2.5 m axle and 17.375 m bogie distance, 300 km/h, pure rolling on r0 = 0.46 m).
-pub fn default_inputs() -> [WheelsetKinematics; WHEELSETS] {
-    let speed = 83.33;
-    [0.0, 2.5, 17.375, 19.875].map(|offset| WheelsetKinematics {
-        x: 25.0 - offset,
-        vx: speed,
-        omega: speed / 0.46,
-        ..Default::default()
-    })
-}
-
 fn build() -> Interface {
     let mut vars = Vec::new();
     let mut roles = Vec::new();
@@ -173,22 +112,13 @@ fn build() -> Interface {
 on, and reused by the next run with the same track (empty: no cache)",
     ));
     roles.push(Role::PreloadCache);
+    for (v, role) in track_slot::kinematics_inputs() {
+        vars.push(v);
+        roles.push(Role::Slot(role));
+    }
     let starts = default_inputs();
     for (k, start) in starts.iter().enumerate() {
-        for (c, (name, unit, what)) in KINEMATICS.iter().enumerate() {
-            vars.push(
-                Variable::real_input(
-                    format!("wheelset{}.{name}", k + 1),
-                    unit,
-                    format!("Wheelset {} {what} (from the vehicle; extrapolated linearly over the step)", k + 1),
-                )
-                .with_start(start.values()[c]),
-            );
-            roles.push(Role::Input(k, c));
-        }
-    }
-    for (k, start) in starts.iter().enumerate() {
-        for (w, side) in ["left", "right"].iter().enumerate() {
+        for (w, side) in SIDES.iter().enumerate() {
             for (c, (name, unit, what)) in RAIL_INPUTS.iter().enumerate() {
                 let value = if c == 3 { start.x } else { 0.0 };
                 vars.push(
@@ -204,7 +134,7 @@ on, and reused by the next run with the same track (empty: no cache)",
         }
     }
     for k in 0..WHEELSETS {
-        for (w, side) in ["left", "right"].iter().enumerate() {
+        for (w, side) in SIDES.iter().enumerate() {
             for (c, (name, unit, what)) in SURFACE.iter().enumerate() {
                 vars.push(Variable::real_output(
                     format!("wheelset{}.{side}.{name}", k + 1),
@@ -214,68 +144,9 @@ on, and reused by the next run with the same track (empty: no cache)",
                 roles.push(Role::Surface(k, w, c));
             }
         }
-        for (c, (name, unit, what)) in WRENCH.iter().enumerate() {
-            vars.push(Variable::real_output(
-                format!("wheelset{}.{name}", k + 1),
-                unit,
-                format!(
-                    "Wheel-rail wrench on wheelset {}: {what}; track frame, about the wheelset centre, mean over the last step (impulse / h)",
-                    k + 1
-                ),
-            ));
-            roles.push(Role::Wrench(k, c));
-        }
-        for (w, side) in ["left", "right"].iter().enumerate() {
-            let n = format!("wheelset{}.{side}", k + 1);
-            let mut out = |suffix: &str, unit: &'static str, what: String, q: WheelQuantity| {
-                vars.push(Variable::real_output(format!("{n}.{suffix}"), unit, what));
-                roles.push(Role::Wheel(k, w, q));
-            };
-            for (c, axis) in ["Fx", "Fy", "Fz"].iter().enumerate() {
-                out(
-                    axis,
-                    "N",
-                    format!("Force of the rail on the {side} wheel along {}, mean over the last step", &axis[1..]),
-                    WheelQuantity::Force(c),
-                );
-            }
-            out(
-                "Fz_peak",
-                "N",
-                format!("Largest vertical force on the {side} wheel over the last step's substeps"),
-                WheelQuantity::PeakFz,
-            );
-            out(
-                "compression",
-                "m",
-                format!("Hertz compression of the {side} wheel at the end of the step (negative: the gap)"),
-                WheelQuantity::Compression,
-            );
-            for (c, what) in ["creep_x", "creep_y"].iter().enumerate() {
-                out(
-                    what,
-                    "1",
-                    format!("Creepage {} of the {side} wheel at the end of the step", &what[6..]),
-                    WheelQuantity::Creepage(c),
-                );
-            }
-            out(
-                "spin",
-                "1/m",
-                format!("Spin creepage of the {side} wheel at the end of the step"),
-                WheelQuantity::Creepage(2),
-            );
-            out(
-                "rail_z",
-                "m",
-                format!("Vertical displacement of the {side} rail under the wheel at the end of the step"),
-                WheelQuantity::RailZ,
-            );
-            vars.push(Variable::boolean_output(
-                format!("{n}.in_contact"),
-                format!("The {side} wheel touches its rail at the end of the step"),
-            ));
-            roles.push(Role::Wheel(k, w, WheelQuantity::InContact));
+        for (v, role) in track_slot::contact_outputs(k) {
+            vars.push(v);
+            roles.push(Role::Slot(role));
         }
     }
     for (name, what, e) in [
@@ -354,10 +225,5 @@ pub fn interface() -> &'static Interface {
 
 /// Value reference of the variable called `name`.
 pub fn value_reference(name: &str) -> Option<u32> {
-    interface().variables.iter().find(|v| v.name == name).map(|v| v.value_reference)
-}
-
-/// Whether a variable is a Real output.
-pub fn is_real_output(v: &Variable) -> bool {
-    matches!(v.kind, Kind::Real { .. }) && v.causality == fmi2_export::Causality::Output
+    track_slot::value_reference(&interface().variables, name)
 }

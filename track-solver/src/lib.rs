@@ -4,9 +4,11 @@
 
 pub mod beam;
 pub mod cholesky;
+pub mod clock;
 pub mod element;
 pub mod error;
 pub mod integrator;
+pub mod light;
 pub mod material;
 pub mod mesh;
 pub mod ordering;

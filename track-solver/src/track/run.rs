@@ -31,14 +31,9 @@ use super::params::TrackParameters;
 use super::preload::{self, ExplicitControls};
 use super::statics::{Equilibrium, StaticSolver};
 use super::variants::{InitialState, Variant};
+use crate::clock::Clock;
 use crate::error::TrackError;
 use crate::integrator::{self, Checks, Energies, ExplicitState, Moment, Setup, Structure, stable_step};
-
-/// Communication-point resolution: ticks per second (1 ps).
-const TICKS_PER_SECOND: f64 = 1e12;
-
-/// The largest number of substeps one call may take (a guard against an h that would run for hours by mistake).
-const MAX_SUBSTEPS: u64 = 100_000_000;
 
 /// How a model is run: the substep's share of the stable step and the integrator's checks.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,29 +75,6 @@ pub struct TrackModel {
     setup: Setup,
     stable_step: f64,
     controls: RunControls,
-}
-
-/// The communication clock: the start time and the whole picoseconds since.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-struct Clock {
-    /// Start time t0, as its bits (so the clock is `Eq`).
-    start_bits: u64,
-    /// Picoseconds since t0.
-    ticks: u64,
-}
-
-impl Clock {
-    fn at(start: f64) -> Self {
-        Self { start_bits: start.to_bits(), ticks: 0 }
-    }
-
-    fn time_at(&self, ticks: u64) -> f64 {
-        f64::from_bits(self.start_bits) + ticks as f64 / TICKS_PER_SECOND
-    }
-
-    fn time(&self) -> f64 {
-        self.time_at(self.ticks)
-    }
 }
 
 /// Everything of a run that evolves (module documentation).
@@ -307,17 +279,9 @@ impl TrackModel {
         self.controls.safety * self.stable_step
     }
 
-    /// The substeps an interval of `ticks` picoseconds takes: the smallest n with h/n ≤ [`Self::max_substep`].
-    /// (An h within 1e-12 of a whole multiple of the limit takes that multiple, so h = k × the limit is k
-    /// substeps, not k + 1 by rounding.)
-    fn substeps_of(&self, ticks: u64) -> u64 {
-        let h = ticks as f64 / TICKS_PER_SECOND;
-        ((h / self.max_substep()) * (1.0 - 1e-12)).ceil().max(1.0) as u64
-    }
-
-    /// The substeps an interval `h` [s] takes.
+    /// The substeps an interval `h` [s] takes: the smallest n with h/n ≤ [`Self::max_substep`] ([`Clock::interval`]).
     pub fn substeps(&self, h: f64) -> Result<u64, TrackError> {
-        Ok(self.substeps_of(ticks_of(h)?))
+        crate::clock::substeps(h, self.max_substep())
     }
 
     /// Advance `state` over the communication interval `h` [s] (module documentation). `loads` adds the external
@@ -337,48 +301,21 @@ impl TrackModel {
                 range: "the model's number of degrees of freedom (a state of another model?)",
             });
         }
-        let ticks = ticks_of(h)?;
-        let n = self.substeps_of(ticks);
-        if n > MAX_SUBSTEPS {
-            return Err(TrackError::InvalidParameter {
-                name: "communication step h [s] (substeps)",
-                value: h,
-                range: "at most 1e8 substeps per call",
-            });
-        }
-        let end = state.clock.ticks.checked_add(ticks).ok_or(TrackError::InvalidParameter {
-            name: "communication step h [s] (time beyond the clock's range)",
-            value: h,
-            range: "an end time within 1.8e7 s of the start",
-        })?;
-        let dt = ticks as f64 / TICKS_PER_SECOND / n as f64;
-        let interval = (state.clock.time(), state.clock.time_at(end), dt);
+        let i = state.clock.interval(h, self.max_substep())?;
+        let interval = (i.start, i.end, i.dt);
         state.explicit.advance_interval(
             &self.track,
             &self.setup,
             &self.gravity,
             &mut work.explicit,
             interval,
-            n,
+            i.substeps,
             self.controls.checks,
             loads,
         )?;
-        state.clock.ticks = end;
-        Ok(Advanced { substeps: n, dt, time: interval.1 })
+        state.clock.finish(&i);
+        Ok(Advanced { substeps: i.substeps, dt: i.dt, time: i.end })
     }
-}
-
-/// `h` in whole picoseconds, refused unless finite and at least 1 ps.
-fn ticks_of(h: f64) -> Result<u64, TrackError> {
-    let ticks = (h * TICKS_PER_SECOND).round();
-    if !(h.is_finite() && ticks >= 1.0 && ticks < u64::MAX as f64) {
-        return Err(TrackError::InvalidParameter {
-            name: "communication step h [s]",
-            value: h,
-            range: "finite, ≥ 1e-12 (the clock's resolution) and below 1.8e7",
-        });
-    }
-    Ok(ticks as u64)
 }
 
 impl TrackState {

@@ -25,10 +25,10 @@ use wheel_rail::geometry::ContactGeometry;
 
 use super::geometry::RailSurface;
 use super::kinematics::WheelsetKinematics;
+use super::rails::{Rails, WheelId};
 use crate::error::TrackError;
 use crate::integrator::Moment;
 use crate::rail::RailLoad;
-use crate::track::SlabTrack;
 
 /// The contact law and the rail surfaces, fixed for a run.
 #[derive(Debug, Clone)]
@@ -90,17 +90,18 @@ impl<G: ContactGeometry> WheelRail<G> {
 
     /// One wheel at kinematics `k` on the state `m`: (rail, x_c, force on the wheel, wrench contribution, report).
     #[inline]
-    fn wheel(
+    fn wheel<R: Rails>(
         &self,
-        track: &SlabTrack,
+        track: &R,
         m: &Moment<'_>,
         k: &WheelsetKinematics,
-        (side, rail): (Side, usize),
+        side: Side,
+        id: WheelId,
     ) -> Result<(f64, [f64; 3], [f64; 6], WheelReport), String> {
         let y_c0 = self.contact.geometry.wheel(side, 0.0).point.lateral_offset;
         let x_c = k.x - y_c0 * k.yaw;
-        let rp = track.rail_point(rail, x_c, m.displacement, m.velocity).map_err(|e| e.to_string())?;
-        let off = self.surface.at(rail, x_c);
+        let rp = track.point(id, x_c, m).map_err(|e| e.to_string())?;
+        let off = self.surface.at(id.rail, x_c);
         let y_rel = k.y - (rp.displacement[1] + off.lateral);
         let g = self.contact.geometry.wheel(side, y_rel);
         let (y_c, r_s) = (g.point.lateral_offset, g.point.rolling_radius);
@@ -166,12 +167,12 @@ impl<'a, G: ContactGeometry> IntervalContact<'a, G> {
     /// error naming the wheelset — before any step is taken.
     pub fn new(
         coupling: &'a WheelRail<G>,
-        track: &SlabTrack,
+        track: &impl Rails,
         inputs: &'a [WheelsetKinematics],
         start: f64,
         h: f64,
     ) -> Result<Self, TrackError> {
-        let (first, last) = (track.rails[0].x[0], *track.rails[0].x.last().unwrap_or(&0.0));
+        let (first, last) = track.span();
         for (i, k) in inputs.iter().enumerate() {
             k.check(i + 1, start)?;
             for tau in [0.0, h] {
@@ -203,7 +204,7 @@ impl<'a, G: ContactGeometry> IntervalContact<'a, G> {
 
     /// Evaluate every wheel at substep `m` and add the rail loads to `f` (the load closure's body). A failure is
     /// kept for [`Self::finish`] and no further loads are added.
-    pub fn add_loads(&mut self, track: &SlabTrack, m: &Moment<'_>, f: &mut [f64]) {
+    pub fn add_loads(&mut self, track: &impl Rails, m: &Moment<'_>, f: &mut [f64]) {
         if self.failure.is_some() {
             return;
         }
@@ -213,7 +214,8 @@ impl<'a, G: ContactGeometry> IntervalContact<'a, G> {
             let k = input.extrapolated(tau);
             let sum = &mut self.sums[i];
             for (w, &(side, rail)) in SIDES.iter().enumerate() {
-                let (x_c, force, wrench, now) = match self.coupling.wheel(track, m, &k, (side, rail)) {
+                let id = WheelId { wheelset: i, rail };
+                let (x_c, force, wrench, now) = match self.coupling.wheel(track, m, &k, side, id) {
                     Ok(r) => r,
                     Err(why) => {
                         self.failure = Some(TrackError::Wheel { wheelset: i + 1, time: m.time, why });
@@ -221,7 +223,7 @@ impl<'a, G: ContactGeometry> IntervalContact<'a, G> {
                     }
                 };
                 let load = RailLoad { force: [-force[0], -force[1], -force[2]], torque: 0.0 };
-                if let Err(e) = track.add_rail_load(rail, x_c, &load, f) {
+                if let Err(e) = track.add_load(id, x_c, &load, f) {
                     self.failure = Some(TrackError::Wheel { wheelset: i + 1, time: m.time, why: e.to_string() });
                     return;
                 }

@@ -9,14 +9,17 @@
 //! - [`geometry`]: what the wheels see of the rails besides their displacement (the variant's Model-A irregularity,
 //!   a spectrum's samples or a measured CSV);
 //! - [`coupling`]: one wheel's contact on its deformed rail and the interval's accumulation;
+//! - [`rails`]: what the contact needs of a track, so the FE slab track and the light tracks share it;
 //! - [`rail_state`]: the other coupling, for a vehicle with its own contact law: wheel forces in, rail surface out.
 
 pub mod coupling;
 pub mod geometry;
 pub mod kinematics;
 pub mod rail_state;
+pub mod rails;
 
 pub use coupling::{IntervalContact, WheelRail, WheelReport, WheelsetReport};
 pub use geometry::RailSurface;
 pub use kinematics::WheelsetKinematics;
 pub use rail_state::{SurfaceState, WheelLoad};
+pub use rails::{Rails, WheelId};

@@ -1,0 +1,251 @@
+#![doc = include_str!("../README.md")]
+#![deny(missing_docs)]
+
+use fmi2_export::{Causality, Kind, Variable};
+use track_solver::wheels::{WheelsetKinematics, WheelsetReport};
+
+/// Wheelsets of the slot.
+pub const WHEELSETS: usize = 4;
+
+/// The slot's kinematics: (suffix, unit, description).
+const KINEMATICS: [(&str, &str, &str); 11] = [
+    ("x", "m", "longitudinal position of the centre from the start of the track model"),
+    ("vx", "m/s", "longitudinal velocity (> 0)"),
+    ("y", "m", "lateral displacement of the centre, +y left"),
+    ("z", "m", "vertical displacement of the centre from r0 above the undeformed rail, +z up"),
+    ("roll", "rad", "roll angle"),
+    ("yaw", "rad", "yaw angle"),
+    ("vy", "m/s", "lateral velocity"),
+    ("vz", "m/s", "vertical velocity"),
+    ("vroll", "rad/s", "roll rate"),
+    ("vyaw", "rad/s", "yaw rate"),
+    ("omega", "rad/s", "rolling angular velocity about the axle"),
+];
+
+/// The wrench components.
+const WRENCH: [(&str, &str, &str); 6] = [
+    ("Fx", "N", "longitudinal force"),
+    ("Fy", "N", "lateral force, +y left"),
+    ("Fz", "N", "vertical force, +z up"),
+    ("Mx", "N.m", "moment about x"),
+    ("My", "N.m", "moment about y"),
+    ("Mz", "N.m", "moment about z"),
+];
+
+/// The wheels' names, index 0 left (rail 0), 1 right.
+pub const SIDES: [&str; 2] = ["left", "right"];
+
+/// A per-wheel output.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WheelQuantity {
+    /// Mean force on the wheel over the last step, component 0..3 (x, y, z).
+    Force(usize),
+    /// Largest vertical force over the last step's substeps.
+    PeakFz,
+    /// Compression at the end of the step.
+    Compression,
+    /// Creepage component (longitudinal, lateral, spin) at the end of the step.
+    Creepage(usize),
+    /// Rail vertical displacement under the wheel at the end of the step.
+    RailZ,
+    /// In contact at the end of the step (Boolean).
+    InContact,
+}
+
+/// A slot variable's meaning.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SlotRole {
+    /// Kinematic input `c` ([`WheelsetKinematics::NAMES`]) of wheelset `k`.
+    Input(usize, usize),
+    /// Wrench component `c` on wheelset `k`.
+    Wrench(usize, usize),
+    /// Quantity of wheel `w` (0 left, 1 right) of wheelset `k`.
+    Wheel(usize, usize, WheelQuantity),
+}
+
+/// Start values of the inputs: the CRH3 of the vehicle FMU's defaults at rest on its wheels (wheelset 1 at 25 m,
+/// 2.5 m axle and 17.375 m bogie distance, 300 km/h, pure rolling on r0 = 0.46 m).
+pub fn default_inputs() -> [WheelsetKinematics; WHEELSETS] {
+    let speed = 83.33;
+    [0.0, 2.5, 17.375, 19.875].map(|offset| WheelsetKinematics {
+        x: 25.0 - offset,
+        vx: speed,
+        omega: speed / 0.46,
+        ..Default::default()
+    })
+}
+
+/// The kinematics inputs of every wheelset, started at [`default_inputs`].
+pub fn kinematics_inputs() -> Vec<(Variable, SlotRole)> {
+    let starts = default_inputs();
+    let mut out = Vec::new();
+    for (k, start) in starts.iter().enumerate() {
+        for (c, (name, unit, what)) in KINEMATICS.iter().enumerate() {
+            let v = Variable::real_input(
+                format!("wheelset{}.{name}", k + 1),
+                unit,
+                format!("Wheelset {} {what} (from the vehicle; extrapolated linearly over the step)", k + 1),
+            )
+            .with_start(start.values()[c]);
+            out.push((v, SlotRole::Input(k, c)));
+        }
+    }
+    out
+}
+
+/// The contact outputs of wheelset `k` (from 0): its wrench, then each wheel's results.
+pub fn contact_outputs(k: usize) -> Vec<(Variable, SlotRole)> {
+    let mut out = Vec::new();
+    for (c, (name, unit, what)) in WRENCH.iter().enumerate() {
+        let v = Variable::real_output(
+            format!("wheelset{}.{name}", k + 1),
+            unit,
+            format!(
+                "Wheel-rail wrench on wheelset {}: {what}; track frame, about the wheelset centre, mean over the last step (impulse / h)",
+                k + 1
+            ),
+        );
+        out.push((v, SlotRole::Wrench(k, c)));
+    }
+    for (w, side) in SIDES.iter().enumerate() {
+        let n = format!("wheelset{}.{side}", k + 1);
+        let mut real = |suffix: &str, unit: &'static str, what: String, q: WheelQuantity| {
+            out.push((Variable::real_output(format!("{n}.{suffix}"), unit, what), SlotRole::Wheel(k, w, q)));
+        };
+        for (c, axis) in ["Fx", "Fy", "Fz"].iter().enumerate() {
+            real(
+                axis,
+                "N",
+                format!("Force of the rail on the {side} wheel along {}, mean over the last step", &axis[1..]),
+                WheelQuantity::Force(c),
+            );
+        }
+        real(
+            "Fz_peak",
+            "N",
+            format!("Largest vertical force on the {side} wheel over the last step's substeps"),
+            WheelQuantity::PeakFz,
+        );
+        real(
+            "compression",
+            "m",
+            format!("Hertz compression of the {side} wheel at the end of the step (negative: the gap)"),
+            WheelQuantity::Compression,
+        );
+        for (c, what) in ["creep_x", "creep_y"].iter().enumerate() {
+            real(
+                what,
+                "1",
+                format!("Creepage {} of the {side} wheel at the end of the step", &what[6..]),
+                WheelQuantity::Creepage(c),
+            );
+        }
+        real(
+            "spin",
+            "1/m",
+            format!("Spin creepage of the {side} wheel at the end of the step"),
+            WheelQuantity::Creepage(2),
+        );
+        real(
+            "rail_z",
+            "m",
+            format!("Vertical displacement of the {side} rail under the wheel at the end of the step"),
+            WheelQuantity::RailZ,
+        );
+        out.push((
+            Variable::boolean_output(
+                format!("{n}.in_contact"),
+                format!("The {side} wheel touches its rail at the end of the step"),
+            ),
+            SlotRole::Wheel(k, w, WheelQuantity::InContact),
+        ));
+    }
+    out
+}
+
+/// The slot's values in an instance: the inputs and the last step's results.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SlotValues {
+    /// Each wheelset's kinematics as last set.
+    pub inputs: [WheelsetKinematics; WHEELSETS],
+    /// Each wheelset's results of the last step.
+    pub reports: [WheelsetReport; WHEELSETS],
+}
+
+impl Default for SlotValues {
+    fn default() -> Self {
+        Self { inputs: default_inputs(), reports: [WheelsetReport::default(); WHEELSETS] }
+    }
+}
+
+impl SlotValues {
+    /// The Real value of `role`; `Err` names what it is not (a Boolean).
+    pub fn get_real(&self, role: SlotRole) -> Result<f64, &'static str> {
+        Ok(match role {
+            SlotRole::Input(k, c) => self.inputs[k].values()[c],
+            SlotRole::Wrench(k, c) => self.reports[k].wrench[c],
+            SlotRole::Wheel(k, w, q) => {
+                let r = &self.reports[k].wheels[w];
+                match q {
+                    WheelQuantity::Force(c) => r.force[c],
+                    WheelQuantity::PeakFz => r.peak_vertical_force,
+                    WheelQuantity::Compression => r.compression,
+                    WheelQuantity::Creepage(c) => r.creepages[c],
+                    WheelQuantity::RailZ => r.rail_displacement,
+                    WheelQuantity::InContact => return Err("a Real"),
+                }
+            }
+        })
+    }
+
+    /// Set an input; `Err` for an output.
+    pub fn set_real(&mut self, role: SlotRole, value: f64) -> Result<(), &'static str> {
+        let SlotRole::Input(k, c) = role else { return Err("a settable Real") };
+        let mut v = self.inputs[k].values();
+        v[c] = value;
+        self.inputs[k] = WheelsetKinematics::from_values(v);
+        Ok(())
+    }
+
+    /// The Boolean value of `role` (the in-contact flags).
+    pub fn get_boolean(&self, role: SlotRole) -> Result<bool, &'static str> {
+        match role {
+            SlotRole::Wheel(k, w, WheelQuantity::InContact) => Ok(self.reports[k].wheels[w].in_contact),
+            _ => Err("a Boolean"),
+        }
+    }
+
+    /// Forget the results (before the first step).
+    pub fn clear_reports(&mut self) {
+        self.reports = [WheelsetReport::default(); WHEELSETS];
+    }
+}
+
+/// Value reference of the variable called `name` in `variables`.
+pub fn value_reference(variables: &[Variable], name: &str) -> Option<u32> {
+    variables.iter().find(|v| v.name == name).map(|v| v.value_reference)
+}
+
+/// Whether a variable is a Real output.
+pub fn is_real_output(v: &Variable) -> bool {
+    matches!(v.kind, Kind::Real { .. }) && v.causality == Causality::Output
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn inputs_round_trip_and_outputs_refuse_writes() {
+        let mut s = SlotValues::default();
+        let inputs = kinematics_inputs();
+        assert_eq!(inputs.len(), WHEELSETS * 11);
+        s.set_real(SlotRole::Input(2, 3), -1e-4).unwrap();
+        assert_eq!(s.get_real(SlotRole::Input(2, 3)).unwrap(), -1e-4);
+        assert_eq!(s.inputs[2].z, -1e-4);
+        assert!(s.set_real(SlotRole::Wrench(0, 2), 1.0).is_err());
+        let outputs = contact_outputs(0);
+        let flag = outputs.iter().find(|(v, _)| v.name == "wheelset1.left.in_contact").unwrap().1;
+        assert!(s.get_real(flag).is_err() && !s.get_boolean(flag).unwrap());
+    }
+}

@@ -18,5 +18,5 @@ pub mod variable;
 
 pub use error::CallError;
 pub use model::{CoSimulation, Experiment, InstanceContext, ModelInfo};
-pub use parameter::{ParameterError, RealParameter};
+pub use parameter::{IntegerParameter, ParameterError, RealParameter};
 pub use variable::{Causality, Dependency, DependencyKind, Initial, Kind, Variability, Variable};

@@ -89,6 +89,57 @@ impl<P> RealParameter<P> {
     }
 }
 
+/// One integer parameter of the parameter struct `P` (a choice or a count); its default is the struct's.
+pub struct IntegerParameter<P> {
+    /// FMI name.
+    pub name: &'static str,
+    /// Inclusive range, declared as `min` and `max`.
+    pub range: (i32, i32),
+    /// Meaning of each value and source.
+    pub doc: &'static str,
+    /// Read the field.
+    pub get: fn(&P) -> i32,
+    /// Write the field.
+    pub set: fn(&mut P, i32),
+}
+
+impl<P> IntegerParameter<P> {
+    /// Check `value` against the range.
+    pub fn check(&self, value: i32) -> Result<(), ParameterError> {
+        if value >= self.range.0 && value <= self.range.1 {
+            return Ok(());
+        }
+        Err(ParameterError {
+            name: self.name.to_string(),
+            value: f64::from(value),
+            unit: "1",
+            range: format!("≥ {} and ≤ {}", self.range.0, self.range.1),
+        })
+    }
+
+    /// Check and set the field of `p`.
+    pub fn apply(&self, p: &mut P, value: i32) -> Result<(), ParameterError> {
+        self.check(value)?;
+        (self.set)(p, value);
+        Ok(())
+    }
+
+    /// The FMI variable, started at the value in `defaults`.
+    pub fn variable(&self, defaults: &P) -> Variable {
+        Variable::integer_parameter(self.name, (self.get)(defaults), self.range.0, self.range.1, self.doc)
+    }
+}
+
+/// Check every real of `p` against `reals` and every integer against `integers`.
+pub fn check_every<P>(
+    reals: &[RealParameter<P>],
+    integers: &[IntegerParameter<P>],
+    p: &P,
+) -> Result<(), ParameterError> {
+    check_all(reals, p)?;
+    integers.iter().try_for_each(|s| s.check((s.get)(p)))
+}
+
 /// Check every parameter of `p` against `table`.
 pub fn check_all<P>(table: &[RealParameter<P>], p: &P) -> Result<(), ParameterError> {
     table.iter().try_for_each(|s| s.check((s.get)(p)))

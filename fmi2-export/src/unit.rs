@@ -43,6 +43,10 @@ pub const UNITS: &[Unit] = &[
     u("J", 1, 2, -2, 0),
     u("1/m", 0, -1, 0, 0),
     u("kg/m3", 1, -3, 0, 0),
+    u("kg/m", 1, -1, 0, 0),
+    u("N.m2", 1, 3, -2, 0),
+    u("N/m2", 1, -1, -2, 0),
+    u("N.s/m2", 1, -1, -1, 0),
 ];
 
 /// The unit with this name, if defined.

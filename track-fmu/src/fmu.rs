@@ -246,8 +246,7 @@ impl CoSimulation for SlabTrackFmu {
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), CallError> {
         match interface().roles[vr as usize] {
             Role::Integer(i) => {
-                INTEGERS[i].check(value).map_err(error)?;
-                (INTEGERS[i].set)(&mut self.params, value);
+                INTEGERS[i].apply(&mut self.params, value).map_err(error)?;
                 self.running = None;
                 Ok(())
             }

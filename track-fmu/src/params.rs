@@ -7,13 +7,12 @@
 //! 15 MN/m have no verified source for the CRH3's wheels (railway-data.md §2 [L]: compute the conicity from the
 //! profiles) and are engineering estimates to be set for the wheel–rail pair at hand.
 
+use fmi2_export::IntegerParameter;
 use track_solver::track::TrackParameters;
 use track_solver::track::variants::Variant;
 use wheel_rail::contact::ContactModel;
 use wheel_rail::geometry::LinearGeometry;
 use wheel_rail::heave::CosineHeave;
-use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
-use wheel_rail::saturation::Friction;
 
 const BIG: f64 = 1e13;
 
@@ -88,23 +87,9 @@ fmi2_export::parameter_table! {
     }
 }
 
-/// An integer parameter: its FMI name, range, description.
-pub struct IntegerSpec {
-    /// FMI name.
-    pub name: &'static str,
-    /// Inclusive range.
-    pub range: (i32, i32),
-    /// Description.
-    pub doc: &'static str,
-    /// Read.
-    pub get: fn(&TrackFmuParams) -> i32,
-    /// Write.
-    pub set: fn(&mut TrackFmuParams, i32),
-}
-
 /// The integer parameters.
-pub const INTEGERS: &[IntegerSpec] = &[
-    IntegerSpec {
+pub const INTEGERS: &[IntegerParameter<TrackFmuParams>] = &[
+    IntegerParameter {
         name: "variant",
         range: (0, 3),
         doc: "Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss), \
@@ -112,21 +97,21 @@ pub const INTEGERS: &[IntegerSpec] = &[
         get: |p| p.variant,
         set: |p, v| p.variant = v,
     },
-    IntegerSpec {
+    IntegerParameter {
         name: "mesh",
         range: (0, 1),
         doc: "Mesh: 0 coarse (0.315 m along the track), 1 paper-class (0.105 m)",
         get: |p| p.mesh,
         set: |p, v| p.mesh = v,
     },
-    IntegerSpec {
+    IntegerParameter {
         name: "threads",
         range: (0, 256),
         doc: "Worker threads of the explicit step (0: one per core)",
         get: |p| p.threads,
         set: |p, v| p.threads = v,
     },
-    IntegerSpec {
+    IntegerParameter {
         name: "coupling",
         range: (0, 1),
         doc: "Coupling: 0 the wheel-rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state \
@@ -135,7 +120,7 @@ contact law)",
         get: |p| p.coupling,
         set: |p, v| p.coupling = v,
     },
-    IntegerSpec {
+    IntegerParameter {
         name: "contact.tread",
         range: (0, 1),
         doc: "Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread",
@@ -144,24 +129,10 @@ contact law)",
     },
 ];
 
-impl IntegerSpec {
-    /// Check `value` against the range.
-    pub fn check(&self, value: i32) -> Result<(), String> {
-        if value < self.range.0 || value > self.range.1 {
-            return Err(format!(
-                "parameter {} = {value} is invalid: it must be ≥ {} and ≤ {}",
-                self.name, self.range.0, self.range.1
-            ));
-        }
-        Ok(())
-    }
-}
-
 impl TrackFmuParams {
     /// Check every parameter: the reals against their table, the integers against theirs.
     pub fn validate(&self) -> Result<(), String> {
-        fmi2_export::parameter::check_all(SPECS, self).map_err(|e| e.to_string())?;
-        INTEGERS.iter().try_for_each(|s| s.check((s.get)(self)))
+        fmi2_export::parameter::check_every(SPECS, INTEGERS, self).map_err(|e| e.to_string())
     }
 
     /// The variant.
@@ -214,17 +185,16 @@ impl TrackFmuParams {
 
     /// The wheel–rail contact: linearised geometry, Hertz law of the chosen tread, steel, friction.
     pub fn contact(&self) -> Result<ContactModel<LinearGeometry>, String> {
-        let mut geometry =
-            LinearGeometry::crh3(self.conicity, self.contact_angle, self.flange_clearance, self.flange_stiffness)
-                .map_err(|e| e.to_string())?;
-        geometry.rolling_radius = self.wheel_radius;
-        let tread = if self.tread == 1 { Tread::Conical } else { Tread::Worn };
-        Ok(ContactModel {
-            geometry: geometry.validated().map_err(|e| e.to_string())?,
-            hertz: HertzLaw::new(tread, self.wheel_radius).map_err(|e| e.to_string())?,
-            material: Elastic::STEEL,
-            friction: Friction::new(self.friction).map_err(|e| e.to_string())?,
-        })
+        track_slot::ContactChoice {
+            friction: self.friction,
+            conicity: self.conicity,
+            contact_angle: self.contact_angle,
+            flange_clearance: self.flange_clearance,
+            flange_stiffness: self.flange_stiffness,
+            wheel_radius: self.wheel_radius,
+            tread: self.tread,
+        }
+        .model()
     }
 }
 

@@ -101,8 +101,7 @@ fn build() -> Interface {
         roles.push(Role::Real(i));
     }
     for (i, s) in INTEGERS.iter().enumerate() {
-        let default = (s.get)(&crate::params::TrackFmuParams::default());
-        vars.push(Variable::integer_parameter(s.name, default, s.range.0, s.range.1, s.doc));
+        vars.push(s.variable(&crate::params::TrackFmuParams::default()));
         roles.push(Role::Integer(i));
     }
     vars.push(Variable::string_parameter(

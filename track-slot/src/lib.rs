@@ -3,6 +3,10 @@
 
 use fmi2_export::{Causality, Kind, Variable};
 use track_solver::wheels::{WheelsetKinematics, WheelsetReport};
+use wheel_rail::contact::ContactModel;
+use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
+use wheel_rail::saturation::Friction;
 
 /// Wheelsets of the slot.
 pub const WHEELSETS: usize = 4;
@@ -218,6 +222,43 @@ impl SlotValues {
     /// Forget the results (before the first step).
     pub fn clear_reports(&mut self) {
         self.reports = [WheelsetReport::default(); WHEELSETS];
+    }
+}
+
+/// The contact choices a track FMU offers as parameters (each FMU's table gives their defaults and sources).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactChoice {
+    /// Wheel–rail friction coefficient [1].
+    pub friction: f64,
+    /// Equivalent conicity of the linearised geometry [1].
+    pub conicity: f64,
+    /// Tread contact angle [rad].
+    pub contact_angle: f64,
+    /// Lateral clearance before flange contact [m].
+    pub flange_clearance: f64,
+    /// Flange contact stiffness [N/m].
+    pub flange_stiffness: f64,
+    /// Nominal rolling radius r0 [m].
+    pub wheel_radius: f64,
+    /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
+    pub tread: i32,
+}
+
+impl ContactChoice {
+    /// The wheel–rail contact: the CRH3's linearised geometry with these choices, the Hertz law of the tread,
+    /// steel on steel, the friction.
+    pub fn model(&self) -> Result<ContactModel<LinearGeometry>, String> {
+        let mut geometry =
+            LinearGeometry::crh3(self.conicity, self.contact_angle, self.flange_clearance, self.flange_stiffness)
+                .map_err(|e| e.to_string())?;
+        geometry.rolling_radius = self.wheel_radius;
+        let tread = if self.tread == 1 { Tread::Conical } else { Tread::Worn };
+        Ok(ContactModel {
+            geometry: geometry.validated().map_err(|e| e.to_string())?,
+            hertz: HertzLaw::new(tread, self.wheel_radius).map_err(|e| e.to_string())?,
+            material: Elastic::STEEL,
+            friction: Friction::new(self.friction).map_err(|e| e.to_string())?,
+        })
     }
 }
 

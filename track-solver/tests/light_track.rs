@@ -21,10 +21,10 @@ fn settle(track: &LightTrack, positions: &[f64]) -> Vec<f64> {
     for _ in 0..10_000 {
         track
             .advance(&mut state, &mut work, positions, 1e-4, |_, f| {
-                for wheelset in 0..positions.len() {
+                for (wheelset, &x) in positions.iter().enumerate() {
                     for rail in 0..2 {
                         let load = RailLoad { force: [0.0, 0.0, -LOAD], torque: 0.0 };
-                        track.add_load(WheelId { wheelset, rail }, positions[wheelset], &load, f).unwrap();
+                        track.add_load(WheelId { wheelset, rail }, x, &load, f).unwrap();
                     }
                 }
             })

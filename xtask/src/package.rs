@@ -32,6 +32,12 @@ pub fn fmus() -> Vec<FmuCrate> {
             model_identifier: "SlabTrack",
             render: fmi2_export::model_description::render::<slab_track::fmu::SlabTrackFmu>,
         },
+        FmuCrate {
+            package: "light-track-fmu",
+            lib_stem: "light_track",
+            model_identifier: "LightTrack",
+            render: fmi2_export::model_description::render::<light_track::fmu::LightTrackFmu>,
+        },
     ]
 }
 

@@ -98,7 +98,7 @@ impl CoSimulation for LightTrackFmu {
             Role::Real(i) => Ok((SPECS[i].get)(&self.params)),
             Role::Slot(role) => self.slot.get_real(role).map_err(|what| Self::not(vr, what)),
             Role::Substep => Ok(self.substep),
-            Role::Integer(_) => Err(Self::not(vr, "a Real")),
+            Role::Integer(_) | Role::IrregularityFile => Err(Self::not(vr, "a Real")),
         }
     }
 
@@ -129,6 +129,24 @@ impl CoSimulation for LightTrackFmu {
                 Ok(())
             }
             _ => Err(Self::not(vr, "a settable Integer")),
+        }
+    }
+
+    fn get_string(&mut self, vr: u32) -> Result<String, CallError> {
+        match interface().roles[vr as usize] {
+            Role::IrregularityFile => Ok(self.params.irregularity_file.clone()),
+            _ => Err(Self::not(vr, "a String")),
+        }
+    }
+
+    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), CallError> {
+        match interface().roles[vr as usize] {
+            Role::IrregularityFile => {
+                self.params.irregularity_file = value.to_string();
+                self.running = None;
+                Ok(())
+            }
+            _ => Err(Self::not(vr, "a settable String")),
         }
     }
 

@@ -52,11 +52,21 @@ fmi2_export::parameter_table! {
     flange_stiffness: "contact.flange_stiffness" ["N/m"] = 1.5e7, 0.0, BIG;
     /// Nominal wheel rolling radius r0 [m] (default 0.46, Table 1), the reference of the wheelsets' z.
     wheel_radius: "wheel.radius" ["m"] = 0.46, 0.05, 2.0;
+    /// Shortest wavelength of the track irregularity's band [m] (default 2: TB/T 3352-2014's band, railway-data.md §1).
+    irregularity_shortest: "irregularity.shortest_wavelength" ["m"] = 2.0, 0.01, 100.0;
+    /// Longest wavelength of the band [m] (default 200, TB/T 3352-2014).
+    irregularity_longest: "irregularity.longest_wavelength" ["m"] = 200.0, 0.1, 1e4;
     extra {
         /// Rails: 0 rigid, 1 Winkler (the default: the rail's deflection under the wheels).
         rails: i32 = 1;
         /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
         tread: i32 = 0;
+        /// Track irregularity: 0 none, 1 Chinese ballastless (TB/T 3352-2014), 2 German low, 3 German high.
+        irregularity_spectrum: i32 = 0;
+        /// Seed of the irregularity's random phases.
+        irregularity_seed: i32 = 1;
+        /// A measured irregularity CSV used instead of the spectrum (empty: none).
+        irregularity_file: String = String::new();
     }
 }
 
@@ -68,6 +78,22 @@ pub const INTEGERS: &[IntegerParameter<LightTrackParams>] = &[
         doc: "Rails: 0 rigid, 1 Euler-Bernoulli beams on a Winkler foundation (the deflection under each wheel)",
         get: |p| p.rails,
         set: |p, v| p.rails = v,
+    },
+    IntegerParameter {
+        name: "irregularity.spectrum",
+        range: (0, 3),
+        doc: "Track irregularity on both rails: 0 none, 1 the Chinese HSR ballastless-track spectrum (TB/T 3352-2014), \
+2 German low interference, 3 German high interference; sampled by inverse FFT over the track (irregularity.file, when \
+given, is used instead)",
+        get: |p| p.irregularity_spectrum,
+        set: |p, v| p.irregularity_spectrum = v,
+    },
+    IntegerParameter {
+        name: "irregularity.seed",
+        range: (0, i32::MAX),
+        doc: "Seed of the irregularity's random phases: the same seed, band and track give the same rails, bit for bit",
+        get: |p| p.irregularity_seed,
+        set: |p, v| p.irregularity_seed = v,
     },
     IntegerParameter {
         name: "contact.tread",
@@ -99,11 +125,16 @@ impl LightTrackParams {
         LightTrack::new(rails, (0.0, self.length), wheelsets, self.substep).map_err(|e| e.to_string())
     }
 
-    /// The rail geometry both rails carry: the cosine of Eq. 1 with the signed amplitude, sampled at 1/200 of its
-    /// wavelength (interpolated linearly between). Refused when it does not lie on the rails.
+    /// What the wheels see of the rails: the track irregularity ([`Self::irregularity`]) and the rail geometry
+    /// both rails carry, the cosine of Eq. 1 with the signed amplitude sampled at 1/200 of its wavelength
+    /// (interpolated linearly between). Refused when the geometry does not lie on the rails.
     pub fn surface(&self) -> Result<RailSurface, String> {
+        let mut surface = RailSurface::flat();
+        if let Some(r) = self.irregularity().profile(self.length)? {
+            surface = surface.with_irregularity(&r).map_err(|e| e.to_string())?;
+        }
         if self.geometry_amplitude == 0.0 {
-            return Ok(RailSurface::flat());
+            return Ok(surface);
         }
         let (half, crest) = (0.5 * self.geometry_wavelength, self.geometry_crest);
         if crest - half < 0.0 || crest + half > self.length {
@@ -120,7 +151,18 @@ impl LightTrackParams {
         let n = 200;
         let x: Vec<f64> = (0..=n).map(|i| crest - half + self.geometry_wavelength * i as f64 / n as f64).collect();
         let z: Vec<f64> = x.iter().map(|&x| sign * shape.elevation(x)).collect();
-        RailSurface::flat().with_vertical(&x, &[z.clone(), z]).map_err(|e| e.to_string())
+        surface.with_vertical(&x, &[z.clone(), z]).map_err(|e| e.to_string())
+    }
+
+    /// The track-irregularity choices ([`track_slot::IrregularityChoice`]).
+    pub fn irregularity(&self) -> track_slot::IrregularityChoice<'_> {
+        track_slot::IrregularityChoice {
+            spectrum: self.irregularity_spectrum,
+            seed: self.irregularity_seed,
+            shortest: self.irregularity_shortest,
+            longest: self.irregularity_longest,
+            file: &self.irregularity_file,
+        }
     }
 
     /// The wheel–rail contact ([`track_slot::ContactChoice`]).
@@ -157,5 +199,32 @@ mod tests {
         assert!((dip.at(1, 59.535).vertical + 0.001).abs() < 1e-12);
         let e = LightTrackParams { geometry_crest: 999.0, ..p }.surface().unwrap_err();
         assert!(e.contains("geometry.crest = 999"), "{e}");
+    }
+
+    /// A measured irregularity file and a spectrum's sample add to the geometry the wheels see.
+    #[test]
+    fn a_measured_file_or_a_spectrum_adds_to_the_rail_geometry() {
+        let path = std::env::temp_dir().join(format!("light-track-irregularity-{}.csv", std::process::id()));
+        let r = wheel_rail::irregularity::RailIrregularity {
+            x: vec![0.0, 1000.0],
+            vertical_left: vec![1e-3, 1e-3],
+            vertical_right: vec![0.0, 2e-3],
+            lateral_left: vec![0.0, 0.0],
+            lateral_right: vec![0.0, 0.0],
+        };
+        r.write_csv(&path).unwrap();
+        let p = LightTrackParams { irregularity_file: path.display().to_string(), ..Default::default() };
+        let s = p.surface().unwrap();
+        std::fs::remove_file(&path).unwrap();
+        assert!((s.at(0, 59.535).vertical - (1e-3 + 0.010)).abs() < 1e-12);
+        assert!((s.at(1, 500.0).vertical - 1e-3).abs() < 1e-12);
+        let p = LightTrackParams { irregularity_spectrum: 1, ..Default::default() };
+        let (a, b) = (p.surface().unwrap(), p.surface().unwrap());
+        assert_eq!(a, b);
+        assert!(a.at(0, 300.0).vertical != 0.0);
+        let e = LightTrackParams { irregularity_file: "/nonexistent.csv".into(), ..Default::default() }
+            .surface()
+            .unwrap_err();
+        assert!(e.contains("irregularity.file"), "{e}");
     }
 }

@@ -18,6 +18,8 @@ pub enum Role {
     Slot(SlotRole),
     /// The last step's substep [s].
     Substep,
+    /// `irregularity.file` (String).
+    IrregularityFile,
 }
 
 /// The table and the roles, index-aligned.
@@ -39,6 +41,8 @@ fn build() -> Interface {
         vars.push(s.variable(&LightTrackParams::default()));
         roles.push(Role::Integer(i));
     }
+    vars.push(track_slot::irregularity_file_variable());
+    roles.push(Role::IrregularityFile);
     let slot = track_slot::kinematics_inputs().into_iter().chain((0..WHEELSETS).flat_map(track_slot::contact_outputs));
     for (v, role) in slot {
         vars.push(v);

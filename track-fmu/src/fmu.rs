@@ -93,7 +93,10 @@ impl Shared {
         // Model-A's imported irregularity is rail geometry the wheels see.
         let rail_x = &model.track().rails[0].x;
         let irregularity = [model.rail_irregularity(0).to_vec(), model.rail_irregularity(1).to_vec()];
-        let surface = RailSurface::flat().with_vertical(rail_x, &irregularity).map_err(error)?;
+        let mut surface = RailSurface::flat().with_vertical(rail_x, &irregularity).map_err(error)?;
+        if let Some(r) = params.irregularity().profile(*rail_x.last().unwrap_or(&0.0)).map_err(error)? {
+            surface = surface.with_irregularity(&r).map_err(error)?;
+        }
         let coupling = WheelRail::new(contact, surface);
         let probes = PaperProbes::new(model.track(), params.heave_crest, state.displacement());
         Ok((Self { params: params.clone(), probes, model, coupling, pool }, state))
@@ -216,7 +219,7 @@ impl CoSimulation for SlabTrackFmu {
                 Ok([s.position[0], s.position[1], s.velocity[0], s.velocity[1], s.slope[0], s.slope[1]][c])
             }
             Role::Probe(p) => Ok(self.probe(p)),
-            Role::Integer(_) | Role::PreloadCache => Err(Self::not(vr, "a Real")),
+            Role::Integer(_) | Role::PreloadCache | Role::IrregularityFile => Err(Self::not(vr, "a Real")),
         }
     }
 
@@ -257,6 +260,7 @@ impl CoSimulation for SlabTrackFmu {
     fn get_string(&mut self, vr: u32) -> Result<String, CallError> {
         match interface().roles[vr as usize] {
             Role::PreloadCache => Ok(self.params.preload_cache.clone()),
+            Role::IrregularityFile => Ok(self.params.irregularity_file.clone()),
             _ => Err(Self::not(vr, "a String")),
         }
     }
@@ -265,6 +269,11 @@ impl CoSimulation for SlabTrackFmu {
         match interface().roles[vr as usize] {
             Role::PreloadCache => {
                 self.params.preload_cache = value.to_string();
+                self.running = None;
+                Ok(())
+            }
+            Role::IrregularityFile => {
+                self.params.irregularity_file = value.to_string();
                 self.running = None;
                 Ok(())
             }

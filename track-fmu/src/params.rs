@@ -69,6 +69,10 @@ fmi2_export::parameter_table! {
     flange_stiffness: "contact.flange_stiffness" ["N/m"] = 1.5e7, 0.0, BIG;
     /// Nominal wheel rolling radius r0 [m] (default 0.46, Table 1), the reference of the wheelsets' z.
     wheel_radius: "wheel.radius" ["m"] = 0.46, 0.05, 2.0;
+    /// Shortest wavelength of the track irregularity's band [m] (default 2: TB/T 3352-2014's band, railway-data.md §1).
+    irregularity_shortest: "irregularity.shortest_wavelength" ["m"] = 2.0, 0.01, 100.0;
+    /// Longest wavelength of the band [m] (default 200, TB/T 3352-2014).
+    irregularity_longest: "irregularity.longest_wavelength" ["m"] = 200.0, 0.1, 1e4;
     extra {
         /// Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss),
         /// 3 Model-C (the preloaded track), as the paper defines them (§2.2, [`track_solver::track::variants`]).
@@ -82,6 +86,12 @@ fmi2_export::parameter_table! {
         /// Coupling: 0 the wheel–rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state
         /// (wheel forces and positions in, rail surface out: for a vehicle with its own contact law).
         coupling: i32 = 0;
+        /// Track irregularity: 0 none, 1 Chinese ballastless (TB/T 3352-2014), 2 German low, 3 German high.
+        irregularity_spectrum: i32 = 0;
+        /// Seed of the irregularity's random phases.
+        irregularity_seed: i32 = 1;
+        /// A measured irregularity CSV used instead of the spectrum (empty: none).
+        irregularity_file: String = String::new();
         /// Preload cache directory (empty: no cache), [`crate::cache`].
         preload_cache: String = String::new();
     }
@@ -119,6 +129,22 @@ pub const INTEGERS: &[IntegerParameter<TrackFmuParams>] = &[
 contact law)",
         get: |p| p.coupling,
         set: |p, v| p.coupling = v,
+    },
+    IntegerParameter {
+        name: "irregularity.spectrum",
+        range: (0, 3),
+        doc: "Track irregularity on both rails: 0 none, 1 the Chinese HSR ballastless-track spectrum (TB/T 3352-2014), \
+2 German low interference, 3 German high interference; sampled by inverse FFT over the track (irregularity.file, when \
+given, is used instead)",
+        get: |p| p.irregularity_spectrum,
+        set: |p, v| p.irregularity_spectrum = v,
+    },
+    IntegerParameter {
+        name: "irregularity.seed",
+        range: (0, i32::MAX),
+        doc: "Seed of the irregularity's random phases: the same seed, band and track give the same rails, bit for bit",
+        get: |p| p.irregularity_seed,
+        set: |p, v| p.irregularity_seed = v,
     },
     IntegerParameter {
         name: "contact.tread",
@@ -181,6 +207,17 @@ impl TrackFmuParams {
     /// The heave of Eq. 1 (amplitude, wavelength, crest).
     pub fn heave(&self) -> Result<CosineHeave, String> {
         CosineHeave::new(self.heave_amplitude, self.heave_wavelength, self.heave_crest).map_err(|e| e.to_string())
+    }
+
+    /// The track-irregularity choices ([`track_slot::IrregularityChoice`]).
+    pub fn irregularity(&self) -> track_slot::IrregularityChoice<'_> {
+        track_slot::IrregularityChoice {
+            spectrum: self.irregularity_spectrum,
+            seed: self.irregularity_seed,
+            shortest: self.irregularity_shortest,
+            longest: self.irregularity_longest,
+            file: &self.irregularity_file,
+        }
     }
 
     /// The wheel–rail contact: linearised geometry, Hertz law of the chosen tread, steel, friction.

@@ -59,6 +59,8 @@ pub enum Role {
     Substep,
     /// `preload.cache` (String).
     PreloadCache,
+    /// `irregularity.file` (String).
+    IrregularityFile,
     /// A probe of the paper (Positions A and B).
     Probe(Probe),
     /// Rail-state input `c` (force x, y, z; contact x) of wheel `w` of wheelset `k`.
@@ -111,6 +113,8 @@ fn build() -> Interface {
 on, and reused by the next run with the same track (empty: no cache)",
     ));
     roles.push(Role::PreloadCache);
+    vars.push(track_slot::irregularity_file_variable());
+    roles.push(Role::IrregularityFile);
     for (v, role) in track_slot::kinematics_inputs() {
         vars.push(v);
         roles.push(Role::Slot(role));

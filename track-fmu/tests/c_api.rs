@@ -292,3 +292,45 @@ fn the_paper_probes_read_positions_a_and_b_at_every_substep() {
     assert!(upturn > 0.0, "the preload lifts the slab end over the heave");
     assert!((z - (upturn + running)).abs() < 1e-15);
 }
+
+/// `irregularity.spectrum` puts the seeded spectrum's sample on the rails the wheels see: with the wheels lifted off
+/// the rails (so the rails move the same with and without it), the rail-surface output under each wheel differs from
+/// the smooth track's by the sample there; a bad band is named.
+#[test]
+fn the_track_irregularity_reaches_the_rail_surface_under_the_wheels() {
+    let surface_under_lifted_wheels = |spectrum: i32| {
+        let d = Driver::<SlabTrackFmu>::instantiate("irregular").unwrap();
+        short_track(&d).unwrap();
+        d.set(vr("irregularity.spectrum"), &Value::Integer(spectrum)).unwrap();
+        d.set(vr("irregularity.seed"), &Value::Integer(5)).unwrap();
+        d.initialise(0.0).unwrap();
+        for k in 1..=4 {
+            d.set(vr(&format!("wheelset{k}.z")), &Value::Real(0.01)).unwrap();
+        }
+        d.step(0.0, 1e-4).unwrap();
+        let mut out = Vec::new();
+        for k in 1..=4 {
+            for side in ["left", "right"] {
+                out.push(real(&d, &format!("wheelset{k}.{side}.surface_z")));
+            }
+        }
+        (out, (1..=4).map(|k| real(&d, &format!("wheelset{k}.x")) + 83.33 * 1e-4).collect::<Vec<_>>())
+    };
+    let (smooth, x) = surface_under_lifted_wheels(0);
+    let (rough, _) = surface_under_lifted_wheels(1);
+    let choice = track_slot::IrregularityChoice { spectrum: 1, seed: 5, shortest: 2.0, longest: 200.0, file: "" };
+    let sample = choice.profile(LENGTH).unwrap().unwrap();
+    let surface = track_solver::wheels::RailSurface::flat().with_irregularity(&sample).unwrap();
+    for (i, (a, b)) in smooth.iter().zip(&rough).enumerate() {
+        let expected = surface.at(i % 2, x[i / 2]).vertical;
+        println!("wheelset {} rail {}: {:e} m vs the sample {expected:e} m", i / 2 + 1, i % 2, b - a);
+        assert!(expected.abs() > 1e-7, "the sample is not zero there");
+        assert!((b - a - expected).abs() < 1e-9 * expected.abs() + 1e-15);
+    }
+    let bad = Driver::<SlabTrackFmu>::instantiate("bad band").unwrap();
+    short_track(&bad).unwrap();
+    bad.set(vr("irregularity.spectrum"), &Value::Integer(1)).unwrap();
+    bad.set(vr("irregularity.longest_wavelength"), &Value::Real(1.0)).unwrap();
+    let e = bad.initialise(0.0).unwrap_err();
+    assert!(e.contains("irregularity.longest_wavelength = 1"), "{e}");
+}

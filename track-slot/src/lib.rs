@@ -6,7 +6,9 @@ use track_solver::wheels::{WheelsetKinematics, WheelsetReport};
 use wheel_rail::contact::ContactModel;
 use wheel_rail::geometry::LinearGeometry;
 use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
+use wheel_rail::irregularity::{Method, RailIrregularity, Sampling};
 use wheel_rail::saturation::Friction;
+use wheel_rail::spectrum::{Band, ChineseBallastless, German, Spectrum};
 
 /// Wheelsets of the slot.
 pub const WHEELSETS: usize = 4;
@@ -262,6 +264,67 @@ impl ContactChoice {
     }
 }
 
+/// The track-irregularity choices a track FMU offers as parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct IrregularityChoice<'a> {
+    /// 0 none, 1 the Chinese HSR ballastless-track spectrum (TB/T 3352-2014), 2 the German low-interference
+    /// spectrum, 3 the German high-interference one (railway-data.md §1).
+    pub spectrum: i32,
+    /// Seed of the random phases (the same seed, band and length give the same rails, bit for bit).
+    pub seed: i32,
+    /// Shortest wavelength of the band [m].
+    pub shortest: f64,
+    /// Longest wavelength of the band [m].
+    pub longest: f64,
+    /// A measured irregularity CSV (`x [m]`, `vertical_left [m]`, `vertical_right [m]`, `lateral_left [m]`,
+    /// `lateral_right [m]`); when given it is used instead of the spectrum. Empty: none.
+    pub file: &'a str,
+}
+
+impl IrregularityChoice<'_> {
+    /// The rails' irregularity over [0, `length`] m: read from the file, or sampled from the spectrum by inverse FFT
+    /// at a twentieth of the shortest wavelength (at most 0.25 m; interpolated linearly between the samples);
+    /// `None` when there is none. Errors name the parameter.
+    pub fn profile(&self, length: f64) -> Result<Option<RailIrregularity>, String> {
+        if !self.file.is_empty() {
+            let r = RailIrregularity::read_csv(std::path::Path::new(self.file))
+                .map_err(|e| format!("parameter irregularity.file = {:?}: {e}", self.file))?;
+            return Ok(Some(r));
+        }
+        let spectrum: &dyn Spectrum = match self.spectrum {
+            0 => return Ok(None),
+            1 => &ChineseBallastless,
+            2 => &German::Low,
+            _ => &German::High,
+        };
+        let band = Band::wavelengths(self.shortest, self.longest).map_err(|e| {
+            format!(
+                "parameters irregularity.shortest_wavelength = {} m and irregularity.longest_wavelength = {} m: {e}",
+                self.shortest, self.longest
+            )
+        })?;
+        let spacing = (self.shortest / 20.0).min(0.25);
+        let sampling = Sampling {
+            points: (length / spacing).ceil() as usize + 1,
+            spacing,
+            band,
+            seed: u64::from(self.seed.unsigned_abs()),
+            method: Method::InverseFft,
+        };
+        RailIrregularity::generate(spectrum, &sampling).map(Some).map_err(|e| format!("track irregularity: {e}"))
+    }
+}
+
+/// The String parameter `irregularity.file` ([`IrregularityChoice::file`]).
+pub fn irregularity_file_variable() -> Variable {
+    Variable::string_parameter(
+        "irregularity.file",
+        "",
+        "Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], \
+lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)",
+    )
+}
+
 /// Value reference of the variable called `name` in `variables`.
 pub fn value_reference(variables: &[Variable], name: &str) -> Option<u32> {
     variables.iter().find(|v| v.name == name).map(|v| v.value_reference)
@@ -275,6 +338,22 @@ pub fn is_real_output(v: &Variable) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn irregularity_is_seeded_covers_the_track_and_names_bad_parameters() {
+        let choice = IrregularityChoice { spectrum: 1, seed: 7, shortest: 2.0, longest: 200.0, file: "" };
+        let a = choice.profile(150.0).unwrap().unwrap();
+        assert_eq!(a, choice.profile(150.0).unwrap().unwrap());
+        assert!(*a.x.last().unwrap() >= 150.0 && a.x[0] == 0.0);
+        let rms = (a.vertical_left.iter().map(|z| z * z).sum::<f64>() / a.x.len() as f64).sqrt();
+        assert!(rms > 1e-5 && rms < 1e-2, "{rms}");
+        assert_ne!(a, IrregularityChoice { seed: 8, ..choice }.profile(150.0).unwrap().unwrap());
+        assert!(IrregularityChoice { spectrum: 0, ..choice }.profile(150.0).unwrap().is_none());
+        let e = IrregularityChoice { longest: 1.0, ..choice }.profile(150.0).unwrap_err();
+        assert!(e.contains("irregularity.longest_wavelength = 1"), "{e}");
+        let e = IrregularityChoice { file: "/nonexistent.csv", ..choice }.profile(150.0).unwrap_err();
+        assert!(e.contains("irregularity.file"), "{e}");
+    }
 
     #[test]
     fn inputs_round_trip_and_outputs_refuse_writes() {

@@ -38,6 +38,19 @@ const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[
         "the FMU's step ≤ 3% more than this",
     ),
     (
+        "light_track/fmi2DoStep_1e-4s_winkler",
+        "one `fmi2DoStep` of the light track FMU at 1e-4 s on Winkler rails (substeps of 1e-5 s), four wheelsets at 300 km/h in contact (in-process C API call, inputs set as a master does)",
+        Some(1e-4),
+        "thousands of times faster than the slab-track FMU's step",
+    ),
+    ("light_track/fmi2DoStep_1e-4s_rigid", "the same on rigid rails", Some(1e-4), "(no target; the rails' share)"),
+    (
+        "coupled/vehicle_light_track_1s_running",
+        "1 s of running of the CRH3 vehicle FMU over the light track FMU (Winkler rails, 5 m / 10 mm heave as rail geometry): both loaded from `dist/` through the `fmi` crate, plain Jacobi at 1e-4 s over the slot's 44 + 24 variables",
+        Some(1.0),
+        "≥ 1000× faster than real time (1 s in ≤ 1 ms)",
+    ),
+    (
         "wheel_rail/one_wheel_contact",
         "one wheel's full contact evaluation: linearised geometry, Hertz force and ellipse, Kalker coefficients, creep, saturation",
         None,
@@ -383,7 +396,8 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
         anyhow::bail!("no criterion results under {}; run `cargo bench` first", criterion.display());
     }
     out.push_str(
-        "\nReproduce: `cargo bench -p vehicle-fmu --bench do_step && cargo bench -p track-fmu --bench do_step && \
+        "\nReproduce: `cargo xtask dist && cargo bench -p vehicle-fmu --bench do_step && cargo bench -p track-fmu --bench do_step && \
+cargo bench -p light-track-fmu --bench do_step && cargo bench -p master --bench coupled_light && \
 cargo bench -p wheel-rail --bench contact && cargo bench -p track-solver --bench explicit && cargo xtask bench-report`.\n",
     );
     let path = root.join("docs").join("benchmarks.md");

@@ -14,7 +14,7 @@ use std::sync::Arc;
 use track_slot::SlotValues;
 use track_solver::light::{LightState, LightTrack, LightWorkspace};
 use track_solver::wheels::{IntervalContact, WheelRail};
-use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::geometry::EitherGeometry;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "LightTrack",
@@ -37,7 +37,7 @@ fn error(e: impl std::fmt::Display) -> CallError {
 #[derive(Debug)]
 struct Shared {
     track: LightTrack,
-    coupling: WheelRail<LinearGeometry>,
+    coupling: WheelRail<EitherGeometry>,
 }
 
 impl Shared {

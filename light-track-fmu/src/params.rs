@@ -11,7 +11,7 @@ use fmi2_export::IntegerParameter;
 use track_solver::light::{LightRails, LightTrack, WinklerRail};
 use track_solver::wheels::RailSurface;
 use wheel_rail::contact::ContactModel;
-use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::geometry::EitherGeometry;
 use wheel_rail::heave::{CosineHeave, HeaveShape};
 
 const BIG: f64 = 1e13;
@@ -61,6 +61,8 @@ fmi2_export::parameter_table! {
         rails: i32 = 1;
         /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
         tread: i32 = 0;
+        /// Contact geometry: 0 linearised, 1 S1002/UIC60 profiles ([`track_slot::ContactChoice::geometry`]).
+        geometry: i32 = 0;
         /// Track irregularity: 0 none, 1 Chinese ballastless (TB/T 3352-2014), 2 German low, 3 German high.
         irregularity_spectrum: i32 = 0;
         /// Seed of the irregularity's random phases.
@@ -94,6 +96,15 @@ given, is used instead)",
         doc: "Seed of the irregularity's random phases: the same seed, band and track give the same rails, bit for bit",
         get: |p| p.irregularity_seed,
         set: |p, v| p.irregularity_seed = v,
+    },
+    IntegerParameter {
+        name: "contact.geometry",
+        range: (0, 1),
+        doc: "Contact geometry: 0 linearised (contact.conicity, contact_angle, flange_clearance, flange_stiffness), 1 the \
+S1002 wheel on the UIC60 rail canted 1:40 (Manchester benchmark profiles, tabulated over +-15 mm; the four linearised \
+parameters unused)",
+        get: |p| p.geometry,
+        set: |p, v| p.geometry = v,
     },
     IntegerParameter {
         name: "contact.tread",
@@ -166,7 +177,7 @@ impl LightTrackParams {
     }
 
     /// The wheel–rail contact ([`track_slot::ContactChoice`]).
-    pub fn contact(&self) -> Result<ContactModel<LinearGeometry>, String> {
+    pub fn contact(&self) -> Result<ContactModel<EitherGeometry>, String> {
         track_slot::ContactChoice {
             friction: self.friction,
             conicity: self.conicity,
@@ -175,6 +186,7 @@ impl LightTrackParams {
             flange_stiffness: self.flange_stiffness,
             wheel_radius: self.wheel_radius,
             tread: self.tread,
+            geometry: self.geometry,
         }
         .model()
     }

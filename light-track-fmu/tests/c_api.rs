@@ -238,3 +238,44 @@ fn the_committed_model_description_is_current() {
     let rendered = fmi2_export::model_description::render::<LightTrackFmu>();
     assert!(committed == rendered, "{path} is stale: run `cargo xtask model-descriptions`");
 }
+
+/// `contact.geometry = 1`: the wheels roll on the S1002/UIC60 profiles. A wheelset displaced 3 mm to the left in
+/// pure rolling at r0 has the longitudinal creepage −(r_s − r0)/r0 of the profiles' rolling radius r_s at that
+/// displacement (from the contact table built from the profile files), and the linearised geometry's −(±λ·y)/r0.
+/// (The creepage is kinematic: it does not need the wheelset's roll and height to rest on both rails.)
+#[test]
+fn real_profiles_give_the_rolling_radius_difference_of_their_contact_table() {
+    use wheel_rail::contact_table::{ProfilePair, contact_table};
+    use wheel_rail::creepage::Side;
+    use wheel_rail::geometry::{ContactGeometry, TabulatedGeometry};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../wheel-rail/data/profiles");
+    let table =
+        TabulatedGeometry::new(contact_table(&ProfilePair::manchester_benchmark(&dir).unwrap(), 0.015, 1e-4).unwrap())
+            .unwrap();
+    let y = 0.003;
+    for geometry in [0, 1] {
+        let d = Driver::<LightTrackFmu>::instantiate("profiles").unwrap();
+        d.set(vr("rails"), &Value::Integer(0)).unwrap();
+        d.set(vr("contact.geometry"), &Value::Integer(geometry)).unwrap();
+        set(&d, "geometry.amplitude", 0.0);
+        d.initialise(0.0).unwrap();
+        set(&d, "wheelset1.y", y);
+        set(&d, "wheelset1.z", -1e-4);
+        // Pure rolling on the centred wheelset's rolling radius (the profiles' is 0.4599 m, not the datum's 0.46 m).
+        let r0 = if geometry == 1 { table.wheel(Side::Left, 0.0).point.rolling_radius } else { 0.46 };
+        set(&d, "wheelset1.omega", SPEED / r0);
+        d.step(0.0, H).unwrap();
+        for (side, s) in [("left", Side::Left), ("right", Side::Right)] {
+            let creep = real(&d, &format!("wheelset1.{side}.creep_x"));
+            let expected = if geometry == 1 {
+                let r0 = table.wheel(s, 0.0).point.rolling_radius;
+                -(table.wheel(s, y).point.rolling_radius - r0) / r0
+            } else {
+                -(s.sign() * 0.15 * y) / 0.46
+            };
+            println!("geometry {geometry}, {side}: creepage {creep:e} vs {expected:e}");
+            assert!(expected.abs() > 1e-4);
+            assert!((creep - expected).abs() < 1e-6 * expected.abs(), "{creep} vs {expected}");
+        }
+    }
+}

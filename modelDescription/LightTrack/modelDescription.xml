@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="LightTrack" guid="{73c89bba-3d7a-5aa4-91af-25d1eec7f9dd}" description="The vehicle slot&apos;s four wheelsets on a pair of rigid or Winkler-supported rails with rail geometry (a heave or a dip), with the slab track&apos;s wheel-rail contact evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="LightTrack" guid="{4f0050c5-4a43-5ff3-9263-e0ece846fe57}" description="The vehicle slot&apos;s four wheelsets on a pair of rigid or Winkler-supported rails with rail geometry (a heave or a dip), with the slab track&apos;s wheel-rail contact evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="LightTrack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -87,463 +87,465 @@
     <ScalarVariable name="irregularity.seed" valueReference="19" description="Seed of the irregularity&apos;s random phases: the same seed, band and track give the same rails, bit for bit" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.tread" valueReference="20" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.geometry" valueReference="20" description="Contact geometry: 0 linearised (contact.conicity, contact_angle, flange_clearance, flange_stiffness), 1 the S1002 wheel on the UIC60 rail canted 1:40 (Manchester benchmark profiles, tabulated over +-15 mm; the four linearised parameters unused)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.file" valueReference="21" description="Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.tread" valueReference="21" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="irregularity.file" valueReference="22" description="Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.x" valueReference="22" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.x" valueReference="23" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vx" valueReference="23" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vx" valueReference="24" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.y" valueReference="24" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.y" valueReference="25" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.z" valueReference="25" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.z" valueReference="26" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.roll" valueReference="26" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.roll" valueReference="27" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.yaw" valueReference="27" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.yaw" valueReference="28" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vy" valueReference="28" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vy" valueReference="29" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vz" valueReference="29" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vz" valueReference="30" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vroll" valueReference="30" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vroll" valueReference="31" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vyaw" valueReference="31" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vyaw" valueReference="32" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.omega" valueReference="32" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.omega" valueReference="33" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.x" valueReference="33" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.x" valueReference="34" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vx" valueReference="34" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vx" valueReference="35" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.y" valueReference="35" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.y" valueReference="36" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.z" valueReference="36" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.z" valueReference="37" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.roll" valueReference="37" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.roll" valueReference="38" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.yaw" valueReference="38" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.yaw" valueReference="39" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vy" valueReference="39" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vy" valueReference="40" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vz" valueReference="40" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vz" valueReference="41" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vroll" valueReference="41" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vroll" valueReference="42" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vyaw" valueReference="42" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vyaw" valueReference="43" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.omega" valueReference="43" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.omega" valueReference="44" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.x" valueReference="44" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.x" valueReference="45" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vx" valueReference="45" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vx" valueReference="46" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.y" valueReference="46" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.y" valueReference="47" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.z" valueReference="47" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.z" valueReference="48" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.roll" valueReference="48" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.roll" valueReference="49" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.yaw" valueReference="49" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.yaw" valueReference="50" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vy" valueReference="50" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vy" valueReference="51" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vz" valueReference="51" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vz" valueReference="52" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vroll" valueReference="52" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vroll" valueReference="53" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vyaw" valueReference="53" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vyaw" valueReference="54" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.omega" valueReference="54" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.omega" valueReference="55" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.x" valueReference="55" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.x" valueReference="56" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vx" valueReference="56" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vx" valueReference="57" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.y" valueReference="57" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.y" valueReference="58" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.z" valueReference="58" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.z" valueReference="59" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.roll" valueReference="59" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.roll" valueReference="60" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.yaw" valueReference="60" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.yaw" valueReference="61" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vy" valueReference="61" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vy" valueReference="62" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vz" valueReference="62" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vz" valueReference="63" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vroll" valueReference="63" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vroll" valueReference="64" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vyaw" valueReference="64" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vyaw" valueReference="65" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.omega" valueReference="65" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.omega" valueReference="66" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fx" valueReference="66" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fx" valueReference="67" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fy" valueReference="67" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fy" valueReference="68" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fz" valueReference="68" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fz" valueReference="69" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mx" valueReference="69" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mx" valueReference="70" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.My" valueReference="70" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.My" valueReference="71" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mz" valueReference="71" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mz" valueReference="72" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fx" valueReference="72" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fx" valueReference="73" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fy" valueReference="73" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fy" valueReference="74" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz" valueReference="74" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz" valueReference="75" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="75" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="76" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.compression" valueReference="76" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.compression" valueReference="77" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_x" valueReference="77" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_x" valueReference="78" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_y" valueReference="78" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_y" valueReference="79" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.spin" valueReference="79" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.spin" valueReference="80" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.rail_z" valueReference="80" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.rail_z" valueReference="81" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.in_contact" valueReference="81" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.left.in_contact" valueReference="82" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fx" valueReference="82" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fx" valueReference="83" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fy" valueReference="83" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fy" valueReference="84" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz" valueReference="84" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz" valueReference="85" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="85" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="86" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.compression" valueReference="86" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.compression" valueReference="87" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_x" valueReference="87" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_x" valueReference="88" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_y" valueReference="88" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_y" valueReference="89" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.spin" valueReference="89" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.spin" valueReference="90" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.rail_z" valueReference="90" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.rail_z" valueReference="91" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.in_contact" valueReference="91" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.right.in_contact" valueReference="92" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fx" valueReference="92" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fx" valueReference="93" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fy" valueReference="93" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fy" valueReference="94" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fz" valueReference="94" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fz" valueReference="95" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mx" valueReference="95" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mx" valueReference="96" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.My" valueReference="96" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.My" valueReference="97" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mz" valueReference="97" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mz" valueReference="98" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fx" valueReference="98" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fx" valueReference="99" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fy" valueReference="99" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fy" valueReference="100" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz" valueReference="100" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz" valueReference="101" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="101" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="102" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.compression" valueReference="102" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.compression" valueReference="103" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_x" valueReference="103" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_x" valueReference="104" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_y" valueReference="104" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_y" valueReference="105" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.spin" valueReference="105" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.spin" valueReference="106" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.rail_z" valueReference="106" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.rail_z" valueReference="107" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.in_contact" valueReference="107" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.left.in_contact" valueReference="108" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fx" valueReference="108" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fx" valueReference="109" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fy" valueReference="109" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fy" valueReference="110" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz" valueReference="110" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz" valueReference="111" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="111" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="112" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.compression" valueReference="112" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.compression" valueReference="113" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_x" valueReference="113" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_x" valueReference="114" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_y" valueReference="114" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_y" valueReference="115" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.spin" valueReference="115" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.spin" valueReference="116" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.rail_z" valueReference="116" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.rail_z" valueReference="117" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.in_contact" valueReference="117" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.right.in_contact" valueReference="118" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fx" valueReference="118" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fx" valueReference="119" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fy" valueReference="119" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fy" valueReference="120" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fz" valueReference="120" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fz" valueReference="121" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mx" valueReference="121" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mx" valueReference="122" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.My" valueReference="122" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.My" valueReference="123" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mz" valueReference="123" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mz" valueReference="124" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fx" valueReference="124" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fx" valueReference="125" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fy" valueReference="125" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fy" valueReference="126" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz" valueReference="126" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz" valueReference="127" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="127" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="128" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.compression" valueReference="128" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.compression" valueReference="129" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_x" valueReference="129" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_x" valueReference="130" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_y" valueReference="130" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_y" valueReference="131" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.spin" valueReference="131" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.spin" valueReference="132" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.rail_z" valueReference="132" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.rail_z" valueReference="133" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.in_contact" valueReference="133" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.left.in_contact" valueReference="134" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fx" valueReference="134" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fx" valueReference="135" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fy" valueReference="135" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fy" valueReference="136" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz" valueReference="136" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz" valueReference="137" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="137" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="138" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.compression" valueReference="138" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.compression" valueReference="139" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_x" valueReference="139" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_x" valueReference="140" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_y" valueReference="140" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_y" valueReference="141" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.spin" valueReference="141" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.spin" valueReference="142" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.rail_z" valueReference="142" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.rail_z" valueReference="143" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.in_contact" valueReference="143" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.right.in_contact" valueReference="144" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fx" valueReference="144" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fx" valueReference="145" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fy" valueReference="145" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fy" valueReference="146" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fz" valueReference="146" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fz" valueReference="147" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mx" valueReference="147" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mx" valueReference="148" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.My" valueReference="148" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.My" valueReference="149" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mz" valueReference="149" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mz" valueReference="150" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fx" valueReference="150" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fx" valueReference="151" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fy" valueReference="151" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fy" valueReference="152" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz" valueReference="152" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz" valueReference="153" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="153" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="154" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.compression" valueReference="154" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.compression" valueReference="155" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_x" valueReference="155" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_x" valueReference="156" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_y" valueReference="156" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_y" valueReference="157" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.spin" valueReference="157" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.spin" valueReference="158" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.rail_z" valueReference="158" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.rail_z" valueReference="159" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.in_contact" valueReference="159" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.left.in_contact" valueReference="160" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fx" valueReference="160" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fx" valueReference="161" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fy" valueReference="161" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fy" valueReference="162" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz" valueReference="162" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz" valueReference="163" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="163" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="164" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.compression" valueReference="164" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.compression" valueReference="165" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_x" valueReference="165" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_x" valueReference="166" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_y" valueReference="166" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_y" valueReference="167" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.spin" valueReference="167" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.spin" valueReference="168" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.rail_z" valueReference="168" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.rail_z" valueReference="169" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.in_contact" valueReference="169" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.right.in_contact" valueReference="170" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="track.substep" valueReference="170" description="The substep of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.substep" valueReference="171" description="The substep of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
@@ -648,9 +650,9 @@
       <Unknown index="169" dependencies=""/>
       <Unknown index="170" dependencies=""/>
       <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
@@ -755,6 +757,7 @@
       <Unknown index="169"/>
       <Unknown index="170"/>
       <Unknown index="171"/>
+      <Unknown index="172"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

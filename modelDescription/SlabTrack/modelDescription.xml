@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{dbace83a-fbf4-5a12-a122-7e9780bbd1fa}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{d9b11ffd-f34d-5c8a-8645-63e66a41a990}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SlabTrack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -126,745 +126,747 @@
     <ScalarVariable name="irregularity.seed" valueReference="31" description="Seed of the irregularity&apos;s random phases: the same seed, band and track give the same rails, bit for bit" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.tread" valueReference="32" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.geometry" valueReference="32" description="Contact geometry: 0 linearised (contact.conicity, contact_angle, flange_clearance, flange_stiffness), 1 the S1002 wheel on the UIC60 rail canted 1:40 (Manchester benchmark profiles, tabulated over +-15 mm; the four linearised parameters unused)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="preload.cache" valueReference="33" description="Preload cache directory: the variant&apos;s start state is kept there, keyed by a hash of every parameter it depends on, and reused by the next run with the same track (empty: no cache)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.tread" valueReference="33" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="preload.cache" valueReference="34" description="Preload cache directory: the variant&apos;s start state is kept there, keyed by a hash of every parameter it depends on, and reused by the next run with the same track (empty: no cache)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.file" valueReference="34" description="Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="irregularity.file" valueReference="35" description="Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.x" valueReference="35" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.x" valueReference="36" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vx" valueReference="36" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vx" valueReference="37" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.y" valueReference="37" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.y" valueReference="38" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.z" valueReference="38" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.z" valueReference="39" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.roll" valueReference="39" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.roll" valueReference="40" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.yaw" valueReference="40" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.yaw" valueReference="41" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vy" valueReference="41" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vy" valueReference="42" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vz" valueReference="42" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vz" valueReference="43" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vroll" valueReference="43" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vroll" valueReference="44" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vyaw" valueReference="44" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vyaw" valueReference="45" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.omega" valueReference="45" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.omega" valueReference="46" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.x" valueReference="46" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.x" valueReference="47" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vx" valueReference="47" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vx" valueReference="48" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.y" valueReference="48" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.y" valueReference="49" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.z" valueReference="49" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.z" valueReference="50" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.roll" valueReference="50" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.roll" valueReference="51" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.yaw" valueReference="51" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.yaw" valueReference="52" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vy" valueReference="52" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vy" valueReference="53" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vz" valueReference="53" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vz" valueReference="54" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vroll" valueReference="54" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vroll" valueReference="55" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vyaw" valueReference="55" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vyaw" valueReference="56" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.omega" valueReference="56" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.omega" valueReference="57" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.x" valueReference="57" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.x" valueReference="58" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vx" valueReference="58" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vx" valueReference="59" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.y" valueReference="59" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.y" valueReference="60" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.z" valueReference="60" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.z" valueReference="61" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.roll" valueReference="61" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.roll" valueReference="62" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.yaw" valueReference="62" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.yaw" valueReference="63" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vy" valueReference="63" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vy" valueReference="64" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vz" valueReference="64" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vz" valueReference="65" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vroll" valueReference="65" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vroll" valueReference="66" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vyaw" valueReference="66" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vyaw" valueReference="67" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.omega" valueReference="67" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.omega" valueReference="68" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.x" valueReference="68" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.x" valueReference="69" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vx" valueReference="69" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vx" valueReference="70" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.y" valueReference="70" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.y" valueReference="71" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.z" valueReference="71" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.z" valueReference="72" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.roll" valueReference="72" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.roll" valueReference="73" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.yaw" valueReference="73" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.yaw" valueReference="74" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vy" valueReference="74" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vy" valueReference="75" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vz" valueReference="75" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vz" valueReference="76" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vroll" valueReference="76" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vroll" valueReference="77" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vyaw" valueReference="77" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vyaw" valueReference="78" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.omega" valueReference="78" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.omega" valueReference="79" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_x" valueReference="79" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_x" valueReference="80" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_y" valueReference="80" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_y" valueReference="81" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_z" valueReference="81" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_z" valueReference="82" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.contact_x" valueReference="82" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.contact_x" valueReference="83" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_x" valueReference="83" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_x" valueReference="84" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_y" valueReference="84" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_y" valueReference="85" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_z" valueReference="85" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_z" valueReference="86" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.contact_x" valueReference="86" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.contact_x" valueReference="87" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_x" valueReference="87" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_x" valueReference="88" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_y" valueReference="88" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_y" valueReference="89" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_z" valueReference="89" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_z" valueReference="90" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.contact_x" valueReference="90" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.contact_x" valueReference="91" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_x" valueReference="91" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_x" valueReference="92" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_y" valueReference="92" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_y" valueReference="93" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_z" valueReference="93" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_z" valueReference="94" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.contact_x" valueReference="94" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.contact_x" valueReference="95" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_x" valueReference="95" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_x" valueReference="96" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_y" valueReference="96" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_y" valueReference="97" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_z" valueReference="97" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_z" valueReference="98" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.contact_x" valueReference="98" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.contact_x" valueReference="99" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_x" valueReference="99" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_x" valueReference="100" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_y" valueReference="100" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_y" valueReference="101" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_z" valueReference="101" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_z" valueReference="102" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.contact_x" valueReference="102" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.contact_x" valueReference="103" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_x" valueReference="103" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_x" valueReference="104" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_y" valueReference="104" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_y" valueReference="105" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_z" valueReference="105" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_z" valueReference="106" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.contact_x" valueReference="106" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.contact_x" valueReference="107" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_x" valueReference="107" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_x" valueReference="108" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_y" valueReference="108" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_y" valueReference="109" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_z" valueReference="109" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_z" valueReference="110" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.contact_x" valueReference="110" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.contact_x" valueReference="111" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_y" valueReference="111" description="Under the left wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_y" valueReference="112" description="Under the left wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_z" valueReference="112" description="Under the left wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_z" valueReference="113" description="Under the left wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_vy" valueReference="113" description="Under the left wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_vy" valueReference="114" description="Under the left wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_vz" valueReference="114" description="Under the left wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_vz" valueReference="115" description="Under the left wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_slope_y" valueReference="115" description="Under the left wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_slope_y" valueReference="116" description="Under the left wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_slope_z" valueReference="116" description="Under the left wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_slope_z" valueReference="117" description="Under the left wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_y" valueReference="117" description="Under the right wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_y" valueReference="118" description="Under the right wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_z" valueReference="118" description="Under the right wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_z" valueReference="119" description="Under the right wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_vy" valueReference="119" description="Under the right wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_vy" valueReference="120" description="Under the right wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_vz" valueReference="120" description="Under the right wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_vz" valueReference="121" description="Under the right wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_slope_y" valueReference="121" description="Under the right wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_slope_y" valueReference="122" description="Under the right wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_slope_z" valueReference="122" description="Under the right wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_slope_z" valueReference="123" description="Under the right wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fx" valueReference="123" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fx" valueReference="124" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fy" valueReference="124" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fy" valueReference="125" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fz" valueReference="125" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fz" valueReference="126" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mx" valueReference="126" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mx" valueReference="127" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.My" valueReference="127" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.My" valueReference="128" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mz" valueReference="128" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mz" valueReference="129" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fx" valueReference="129" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fx" valueReference="130" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fy" valueReference="130" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fy" valueReference="131" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz" valueReference="131" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz" valueReference="132" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="132" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="133" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.compression" valueReference="133" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.compression" valueReference="134" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_x" valueReference="134" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_x" valueReference="135" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_y" valueReference="135" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_y" valueReference="136" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.spin" valueReference="136" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.spin" valueReference="137" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.rail_z" valueReference="137" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.rail_z" valueReference="138" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.in_contact" valueReference="138" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.left.in_contact" valueReference="139" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fx" valueReference="139" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fx" valueReference="140" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fy" valueReference="140" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fy" valueReference="141" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz" valueReference="141" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz" valueReference="142" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="142" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="143" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.compression" valueReference="143" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.compression" valueReference="144" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_x" valueReference="144" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_x" valueReference="145" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_y" valueReference="145" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_y" valueReference="146" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.spin" valueReference="146" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.spin" valueReference="147" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.rail_z" valueReference="147" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.rail_z" valueReference="148" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.in_contact" valueReference="148" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.right.in_contact" valueReference="149" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_y" valueReference="149" description="Under the left wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_y" valueReference="150" description="Under the left wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_z" valueReference="150" description="Under the left wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_z" valueReference="151" description="Under the left wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_vy" valueReference="151" description="Under the left wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_vy" valueReference="152" description="Under the left wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_vz" valueReference="152" description="Under the left wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_vz" valueReference="153" description="Under the left wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_slope_y" valueReference="153" description="Under the left wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_slope_y" valueReference="154" description="Under the left wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_slope_z" valueReference="154" description="Under the left wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_slope_z" valueReference="155" description="Under the left wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_y" valueReference="155" description="Under the right wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_y" valueReference="156" description="Under the right wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_z" valueReference="156" description="Under the right wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_z" valueReference="157" description="Under the right wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_vy" valueReference="157" description="Under the right wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_vy" valueReference="158" description="Under the right wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_vz" valueReference="158" description="Under the right wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_vz" valueReference="159" description="Under the right wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_slope_y" valueReference="159" description="Under the right wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_slope_y" valueReference="160" description="Under the right wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_slope_z" valueReference="160" description="Under the right wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_slope_z" valueReference="161" description="Under the right wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fx" valueReference="161" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fx" valueReference="162" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fy" valueReference="162" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fy" valueReference="163" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fz" valueReference="163" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fz" valueReference="164" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mx" valueReference="164" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mx" valueReference="165" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.My" valueReference="165" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.My" valueReference="166" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mz" valueReference="166" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mz" valueReference="167" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fx" valueReference="167" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fx" valueReference="168" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fy" valueReference="168" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fy" valueReference="169" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz" valueReference="169" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz" valueReference="170" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="170" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="171" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.compression" valueReference="171" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.compression" valueReference="172" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_x" valueReference="172" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_x" valueReference="173" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_y" valueReference="173" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_y" valueReference="174" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.spin" valueReference="174" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.spin" valueReference="175" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.rail_z" valueReference="175" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.rail_z" valueReference="176" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.in_contact" valueReference="176" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.left.in_contact" valueReference="177" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fx" valueReference="177" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fx" valueReference="178" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fy" valueReference="178" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fy" valueReference="179" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz" valueReference="179" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz" valueReference="180" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="180" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="181" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.compression" valueReference="181" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.compression" valueReference="182" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_x" valueReference="182" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_x" valueReference="183" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_y" valueReference="183" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_y" valueReference="184" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.spin" valueReference="184" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.spin" valueReference="185" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.rail_z" valueReference="185" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.rail_z" valueReference="186" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.in_contact" valueReference="186" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.right.in_contact" valueReference="187" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_y" valueReference="187" description="Under the left wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_y" valueReference="188" description="Under the left wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_z" valueReference="188" description="Under the left wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_z" valueReference="189" description="Under the left wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_vy" valueReference="189" description="Under the left wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_vy" valueReference="190" description="Under the left wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_vz" valueReference="190" description="Under the left wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_vz" valueReference="191" description="Under the left wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_slope_y" valueReference="191" description="Under the left wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_slope_y" valueReference="192" description="Under the left wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_slope_z" valueReference="192" description="Under the left wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_slope_z" valueReference="193" description="Under the left wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_y" valueReference="193" description="Under the right wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_y" valueReference="194" description="Under the right wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_z" valueReference="194" description="Under the right wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_z" valueReference="195" description="Under the right wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_vy" valueReference="195" description="Under the right wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_vy" valueReference="196" description="Under the right wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_vz" valueReference="196" description="Under the right wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_vz" valueReference="197" description="Under the right wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_slope_y" valueReference="197" description="Under the right wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_slope_y" valueReference="198" description="Under the right wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_slope_z" valueReference="198" description="Under the right wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_slope_z" valueReference="199" description="Under the right wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fx" valueReference="199" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fx" valueReference="200" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fy" valueReference="200" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fy" valueReference="201" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fz" valueReference="201" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fz" valueReference="202" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mx" valueReference="202" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mx" valueReference="203" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.My" valueReference="203" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.My" valueReference="204" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mz" valueReference="204" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mz" valueReference="205" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fx" valueReference="205" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fx" valueReference="206" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fy" valueReference="206" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fy" valueReference="207" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz" valueReference="207" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz" valueReference="208" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="208" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="209" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.compression" valueReference="209" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.compression" valueReference="210" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_x" valueReference="210" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_x" valueReference="211" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_y" valueReference="211" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_y" valueReference="212" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.spin" valueReference="212" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.spin" valueReference="213" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.rail_z" valueReference="213" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.rail_z" valueReference="214" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.in_contact" valueReference="214" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.left.in_contact" valueReference="215" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fx" valueReference="215" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fx" valueReference="216" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fy" valueReference="216" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fy" valueReference="217" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz" valueReference="217" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz" valueReference="218" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="218" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="219" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.compression" valueReference="219" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.compression" valueReference="220" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_x" valueReference="220" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_x" valueReference="221" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_y" valueReference="221" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_y" valueReference="222" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.spin" valueReference="222" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.spin" valueReference="223" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.rail_z" valueReference="223" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.rail_z" valueReference="224" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.in_contact" valueReference="224" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.right.in_contact" valueReference="225" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_y" valueReference="225" description="Under the left wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_y" valueReference="226" description="Under the left wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_z" valueReference="226" description="Under the left wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_z" valueReference="227" description="Under the left wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_vy" valueReference="227" description="Under the left wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_vy" valueReference="228" description="Under the left wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_vz" valueReference="228" description="Under the left wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_vz" valueReference="229" description="Under the left wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_slope_y" valueReference="229" description="Under the left wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_slope_y" valueReference="230" description="Under the left wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_slope_z" valueReference="230" description="Under the left wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_slope_z" valueReference="231" description="Under the left wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_y" valueReference="231" description="Under the right wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_y" valueReference="232" description="Under the right wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_z" valueReference="232" description="Under the right wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_z" valueReference="233" description="Under the right wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_vy" valueReference="233" description="Under the right wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_vy" valueReference="234" description="Under the right wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_vz" valueReference="234" description="Under the right wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_vz" valueReference="235" description="Under the right wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_slope_y" valueReference="235" description="Under the right wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_slope_y" valueReference="236" description="Under the right wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_slope_z" valueReference="236" description="Under the right wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_slope_z" valueReference="237" description="Under the right wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fx" valueReference="237" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fx" valueReference="238" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fy" valueReference="238" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fy" valueReference="239" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fz" valueReference="239" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fz" valueReference="240" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mx" valueReference="240" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mx" valueReference="241" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.My" valueReference="241" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.My" valueReference="242" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mz" valueReference="242" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mz" valueReference="243" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fx" valueReference="243" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fx" valueReference="244" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fy" valueReference="244" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fy" valueReference="245" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz" valueReference="245" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz" valueReference="246" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="246" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="247" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.compression" valueReference="247" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.compression" valueReference="248" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_x" valueReference="248" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_x" valueReference="249" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_y" valueReference="249" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_y" valueReference="250" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.spin" valueReference="250" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.spin" valueReference="251" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.rail_z" valueReference="251" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.rail_z" valueReference="252" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.in_contact" valueReference="252" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.left.in_contact" valueReference="253" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fx" valueReference="253" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fx" valueReference="254" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fy" valueReference="254" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fy" valueReference="255" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz" valueReference="255" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz" valueReference="256" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="256" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="257" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.compression" valueReference="257" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.compression" valueReference="258" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_x" valueReference="258" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_x" valueReference="259" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_y" valueReference="259" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_y" valueReference="260" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.spin" valueReference="260" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.spin" valueReference="261" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.rail_z" valueReference="261" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.rail_z" valueReference="262" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.in_contact" valueReference="262" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.right.in_contact" valueReference="263" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="263" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="264" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="264" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="265" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="265" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="266" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="266" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="267" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.z" valueReference="267" description="Position A (slab end over the plate end nearest the heave crest, paper Figure 7): vertical displacement from the undeformed mesh, end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.z" valueReference="268" description="Position A (slab end over the plate end nearest the heave crest, paper Figure 7): vertical displacement from the undeformed mesh, end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.z_running" valueReference="268" description="Position A vertical displacement relative to the start of running (t = start time), end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.z_running" valueReference="269" description="Position A vertical displacement relative to the start of running (t = start time), end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.az" valueReference="269" description="Position A vertical acceleration of the step&apos;s last substep (unfiltered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.az" valueReference="270" description="Position A vertical acceleration of the step&apos;s last substep (unfiltered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.az_step" valueReference="270" description="Position A vertical acceleration averaged over the step: velocity change / h" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.az_step" valueReference="271" description="Position A vertical acceleration averaged over the step: velocity change / h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.pressure" valueReference="271" description="Position B: largest plate-subgrade contact pressure k_s*&lt;-gap&gt; over every support node with a start gap (the contact-loss zone) and over the step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.pressure" valueReference="272" description="Position B: largest plate-subgrade contact pressure k_s*&lt;-gap&gt; over every support node with a start gap (the contact-loss zone) and over the step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.pressure_damped" valueReference="272" description="Position B: the same with the subgrade dashpot term" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.pressure_damped" valueReference="273" description="Position B: the same with the subgrade dashpot term" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.x" valueReference="273" description="Position B: where along the track the largest elastic pressure of the step occurred (0: the zone stayed open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.x" valueReference="274" description="Position B: where along the track the largest elastic pressure of the step occurred (0: the zone stayed open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.time" valueReference="274" description="Position B: when in the step it occurred" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.time" valueReference="275" description="Position B: when in the step it occurred" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.deepest_pressure" valueReference="275" description="Contact pressure at the support node with the deepest start gap, end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.deepest_pressure" valueReference="276" description="Contact pressure at the support node with the deepest start gap, end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="track.substep" valueReference="276" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.substep" valueReference="277" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="112" dependencies=""/>
       <Unknown index="113" dependencies=""/>
       <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
@@ -1030,9 +1032,9 @@
       <Unknown index="275" dependencies=""/>
       <Unknown index="276" dependencies=""/>
       <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="112"/>
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
@@ -1198,6 +1200,7 @@
       <Unknown index="275"/>
       <Unknown index="276"/>
       <Unknown index="277"/>
+      <Unknown index="278"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

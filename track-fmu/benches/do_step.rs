@@ -24,7 +24,7 @@ const THREADS: usize = 2;
 /// The facade's side: the same track, contact and pool as the FMU builds, and a step that moves the wheelsets.
 struct Facade {
     model: TrackModel,
-    coupling: WheelRail<wheel_rail::geometry::LinearGeometry>,
+    coupling: WheelRail<wheel_rail::geometry::EitherGeometry>,
     pool: rayon::ThreadPool,
     state: track_solver::track::TrackState,
     work: Workspace,

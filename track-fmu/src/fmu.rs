@@ -22,7 +22,7 @@ use track_solver::track::run::{RunControls, Workspace};
 use track_solver::track::{SlabTrack, TrackModel, TrackState};
 use track_solver::wheels::rail_state::{self, SurfaceState, WheelLoad};
 use track_solver::wheels::{IntervalContact, RailSurface, WheelRail};
-use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::geometry::EitherGeometry;
 
 static INFO: ModelInfo = ModelInfo {
     model_name: "SlabTrack",
@@ -47,7 +47,7 @@ pub struct Shared {
     params: TrackFmuParams,
     probes: PaperProbes,
     model: TrackModel,
-    coupling: WheelRail<LinearGeometry>,
+    coupling: WheelRail<EitherGeometry>,
     pool: rayon::ThreadPool,
 }
 

@@ -11,7 +11,7 @@ use fmi2_export::IntegerParameter;
 use track_solver::track::TrackParameters;
 use track_solver::track::variants::Variant;
 use wheel_rail::contact::ContactModel;
-use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::geometry::EitherGeometry;
 use wheel_rail::heave::CosineHeave;
 
 const BIG: f64 = 1e13;
@@ -83,6 +83,8 @@ fmi2_export::parameter_table! {
         threads: i32 = 0;
         /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
         tread: i32 = 0;
+        /// Contact geometry: 0 linearised, 1 S1002/UIC60 profiles ([`track_slot::ContactChoice::geometry`]).
+        geometry: i32 = 0;
         /// Coupling: 0 the wheel–rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state
         /// (wheel forces and positions in, rail surface out: for a vehicle with its own contact law).
         coupling: i32 = 0;
@@ -145,6 +147,15 @@ given, is used instead)",
         doc: "Seed of the irregularity's random phases: the same seed, band and track give the same rails, bit for bit",
         get: |p| p.irregularity_seed,
         set: |p, v| p.irregularity_seed = v,
+    },
+    IntegerParameter {
+        name: "contact.geometry",
+        range: (0, 1),
+        doc: "Contact geometry: 0 linearised (contact.conicity, contact_angle, flange_clearance, flange_stiffness), 1 the \
+S1002 wheel on the UIC60 rail canted 1:40 (Manchester benchmark profiles, tabulated over +-15 mm; the four linearised \
+parameters unused)",
+        get: |p| p.geometry,
+        set: |p, v| p.geometry = v,
     },
     IntegerParameter {
         name: "contact.tread",
@@ -221,7 +232,7 @@ impl TrackFmuParams {
     }
 
     /// The wheel–rail contact: linearised geometry, Hertz law of the chosen tread, steel, friction.
-    pub fn contact(&self) -> Result<ContactModel<LinearGeometry>, String> {
+    pub fn contact(&self) -> Result<ContactModel<EitherGeometry>, String> {
         track_slot::ContactChoice {
             friction: self.friction,
             conicity: self.conicity,
@@ -230,6 +241,7 @@ impl TrackFmuParams {
             flange_stiffness: self.flange_stiffness,
             wheel_radius: self.wheel_radius,
             tread: self.tread,
+            geometry: self.geometry,
         }
         .model()
     }

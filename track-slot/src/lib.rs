@@ -4,7 +4,8 @@
 use fmi2_export::{Causality, Kind, Variable};
 use track_solver::wheels::{WheelsetKinematics, WheelsetReport};
 use wheel_rail::contact::ContactModel;
-use wheel_rail::geometry::LinearGeometry;
+use wheel_rail::contact_table::{ProfilePair, contact_table};
+use wheel_rail::geometry::{EitherGeometry, LinearGeometry, TabulatedGeometry};
 use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
 use wheel_rail::irregularity::{Method, RailIrregularity, Sampling};
 use wheel_rail::saturation::Friction;
@@ -244,19 +245,30 @@ pub struct ContactChoice {
     pub wheel_radius: f64,
     /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
     pub tread: i32,
+    /// Geometry: 0 linearised (conicity, contact angle, flange clearance and stiffness as given), 1 the S1002 wheel on
+    /// the UIC60 rail canted 1:40 (the Manchester benchmark profiles, railway-data.md §2's stand-in for LMA on
+    /// CHN60), tabulated over ±15 mm at 0.1 mm (the four linearised parameters then unused).
+    pub geometry: i32,
 }
 
 impl ContactChoice {
-    /// The wheel–rail contact: the CRH3's linearised geometry with these choices, the Hertz law of the tread,
-    /// steel on steel, the friction.
-    pub fn model(&self) -> Result<ContactModel<LinearGeometry>, String> {
-        let mut geometry =
-            LinearGeometry::crh3(self.conicity, self.contact_angle, self.flange_clearance, self.flange_stiffness)
-                .map_err(|e| e.to_string())?;
-        geometry.rolling_radius = self.wheel_radius;
+    /// The wheel–rail contact: the chosen geometry, the Hertz law of the tread, steel on steel, the friction.
+    pub fn model(&self) -> Result<ContactModel<EitherGeometry>, String> {
+        let geometry = if self.geometry == 1 {
+            let embedded = ProfilePair::manchester_benchmark_embedded().map_err(|e| e.to_string())?;
+            let pair = ProfilePair { nominal_radius: self.wheel_radius, ..embedded };
+            let rows = contact_table(&pair, 0.015, 1e-4).map_err(|e| format!("S1002/UIC60 contact table: {e}"))?;
+            EitherGeometry::Tabulated(TabulatedGeometry::new(rows).map_err(|e| e.to_string())?)
+        } else {
+            let mut g =
+                LinearGeometry::crh3(self.conicity, self.contact_angle, self.flange_clearance, self.flange_stiffness)
+                    .map_err(|e| e.to_string())?;
+            g.rolling_radius = self.wheel_radius;
+            EitherGeometry::Linear(g.validated().map_err(|e| e.to_string())?)
+        };
         let tread = if self.tread == 1 { Tread::Conical } else { Tread::Worn };
         Ok(ContactModel {
-            geometry: geometry.validated().map_err(|e| e.to_string())?,
+            geometry,
             hertz: HertzLaw::new(tread, self.wheel_radius).map_err(|e| e.to_string())?,
             material: Elastic::STEEL,
             friction: Friction::new(self.friction).map_err(|e| e.to_string())?,

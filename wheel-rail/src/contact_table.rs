@@ -56,6 +56,21 @@ impl ProfilePair {
     }
 }
 
+impl ProfilePair {
+    /// [`Self::manchester_benchmark`] from the copies of the two profile files built into this crate (so an FMU
+    /// needs no files beside it).
+    pub fn manchester_benchmark_embedded() -> Result<Self, WheelRailError> {
+        Ok(Self {
+            wheel: Profile::parse_simpack(include_str!("../data/profiles/MBench_S1002_v3.prw"), "MBench_S1002_v3.prw")?,
+            rail: Profile::parse_simpack(include_str!("../data/profiles/MBench_UIC60_v3.prr"), "MBench_UIC60_v3.prr")?,
+            gauge: 1.435,
+            back_to_back: 1.360,
+            datum_to_flange_back: 0.070,
+            nominal_radius: 0.46,
+        })
+    }
+}
+
 /// One wheel's contact in a table row.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelContact {
@@ -273,6 +288,19 @@ pub fn contact_table(pair: &ProfilePair, y_max: f64, step: f64) -> Result<Vec<Co
         });
     }
     Ok(rows)
+}
+
+#[cfg(test)]
+mod embedded_tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_profiles_are_the_files() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles");
+        let a = ProfilePair::manchester_benchmark(&dir).unwrap();
+        let b = ProfilePair::manchester_benchmark_embedded().unwrap();
+        assert!(a.wheel.points().eq(b.wheel.points()) && a.rail.points().eq(b.rail.points()));
+    }
 }
 
 #[cfg(test)]

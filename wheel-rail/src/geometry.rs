@@ -187,6 +187,25 @@ impl ContactGeometry for TabulatedGeometry {
     }
 }
 
+/// Either geometry, chosen at run time (a parameter of an FMU).
+#[derive(Debug, Clone, PartialEq)]
+pub enum EitherGeometry {
+    /// The linearised geometry.
+    Linear(LinearGeometry),
+    /// Real profiles' contact table.
+    Tabulated(TabulatedGeometry),
+}
+
+impl ContactGeometry for EitherGeometry {
+    #[inline]
+    fn wheel(&self, side: Side, y: f64) -> WheelGeometry {
+        match self {
+            EitherGeometry::Linear(g) => g.wheel(side, y),
+            EitherGeometry::Tabulated(g) => g.wheel(side, y),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{d9b11ffd-f34d-5c8a-8645-63e66a41a990}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{b5ced346-2ef2-5b61-9779-7c7daef178d8}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SlabTrack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -138,736 +138,738 @@
     <ScalarVariable name="irregularity.file" valueReference="35" description="Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.x" valueReference="36" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="heave.file" valueReference="36" description="Measured frost-heave profile CSV (header row; columns x [m], z [m], upward; linear between stations, the end values held beyond them) used instead of the cosine of heave.amplitude, heave.wavelength and heave.crest; the probes are placed at its highest station (empty: the cosine)" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset1.x" valueReference="37" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vx" valueReference="37" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vx" valueReference="38" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.y" valueReference="38" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.y" valueReference="39" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.z" valueReference="39" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.z" valueReference="40" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.roll" valueReference="40" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.roll" valueReference="41" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.yaw" valueReference="41" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.yaw" valueReference="42" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vy" valueReference="42" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vy" valueReference="43" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vz" valueReference="43" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vz" valueReference="44" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vroll" valueReference="44" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vroll" valueReference="45" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vyaw" valueReference="45" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vyaw" valueReference="46" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.omega" valueReference="46" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.omega" valueReference="47" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.x" valueReference="47" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.x" valueReference="48" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vx" valueReference="48" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vx" valueReference="49" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.y" valueReference="49" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.y" valueReference="50" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.z" valueReference="50" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.z" valueReference="51" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.roll" valueReference="51" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.roll" valueReference="52" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.yaw" valueReference="52" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.yaw" valueReference="53" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vy" valueReference="53" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vy" valueReference="54" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vz" valueReference="54" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vz" valueReference="55" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vroll" valueReference="55" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vroll" valueReference="56" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vyaw" valueReference="56" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vyaw" valueReference="57" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.omega" valueReference="57" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.omega" valueReference="58" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.x" valueReference="58" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.x" valueReference="59" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vx" valueReference="59" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vx" valueReference="60" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.y" valueReference="60" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.y" valueReference="61" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.z" valueReference="61" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.z" valueReference="62" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.roll" valueReference="62" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.roll" valueReference="63" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.yaw" valueReference="63" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.yaw" valueReference="64" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vy" valueReference="64" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vy" valueReference="65" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vz" valueReference="65" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vz" valueReference="66" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vroll" valueReference="66" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vroll" valueReference="67" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vyaw" valueReference="67" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vyaw" valueReference="68" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.omega" valueReference="68" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.omega" valueReference="69" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.x" valueReference="69" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.x" valueReference="70" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vx" valueReference="70" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vx" valueReference="71" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.y" valueReference="71" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.y" valueReference="72" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.z" valueReference="72" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.z" valueReference="73" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.roll" valueReference="73" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.roll" valueReference="74" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.yaw" valueReference="74" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.yaw" valueReference="75" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vy" valueReference="75" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vy" valueReference="76" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vz" valueReference="76" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vz" valueReference="77" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vroll" valueReference="77" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vroll" valueReference="78" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vyaw" valueReference="78" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vyaw" valueReference="79" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.omega" valueReference="79" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.omega" valueReference="80" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_x" valueReference="80" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_x" valueReference="81" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_y" valueReference="81" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_y" valueReference="82" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_z" valueReference="82" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_z" valueReference="83" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.contact_x" valueReference="83" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.contact_x" valueReference="84" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_x" valueReference="84" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_x" valueReference="85" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_y" valueReference="85" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_y" valueReference="86" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_z" valueReference="86" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_z" valueReference="87" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.contact_x" valueReference="87" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.contact_x" valueReference="88" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_x" valueReference="88" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_x" valueReference="89" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_y" valueReference="89" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_y" valueReference="90" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_z" valueReference="90" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_z" valueReference="91" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.contact_x" valueReference="91" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.contact_x" valueReference="92" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_x" valueReference="92" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_x" valueReference="93" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_y" valueReference="93" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_y" valueReference="94" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_z" valueReference="94" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_z" valueReference="95" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.contact_x" valueReference="95" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.contact_x" valueReference="96" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_x" valueReference="96" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_x" valueReference="97" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_y" valueReference="97" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_y" valueReference="98" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_z" valueReference="98" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_z" valueReference="99" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.contact_x" valueReference="99" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.contact_x" valueReference="100" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_x" valueReference="100" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_x" valueReference="101" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_y" valueReference="101" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_y" valueReference="102" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_z" valueReference="102" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_z" valueReference="103" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.contact_x" valueReference="103" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.contact_x" valueReference="104" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_x" valueReference="104" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_x" valueReference="105" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_y" valueReference="105" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_y" valueReference="106" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_z" valueReference="106" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_z" valueReference="107" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.contact_x" valueReference="107" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.contact_x" valueReference="108" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_x" valueReference="108" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_x" valueReference="109" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_y" valueReference="109" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_y" valueReference="110" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_z" valueReference="110" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_z" valueReference="111" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.contact_x" valueReference="111" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.contact_x" valueReference="112" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_y" valueReference="112" description="Under the left wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_y" valueReference="113" description="Under the left wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_z" valueReference="113" description="Under the left wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_z" valueReference="114" description="Under the left wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_vy" valueReference="114" description="Under the left wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_vy" valueReference="115" description="Under the left wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_vz" valueReference="115" description="Under the left wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_vz" valueReference="116" description="Under the left wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_slope_y" valueReference="116" description="Under the left wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_slope_y" valueReference="117" description="Under the left wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_slope_z" valueReference="117" description="Under the left wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_slope_z" valueReference="118" description="Under the left wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_y" valueReference="118" description="Under the right wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_y" valueReference="119" description="Under the right wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_z" valueReference="119" description="Under the right wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_z" valueReference="120" description="Under the right wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_vy" valueReference="120" description="Under the right wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_vy" valueReference="121" description="Under the right wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_vz" valueReference="121" description="Under the right wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_vz" valueReference="122" description="Under the right wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_slope_y" valueReference="122" description="Under the right wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_slope_y" valueReference="123" description="Under the right wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_slope_z" valueReference="123" description="Under the right wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_slope_z" valueReference="124" description="Under the right wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fx" valueReference="124" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fx" valueReference="125" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fy" valueReference="125" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fy" valueReference="126" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fz" valueReference="126" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fz" valueReference="127" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mx" valueReference="127" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mx" valueReference="128" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.My" valueReference="128" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.My" valueReference="129" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mz" valueReference="129" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mz" valueReference="130" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fx" valueReference="130" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fx" valueReference="131" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fy" valueReference="131" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fy" valueReference="132" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz" valueReference="132" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz" valueReference="133" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="133" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="134" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.compression" valueReference="134" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.compression" valueReference="135" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_x" valueReference="135" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_x" valueReference="136" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_y" valueReference="136" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_y" valueReference="137" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.spin" valueReference="137" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.spin" valueReference="138" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.rail_z" valueReference="138" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.rail_z" valueReference="139" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.in_contact" valueReference="139" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.left.in_contact" valueReference="140" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fx" valueReference="140" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fx" valueReference="141" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fy" valueReference="141" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fy" valueReference="142" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz" valueReference="142" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz" valueReference="143" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="143" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="144" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.compression" valueReference="144" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.compression" valueReference="145" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_x" valueReference="145" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_x" valueReference="146" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_y" valueReference="146" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_y" valueReference="147" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.spin" valueReference="147" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.spin" valueReference="148" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.rail_z" valueReference="148" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.rail_z" valueReference="149" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.in_contact" valueReference="149" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.right.in_contact" valueReference="150" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_y" valueReference="150" description="Under the left wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_y" valueReference="151" description="Under the left wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_z" valueReference="151" description="Under the left wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_z" valueReference="152" description="Under the left wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_vy" valueReference="152" description="Under the left wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_vy" valueReference="153" description="Under the left wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_vz" valueReference="153" description="Under the left wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_vz" valueReference="154" description="Under the left wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_slope_y" valueReference="154" description="Under the left wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_slope_y" valueReference="155" description="Under the left wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_slope_z" valueReference="155" description="Under the left wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_slope_z" valueReference="156" description="Under the left wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_y" valueReference="156" description="Under the right wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_y" valueReference="157" description="Under the right wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_z" valueReference="157" description="Under the right wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_z" valueReference="158" description="Under the right wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_vy" valueReference="158" description="Under the right wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_vy" valueReference="159" description="Under the right wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_vz" valueReference="159" description="Under the right wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_vz" valueReference="160" description="Under the right wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_slope_y" valueReference="160" description="Under the right wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_slope_y" valueReference="161" description="Under the right wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_slope_z" valueReference="161" description="Under the right wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_slope_z" valueReference="162" description="Under the right wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fx" valueReference="162" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fx" valueReference="163" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fy" valueReference="163" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fy" valueReference="164" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fz" valueReference="164" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fz" valueReference="165" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mx" valueReference="165" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mx" valueReference="166" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.My" valueReference="166" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.My" valueReference="167" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mz" valueReference="167" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mz" valueReference="168" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fx" valueReference="168" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fx" valueReference="169" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fy" valueReference="169" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fy" valueReference="170" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz" valueReference="170" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz" valueReference="171" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="171" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="172" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.compression" valueReference="172" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.compression" valueReference="173" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_x" valueReference="173" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_x" valueReference="174" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_y" valueReference="174" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_y" valueReference="175" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.spin" valueReference="175" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.spin" valueReference="176" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.rail_z" valueReference="176" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.rail_z" valueReference="177" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.in_contact" valueReference="177" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.left.in_contact" valueReference="178" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fx" valueReference="178" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fx" valueReference="179" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fy" valueReference="179" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fy" valueReference="180" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz" valueReference="180" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz" valueReference="181" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="181" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="182" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.compression" valueReference="182" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.compression" valueReference="183" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_x" valueReference="183" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_x" valueReference="184" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_y" valueReference="184" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_y" valueReference="185" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.spin" valueReference="185" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.spin" valueReference="186" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.rail_z" valueReference="186" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.rail_z" valueReference="187" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.in_contact" valueReference="187" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.right.in_contact" valueReference="188" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_y" valueReference="188" description="Under the left wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_y" valueReference="189" description="Under the left wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_z" valueReference="189" description="Under the left wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_z" valueReference="190" description="Under the left wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_vy" valueReference="190" description="Under the left wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_vy" valueReference="191" description="Under the left wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_vz" valueReference="191" description="Under the left wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_vz" valueReference="192" description="Under the left wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_slope_y" valueReference="192" description="Under the left wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_slope_y" valueReference="193" description="Under the left wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_slope_z" valueReference="193" description="Under the left wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_slope_z" valueReference="194" description="Under the left wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_y" valueReference="194" description="Under the right wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_y" valueReference="195" description="Under the right wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_z" valueReference="195" description="Under the right wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_z" valueReference="196" description="Under the right wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_vy" valueReference="196" description="Under the right wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_vy" valueReference="197" description="Under the right wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_vz" valueReference="197" description="Under the right wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_vz" valueReference="198" description="Under the right wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_slope_y" valueReference="198" description="Under the right wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_slope_y" valueReference="199" description="Under the right wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_slope_z" valueReference="199" description="Under the right wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_slope_z" valueReference="200" description="Under the right wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fx" valueReference="200" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fx" valueReference="201" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fy" valueReference="201" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fy" valueReference="202" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fz" valueReference="202" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fz" valueReference="203" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mx" valueReference="203" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mx" valueReference="204" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.My" valueReference="204" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.My" valueReference="205" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mz" valueReference="205" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mz" valueReference="206" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fx" valueReference="206" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fx" valueReference="207" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fy" valueReference="207" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fy" valueReference="208" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz" valueReference="208" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz" valueReference="209" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="209" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="210" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.compression" valueReference="210" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.compression" valueReference="211" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_x" valueReference="211" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_x" valueReference="212" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_y" valueReference="212" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_y" valueReference="213" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.spin" valueReference="213" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.spin" valueReference="214" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.rail_z" valueReference="214" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.rail_z" valueReference="215" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.in_contact" valueReference="215" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.left.in_contact" valueReference="216" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fx" valueReference="216" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fx" valueReference="217" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fy" valueReference="217" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fy" valueReference="218" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz" valueReference="218" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz" valueReference="219" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="219" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="220" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.compression" valueReference="220" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.compression" valueReference="221" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_x" valueReference="221" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_x" valueReference="222" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_y" valueReference="222" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_y" valueReference="223" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.spin" valueReference="223" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.spin" valueReference="224" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.rail_z" valueReference="224" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.rail_z" valueReference="225" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.in_contact" valueReference="225" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.right.in_contact" valueReference="226" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_y" valueReference="226" description="Under the left wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_y" valueReference="227" description="Under the left wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_z" valueReference="227" description="Under the left wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_z" valueReference="228" description="Under the left wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_vy" valueReference="228" description="Under the left wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_vy" valueReference="229" description="Under the left wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_vz" valueReference="229" description="Under the left wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_vz" valueReference="230" description="Under the left wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_slope_y" valueReference="230" description="Under the left wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_slope_y" valueReference="231" description="Under the left wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_slope_z" valueReference="231" description="Under the left wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_slope_z" valueReference="232" description="Under the left wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_y" valueReference="232" description="Under the right wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_y" valueReference="233" description="Under the right wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_z" valueReference="233" description="Under the right wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_z" valueReference="234" description="Under the right wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_vy" valueReference="234" description="Under the right wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_vy" valueReference="235" description="Under the right wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_vz" valueReference="235" description="Under the right wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_vz" valueReference="236" description="Under the right wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_slope_y" valueReference="236" description="Under the right wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_slope_y" valueReference="237" description="Under the right wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_slope_z" valueReference="237" description="Under the right wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_slope_z" valueReference="238" description="Under the right wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fx" valueReference="238" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fx" valueReference="239" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fy" valueReference="239" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fy" valueReference="240" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fz" valueReference="240" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fz" valueReference="241" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mx" valueReference="241" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mx" valueReference="242" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.My" valueReference="242" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.My" valueReference="243" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mz" valueReference="243" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mz" valueReference="244" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fx" valueReference="244" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fx" valueReference="245" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fy" valueReference="245" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fy" valueReference="246" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz" valueReference="246" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz" valueReference="247" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="247" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="248" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.compression" valueReference="248" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.compression" valueReference="249" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_x" valueReference="249" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_x" valueReference="250" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_y" valueReference="250" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_y" valueReference="251" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.spin" valueReference="251" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.spin" valueReference="252" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.rail_z" valueReference="252" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.rail_z" valueReference="253" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.in_contact" valueReference="253" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.left.in_contact" valueReference="254" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fx" valueReference="254" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fx" valueReference="255" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fy" valueReference="255" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fy" valueReference="256" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz" valueReference="256" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz" valueReference="257" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="257" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="258" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.compression" valueReference="258" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.compression" valueReference="259" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_x" valueReference="259" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_x" valueReference="260" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_y" valueReference="260" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_y" valueReference="261" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.spin" valueReference="261" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.spin" valueReference="262" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.rail_z" valueReference="262" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.rail_z" valueReference="263" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.in_contact" valueReference="263" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.right.in_contact" valueReference="264" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="264" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="265" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="265" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="266" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="266" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="267" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="267" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="268" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.z" valueReference="268" description="Position A (slab end over the plate end nearest the heave crest, paper Figure 7): vertical displacement from the undeformed mesh, end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.z" valueReference="269" description="Position A (slab end over the plate end nearest the heave crest, paper Figure 7): vertical displacement from the undeformed mesh, end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.z_running" valueReference="269" description="Position A vertical displacement relative to the start of running (t = start time), end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.z_running" valueReference="270" description="Position A vertical displacement relative to the start of running (t = start time), end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.az" valueReference="270" description="Position A vertical acceleration of the step&apos;s last substep (unfiltered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.az" valueReference="271" description="Position A vertical acceleration of the step&apos;s last substep (unfiltered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.az_step" valueReference="271" description="Position A vertical acceleration averaged over the step: velocity change / h" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.az_step" valueReference="272" description="Position A vertical acceleration averaged over the step: velocity change / h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.pressure" valueReference="272" description="Position B: largest plate-subgrade contact pressure k_s*&lt;-gap&gt; over every support node with a start gap (the contact-loss zone) and over the step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.pressure" valueReference="273" description="Position B: largest plate-subgrade contact pressure k_s*&lt;-gap&gt; over every support node with a start gap (the contact-loss zone) and over the step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.pressure_damped" valueReference="273" description="Position B: the same with the subgrade dashpot term" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.pressure_damped" valueReference="274" description="Position B: the same with the subgrade dashpot term" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.x" valueReference="274" description="Position B: where along the track the largest elastic pressure of the step occurred (0: the zone stayed open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.x" valueReference="275" description="Position B: where along the track the largest elastic pressure of the step occurred (0: the zone stayed open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.time" valueReference="275" description="Position B: when in the step it occurred" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.time" valueReference="276" description="Position B: when in the step it occurred" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.deepest_pressure" valueReference="276" description="Contact pressure at the support node with the deepest start gap, end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.deepest_pressure" valueReference="277" description="Contact pressure at the support node with the deepest start gap, end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="track.substep" valueReference="277" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.substep" valueReference="278" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="113" dependencies=""/>
       <Unknown index="114" dependencies=""/>
       <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
@@ -1033,9 +1035,9 @@
       <Unknown index="276" dependencies=""/>
       <Unknown index="277" dependencies=""/>
       <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
       <Unknown index="116"/>
@@ -1201,6 +1203,7 @@
       <Unknown index="276"/>
       <Unknown index="277"/>
       <Unknown index="278"/>
+      <Unknown index="279"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -12,6 +12,7 @@ use sha2::{Digest, Sha256};
 use std::path::{Path, PathBuf};
 use track_solver::track::TrackParameters;
 use track_solver::track::variants::{InitialState, Variant};
+use wheel_rail::heave::MeasuredHeave;
 
 /// Everything the start state depends on.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -22,8 +23,10 @@ pub struct PreloadInput {
     pub track: TrackParameters,
     /// The variant.
     pub variant: Variant,
-    /// Heave (amplitude, wavelength, crest) [m]; zeros for no frost, which does not use it.
+    /// Heave (amplitude, wavelength, crest) [m]; zeros for no frost, which does not use it, and for a measured heave.
     pub heave: [f64; 3],
+    /// A measured heave profile (`heave.file`), in place of the cosine.
+    pub measured: Option<MeasuredHeave>,
 }
 
 #[derive(Serialize, Deserialize)]
@@ -93,6 +96,7 @@ mod tests {
             track: TrackParameters::default(),
             variant: Variant::ModelC,
             heave: [amplitude, 5.0, 59.535],
+            measured: None,
         }
     }
 
@@ -100,6 +104,9 @@ mod tests {
     fn keys_differ_with_any_input_and_files_of_another_input_are_not_used() {
         assert_eq!(input(0.01).key(), input(0.01).key());
         assert_ne!(input(0.01).key(), input(0.011).key());
+        let measured = MeasuredHeave::new(vec![0.0, 1.0], vec![0.0, 0.01]).unwrap();
+        let other = PreloadInput { heave: [0.0; 3], measured: Some(measured), ..input(0.01) };
+        assert_ne!(other.key(), input(0.0).key(), "a measured heave is part of the key");
         let dir = std::env::temp_dir().join(format!("slabtrack-cache-test-{}", std::process::id()));
         let start = InitialState {
             variant: Variant::ModelC,

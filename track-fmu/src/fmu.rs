@@ -72,7 +72,7 @@ impl Shared {
         let track = params.track();
         let variant = params.variant();
         let cache = (!params.preload_cache.is_empty()).then(|| std::path::PathBuf::from(&params.preload_cache));
-        let input = params.preload_input();
+        let input = params.preload_input(&heave);
         let cached = cache.as_deref().and_then(|dir| crate::cache::load(dir, &input));
         let (model, state) = pool
             .install(|| {
@@ -98,7 +98,7 @@ impl Shared {
             surface = surface.with_irregularity(&r).map_err(error)?;
         }
         let coupling = WheelRail::new(contact, surface);
-        let probes = PaperProbes::new(model.track(), params.heave_crest, state.displacement());
+        let probes = PaperProbes::new(model.track(), heave.crest(), state.displacement());
         Ok((Self { params: params.clone(), probes, model, coupling, pool }, state))
     }
 }
@@ -219,7 +219,9 @@ impl CoSimulation for SlabTrackFmu {
                 Ok([s.position[0], s.position[1], s.velocity[0], s.velocity[1], s.slope[0], s.slope[1]][c])
             }
             Role::Probe(p) => Ok(self.probe(p)),
-            Role::Integer(_) | Role::PreloadCache | Role::IrregularityFile => Err(Self::not(vr, "a Real")),
+            Role::Integer(_) | Role::PreloadCache | Role::IrregularityFile | Role::HeaveFile => {
+                Err(Self::not(vr, "a Real"))
+            }
         }
     }
 
@@ -261,6 +263,7 @@ impl CoSimulation for SlabTrackFmu {
         match interface().roles[vr as usize] {
             Role::PreloadCache => Ok(self.params.preload_cache.clone()),
             Role::IrregularityFile => Ok(self.params.irregularity_file.clone()),
+            Role::HeaveFile => Ok(self.params.heave_file.clone()),
             _ => Err(Self::not(vr, "a String")),
         }
     }
@@ -274,6 +277,11 @@ impl CoSimulation for SlabTrackFmu {
             }
             Role::IrregularityFile => {
                 self.params.irregularity_file = value.to_string();
+                self.running = None;
+                Ok(())
+            }
+            Role::HeaveFile => {
+                self.params.heave_file = value.to_string();
                 self.running = None;
                 Ok(())
             }

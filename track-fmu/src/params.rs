@@ -12,7 +12,7 @@ use track_solver::track::TrackParameters;
 use track_solver::track::variants::Variant;
 use wheel_rail::contact::ContactModel;
 use wheel_rail::geometry::EitherGeometry;
-use wheel_rail::heave::CosineHeave;
+use wheel_rail::heave::{CosineHeave, HeaveShape, MeasuredHeave};
 
 const BIG: f64 = 1e13;
 
@@ -94,8 +94,38 @@ fmi2_export::parameter_table! {
         irregularity_seed: i32 = 1;
         /// A measured irregularity CSV used instead of the spectrum (empty: none).
         irregularity_file: String = String::new();
+        /// A measured heave profile CSV used instead of the cosine (empty: the cosine).
+        heave_file: String = String::new();
         /// Preload cache directory (empty: no cache), [`crate::cache`].
         preload_cache: String = String::new();
+    }
+}
+
+/// The subgrade's heave: the paper's cosine or a measured profile.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Heave {
+    /// Eq. 1.
+    Cosine(CosineHeave),
+    /// `heave.file`: x [m], z [m], linear between stations, the end values held beyond them.
+    Measured(MeasuredHeave),
+}
+
+impl Heave {
+    /// Where the heave is highest [m]: the probes of Positions A and B are placed by it.
+    pub fn crest(&self) -> f64 {
+        match self {
+            Heave::Cosine(c) => 0.5 * (c.extent().0 + c.extent().1),
+            Heave::Measured(m) => m.crest(),
+        }
+    }
+}
+
+impl HeaveShape for Heave {
+    fn elevation(&self, x: f64) -> f64 {
+        match self {
+            Heave::Cosine(c) => c.elevation(x),
+            Heave::Measured(m) => m.elevation(x),
+        }
     }
 }
 
@@ -203,21 +233,34 @@ impl TrackFmuParams {
         t
     }
 
-    /// What the variant's start state depends on, the preload cache's key ([`crate::cache`]).
-    pub fn preload_input(&self) -> crate::cache::PreloadInput {
-        let heave =
-            if self.variant == 0 { [0.0; 3] } else { [self.heave_amplitude, self.heave_wavelength, self.heave_crest] };
+    /// What the variant's start state depends on, the preload cache's key ([`crate::cache`]), with `heave` the
+    /// one [`Self::heave`] gives.
+    pub fn preload_input(&self, heave: &Heave) -> crate::cache::PreloadInput {
+        let (cosine, measured) = match heave {
+            _ if self.variant == 0 => ([0.0; 3], None),
+            Heave::Cosine(_) => ([self.heave_amplitude, self.heave_wavelength, self.heave_crest], None),
+            Heave::Measured(m) => ([0.0; 3], Some(m.clone())),
+        };
         crate::cache::PreloadInput {
             version: env!("CARGO_PKG_VERSION").to_string(),
             track: self.track(),
             variant: self.variant(),
-            heave,
+            heave: cosine,
+            measured,
         }
     }
 
-    /// The heave of Eq. 1 (amplitude, wavelength, crest).
-    pub fn heave(&self) -> Result<CosineHeave, String> {
-        CosineHeave::new(self.heave_amplitude, self.heave_wavelength, self.heave_crest).map_err(|e| e.to_string())
+    /// The heave: the measured profile of `heave.file` when given, else the cosine of Eq. 1 (amplitude, wavelength,
+    /// crest).
+    pub fn heave(&self) -> Result<Heave, String> {
+        if !self.heave_file.is_empty() {
+            return MeasuredHeave::from_csv(std::path::Path::new(&self.heave_file))
+                .map(Heave::Measured)
+                .map_err(|e| format!("parameter heave.file = {:?}: {e}", self.heave_file));
+        }
+        CosineHeave::new(self.heave_amplitude, self.heave_wavelength, self.heave_crest)
+            .map(Heave::Cosine)
+            .map_err(|e| e.to_string())
     }
 
     /// The track-irregularity choices ([`track_slot::IrregularityChoice`]).

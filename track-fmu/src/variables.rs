@@ -61,6 +61,8 @@ pub enum Role {
     PreloadCache,
     /// `irregularity.file` (String).
     IrregularityFile,
+    /// `heave.file` (String).
+    HeaveFile,
     /// A probe of the paper (Positions A and B).
     Probe(Probe),
     /// Rail-state input `c` (force x, y, z; contact x) of wheel `w` of wheelset `k`.
@@ -115,6 +117,14 @@ on, and reused by the next run with the same track (empty: no cache)",
     roles.push(Role::PreloadCache);
     vars.push(track_slot::irregularity_file_variable());
     roles.push(Role::IrregularityFile);
+    vars.push(Variable::string_parameter(
+        "heave.file",
+        "",
+        "Measured frost-heave profile CSV (header row; columns x [m], z [m], upward; linear between stations, the end \
+values held beyond them) used instead of the cosine of heave.amplitude, heave.wavelength and heave.crest; the probes \
+are placed at its highest station (empty: the cosine)",
+    ));
+    roles.push(Role::HeaveFile);
     for (v, role) in track_slot::kinematics_inputs() {
         vars.push(v);
         roles.push(Role::Slot(role));

@@ -334,3 +334,44 @@ fn the_track_irregularity_reaches_the_rail_surface_under_the_wheels() {
     let e = bad.initialise(0.0).unwrap_err();
     assert!(e.contains("irregularity.longest_wavelength = 1"), "{e}");
 }
+
+/// `heave.file`: the cosine heave written as a measured profile (0.05 m stations) preloads Model-C as the cosine
+/// does — the probes and the stored energy after ten steps agree within the interpolation error — and a missing
+/// file is named.
+#[test]
+fn a_measured_heave_file_preloads_as_the_heave_it_samples() {
+    let crest = 2.0 * 11.34 + 2.8;
+    let path = std::env::temp_dir().join(format!("slabtrack-heave-{}.csv", std::process::id()));
+    let heave = wheel_rail::heave::CosineHeave::new(0.010, 5.0, crest).unwrap();
+    let mut csv = String::from("x [m],z [m]\n");
+    for i in 0..=200 {
+        let x = crest - 5.0 + 0.05 * i as f64;
+        csv.push_str(&format!("{x},{}\n", wheel_rail::heave::HeaveShape::elevation(&heave, x)));
+    }
+    std::fs::write(&path, csv).unwrap();
+    let run = |file: Option<&std::path::Path>| {
+        let d = Driver::<SlabTrackFmu>::instantiate("heave").unwrap();
+        short_track(&d).unwrap();
+        d.set(vr("variant"), &Value::Integer(3)).unwrap();
+        if let Some(p) = file {
+            d.set_string(vr("heave.file"), p.to_str().unwrap()).unwrap();
+        }
+        d.initialise(0.0).unwrap();
+        for n in 0..10 {
+            drive(&d, n as f64 * 1e-4, 1e-4).unwrap();
+        }
+        ["positionA.z", "positionB.pressure", "positionB.deepest_pressure", "energy.stored"].map(|n| real(&d, n))
+    };
+    let (cosine, measured) = (run(None), run(Some(&path)));
+    std::fs::remove_file(&path).unwrap();
+    for (a, b) in cosine.iter().zip(&measured) {
+        println!("cosine {a:e}, measured {b:e}");
+        assert!((a - b).abs() <= 2e-3 * a.abs(), "{a} vs {b}");
+    }
+    let d = Driver::<SlabTrackFmu>::instantiate("no file").unwrap();
+    short_track(&d).unwrap();
+    d.set(vr("variant"), &Value::Integer(3)).unwrap();
+    d.set_string(vr("heave.file"), "/nonexistent/heave.csv").unwrap();
+    let e = d.initialise(0.0).unwrap_err();
+    assert!(e.contains("heave.file") && e.contains("/nonexistent/heave.csv"), "{e}");
+}

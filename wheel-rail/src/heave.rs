@@ -100,6 +100,17 @@ impl MeasuredHeave {
         Ok(Self { x, z })
     }
 
+    /// The stations [m] and elevations [m].
+    pub fn stations(&self) -> (&[f64], &[f64]) {
+        (&self.x, &self.z)
+    }
+
+    /// Where the elevation is highest [m] (the first such station).
+    pub fn crest(&self) -> f64 {
+        let i = (0..self.z.len()).fold(0, |best, i| if self.z[i] > self.z[best] { i } else { best });
+        self.x[i]
+    }
+
     /// Read a CSV file with a header row and two columns, x [m] and z [m].
     pub fn from_csv(path: &Path) -> Result<Self, WheelRailError> {
         let fail = |why: String| WheelRailError::File { path: path.display().to_string(), why };

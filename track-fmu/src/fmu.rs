@@ -13,7 +13,7 @@
 //! from the parameters on the next step.
 
 use crate::params::{INTEGERS, SPECS, TrackFmuParams};
-use crate::variables::{Energy, Probe, Role, WHEELSETS, default_inputs, interface};
+use crate::variables::{Energy, PROBES, Probe, Role, WHEELSETS, default_inputs, interface};
 use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInfo, Variable};
 use std::sync::Arc;
 use track_slot::SlotValues;
@@ -114,14 +114,14 @@ pub struct Running {
     /// Position A's vertical displacement at the start of running [m].
     a_start: f64,
     /// The probe outputs at the end of the last step, in [`Probe`] order.
-    probes: [f64; 9],
+    probes: [f64; PROBES],
 }
 
 /// The probe outputs of `state` after a step whose Position B peak was `peak` and Position A mean acceleration
 /// `a_mean`, in [`Probe`] order.
-fn probe_values(shared: &Shared, state: &TrackState, a_start: f64, a_mean: f64, peak: &PressurePeak) -> [f64; 9] {
+fn probe_values(shared: &Shared, state: &TrackState, a_start: f64, a_mean: f64, peak: &PressurePeak) -> [f64; PROBES] {
     let (p, u) = (&shared.probes, state.displacement());
-    let mut out = [0.0; 9];
+    let mut out = [0.0; PROBES];
     out[Probe::AZ as usize] = p.a_displacement(u);
     out[Probe::AZRunning as usize] = p.a_displacement(u) - a_start;
     out[Probe::AAz as usize] = state.acceleration().get(3 * p.a_node + 2).copied().unwrap_or(0.0);
@@ -131,6 +131,7 @@ fn probe_values(shared: &Shared, state: &TrackState, a_start: f64, a_mean: f64, 
     out[Probe::BX as usize] = peak.x;
     out[Probe::BTime as usize] = peak.time;
     out[Probe::BDeepest as usize] = p.deepest_pressure(shared.model.track(), u);
+    out[Probe::PlateStress as usize] = p.plate_stress(shared.model.track(), u);
     out
 }
 

@@ -29,7 +29,12 @@ pub enum Probe {
     BTime,
     /// The deepest-gap node's pressure at the end of the step.
     BDeepest,
+    /// The foundation plate's longitudinal top-surface stress at the crest, end of step.
+    PlateStress,
 }
+
+/// Number of [`Probe`]s.
+pub const PROBES: usize = 10;
 
 /// An energy of the track's account.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -220,6 +225,12 @@ are placed at its highest station (empty: the cosine)",
             "Pa",
             "Contact pressure at the support node with the deepest start gap, end of step",
             Probe::BDeepest,
+        ),
+        (
+            "plate.stress_crest",
+            "Pa",
+            "Foundation plate at the heave crest: longitudinal stress sigma_xx on its top surface at the track centre line (+ tension), end of step",
+            Probe::PlateStress,
         ),
     ] {
         vars.push(Variable::real_output(name, unit, what));

@@ -258,7 +258,7 @@ fn the_rail_state_coupling_applies_wheel_forces_and_returns_the_rail_surface() {
 /// The paper's probes on Model-C (5 m / 10 mm heave on the short track, wheels rolling over it): Position A relative
 /// to the start of running is zero at t = 0 and its total is the preloaded upturn plus that; Position B's largest
 /// pressure is found over the contact-loss zone at a substep of the step, where the heave is, the dashpot term only
-/// adding to it.
+/// adding to it; the plate over the crest is bent by the preload.
 #[test]
 fn the_paper_probes_read_positions_a_and_b_at_every_substep() {
     let d = Driver::<SlabTrackFmu>::instantiate("probes").unwrap();
@@ -267,6 +267,8 @@ fn the_paper_probes_read_positions_a_and_b_at_every_substep() {
     d.initialise(0.0).unwrap();
     assert_eq!(real(&d, "positionA.z_running"), 0.0);
     let upturn = real(&d, "positionA.z");
+    let plate = real(&d, "plate.stress_crest");
+    assert!(plate > 1e5, "the preloaded plate is bent over the crest, top in tension: {plate} Pa");
     let crest = 2.0 * 11.34 + 2.8;
     let h = 1e-4;
     let mut largest: f64 = 0.0;

@@ -9,8 +9,11 @@
 //!   largest plate–subgrade pressure over the zone and over the substeps, p = k_s·⟨−g⟩ (elastic) and with the
 //!   subgrade's dashpot p = k_s·⟨−g⟩ + c_s·⟨−ġ⟩ while in contact, with where (x) and when it occurs. The node with
 //!   the deepest start gap is kept as a second probe (its pressure at the end of an interval).
+//! - The foundation plate at the crest: the longitudinal stress σ_xx on the plate's top surface at the track's centre
+//!   line, in the top-layer plate element over the crest (the face stress with its bending part,
+//!   [`crate::solid::Solid::stress_at`] at ζ = 1, as [`SlabTrack::profiles`] reads the paper's Figure 8).
 
-use super::model::SlabTrack;
+use super::model::{Component, SlabTrack};
 use crate::integrator::Moment;
 
 /// The probes' places, fixed for a run.
@@ -22,6 +25,8 @@ pub struct PaperProbes {
     pub zone: Vec<usize>,
     /// The zone's node with the deepest start gap.
     pub deepest: Option<usize>,
+    /// The top-layer, centre-line plate element over the crest (or the nearest one).
+    pub plate_element: Option<usize>,
 }
 
 /// The largest Position B pressures over a set of substeps.
@@ -43,7 +48,14 @@ impl PaperProbes {
         let zone: Vec<usize> = (0..track.support.len()).filter(|&i| track.support_gap_of(u0, i) > 0.0).collect();
         let deepest =
             zone.iter().copied().max_by(|&a, &b| track.support_gap_of(u0, a).total_cmp(&track.support_gap_of(u0, b)));
-        Self { a_node: track.position_a(crest), zone, deepest }
+        Self { a_node: track.position_a(crest), zone, deepest, plate_element: plate_element_at(track, crest) }
+    }
+
+    /// The plate's longitudinal top-surface stress σ_xx at the crest [Pa] in `u` (+ tension).
+    pub fn plate_stress(&self, track: &SlabTrack, u: &[f64]) -> f64 {
+        let Some(e) = self.plate_element else { return 0.0 };
+        let (u3, _) = u[..3 * track.solid.nodes()].as_chunks::<3>();
+        track.solid.stress_at(e, [0.0, 0.0, 1.0], u3)[0]
     }
 
     /// Position A's vertical displacement [m] in `u`.
@@ -79,4 +91,26 @@ impl PaperProbes {
     pub fn deepest_pressure(&self, track: &SlabTrack, u: &[f64]) -> f64 {
         self.deepest.map_or(0.0, |i| track.contact_pressure(u, i))
     }
+}
+
+/// The top-layer plate element on the centre line (its lower side, as [`SlabTrack::profiles`] takes) whose centre is
+/// nearest to `x`.
+fn plate_element_at(track: &SlabTrack, x: f64) -> Option<usize> {
+    let top = track.parameters.plate.depth;
+    let solid = &track.solid;
+    (0..solid.connectivity.len())
+        .filter(|&e| {
+            let nodes = solid.connectivity[e];
+            let c6 = solid.coordinates[nodes[6] as usize];
+            matches!(track.component[nodes[0] as usize], Component::Plate(_))
+                && c6[1].abs() < 1e-9
+                && (c6[2] - top).abs() < 1e-9
+        })
+        .min_by(|&a, &b| {
+            let centre = |e: usize| {
+                let n = solid.connectivity[e];
+                0.5 * (solid.coordinates[n[0] as usize][0] + solid.coordinates[n[6] as usize][0])
+            };
+            (centre(a) - x).abs().total_cmp(&(centre(b) - x).abs())
+        })
 }

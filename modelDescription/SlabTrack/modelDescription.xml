@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{d7d93ee3-1424-5dc3-827e-20f3c94684ac}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SlabTrack" guid="{cf4619f0-1a68-5c66-a662-2e6a52995779}" description="CRTS III slab track on a frost-heaved subgrade (Gao et al. 2020, Table 2: explicit finite elements; no frost, Model-A, -B, -C) with the wheel-rail contact of four wheelsets evaluated at the fine step; inputs are the wheelsets&apos; kinematics, outputs their contact wrenches" author="frost-heave vehicle-track project" version="0.1.0" generationTool="fmi2-export 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SlabTrack" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -42,853 +42,885 @@
     <ScalarVariable name="track.length" valueReference="3" description="Model length [m], rounded to whole foundation plates (default 124.74: eleven plates, the paper&apos;s ≈ 120 m)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="11.34" max="10000.0" start="124.74"/>
     </ScalarVariable>
-    <ScalarVariable name="slab.young" valueReference="4" description="Track-slab Young&apos;s modulus [Pa] (default 36.5e9, C60, Table 2)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="36500000000.0"/>
+    <ScalarVariable name="rail.young" valueReference="4" description="Rail Young&apos;s modulus [Pa] (default 205e9, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="10000000000000.0" start="205000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="slab.density" valueReference="5" description="Track-slab density [kg/m³] (default 2500, Table 2)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m3" min="1.0" max="100000.0" start="2500.0"/>
+    <ScalarVariable name="rail.density" valueReference="5" description="Rail density [kg/m³] (default 7830, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1.0" max="100000.0" start="7830.0"/>
     </ScalarVariable>
-    <ScalarVariable name="scc.young" valueReference="6" description="Self-compacting-concrete Young&apos;s modulus [Pa] (default 32.5e9, C40, Table 2)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="32500000000.0"/>
+    <ScalarVariable name="slab.width" valueReference="6" description="Track-slab width [m] (default 2.50, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1.6" max="5.0" start="2.5"/>
     </ScalarVariable>
-    <ScalarVariable name="plate.young" valueReference="7" description="Foundation-plate Young&apos;s modulus [Pa] (default 32.5e9, Table 2)." causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="32500000000.0"/>
+    <ScalarVariable name="slab.depth" valueReference="7" description="Track-slab depth [m] (default 0.21, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.02" max="2.0" start="0.21"/>
     </ScalarVariable>
-    <ScalarVariable name="plate.depth" valueReference="8" description="Foundation-plate depth [m] (default 0.10 as Table 2 prints it; real plates are about 0.30 m)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="slab.poisson" valueReference="8" description="Track-slab Poisson&apos;s ratio [1] (default 0.20, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.49" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="scc.depth" valueReference="9" description="Self-compacting-concrete depth [m] (default 0.10, Table 2)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.02" max="2.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="fastener.vertical_stiffness" valueReference="9" description="Fastener vertical stiffness [N/m] (default 40e6, WJ-7, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="scc.density" valueReference="10" description="Self-compacting-concrete density [kg/m³] (default 2500, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1.0" max="100000.0" start="2500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="scc.poisson" valueReference="11" description="Self-compacting-concrete Poisson&apos;s ratio [1] (default 0.20, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.49" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate.width" valueReference="12" description="Foundation-plate width [m] (default 3.10, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="1.6" max="10.0" start="3.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate.density" valueReference="13" description="Foundation-plate density [kg/m³] (default 2500, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1.0" max="100000.0" start="2500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate.poisson" valueReference="14" description="Foundation-plate Poisson&apos;s ratio [1] (default 0.20, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0.0" max="0.49" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="groove.length" valueReference="15" description="Concave-groove length along the track [m] (default 0.60, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="5.0" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="groove.width" valueReference="16" description="Concave-groove width [m] (default 0.40, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="3.0" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.lateral_size" valueReference="17" description="Lateral element size of a custom mesh (`mesh = 2`) [m] (default 0.4, the coarse mesh&apos;s)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.01" max="2.5" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.young" valueReference="18" description="Track-slab Young&apos;s modulus [Pa] (default 36.5e9, C60, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="36500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="slab.density" valueReference="19" description="Track-slab density [kg/m³] (default 2500, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" min="1.0" max="100000.0" start="2500.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="scc.young" valueReference="20" description="Self-compacting-concrete Young&apos;s modulus [Pa] (default 32.5e9, C40, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="32500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate.young" valueReference="21" description="Foundation-plate Young&apos;s modulus [Pa] (default 32.5e9, Table 2)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="1000000.0" max="1000000000000.0" start="32500000000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="plate.depth" valueReference="22" description="Foundation-plate depth [m] (default 0.10 as Table 2 prints it; real plates are about 0.30 m)." causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.02" max="2.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="fastener.vertical_stiffness" valueReference="23" description="Fastener vertical stiffness [N/m] (default 40e6, WJ-7, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1.0" max="10000000000000.0" start="40000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fastener.vertical_damping" valueReference="10" description="Fastener vertical damping [N·s/m] (default 50e3, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fastener.vertical_damping" valueReference="24" description="Fastener vertical damping [N·s/m] (default 50e3, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="10000000000000.0" start="50000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fastener.lateral_stiffness" valueReference="11" description="Fastener lateral stiffness [N/m] (default 30e6, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fastener.lateral_stiffness" valueReference="25" description="Fastener lateral stiffness [N/m] (default 30e6, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1.0" max="10000000000000.0" start="30000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fastener.lateral_damping" valueReference="12" description="Fastener lateral damping [N·s/m] (default 50e3, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fastener.lateral_damping" valueReference="26" description="Fastener lateral damping [N·s/m] (default 50e3, railway-data.md §3 [M])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" min="0.0" max="10000000000000.0" start="50000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="subgrade.stiffness" valueReference="13" description="Subgrade stiffness per area [N/m³] (default 190e6, K30 of the HSR bed surface, railway-data.md §3 [L])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="subgrade.stiffness" valueReference="27" description="Subgrade stiffness per area [N/m³] (default 190e6, K30 of the HSR bed surface, railway-data.md §3 [L])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m3" min="1.0" max="10000000000000.0" start="190000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="subgrade.damping" valueReference="14" description="Subgrade damping per area [N·s/m³] (default 80e3, railway-data.md §3 [L])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="subgrade.damping" valueReference="28" description="Subgrade damping per area [N·s/m³] (default 80e3, railway-data.md §3 [L])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m3" min="0.0" max="10000000000000.0" start="80000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="subgrade.friction" valueReference="15" description="Plate–subgrade friction coefficient [1] (default 0.5 [L]: the paper gives none)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="subgrade.friction" valueReference="29" description="Plate–subgrade friction coefficient [1] (default 0.5 [L]: the paper gives none)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="10.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="isolation.friction" valueReference="16" description="Isolation-layer friction coefficient [1] (default 0.5, paper §2.1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="isolation.friction" valueReference="30" description="Isolation-layer friction coefficient [1] (default 0.5, paper §2.1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="10.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="groove.stiffness" valueReference="17" description="Groove-cushion stiffness per groove [N/m] (default 250e6, Table 2&apos;s 250 kN/mm)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="groove.stiffness" valueReference="31" description="Groove-cushion stiffness per groove [N/m] (default 250e6, Table 2&apos;s 250 kN/mm)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="1.0" max="10000000000000.0" start="250000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.friction" valueReference="18" description="Wheel–rail friction coefficient [1] (default 0.3, dry rail, railway-data.md §4)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.friction" valueReference="32" description="Wheel–rail friction coefficient [1] (default 0.3, dry rail, railway-data.md §4)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.conicity" valueReference="19" description="Equivalent conicity of the linearised contact geometry [1] (default 0.15, engineering estimate [L])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.conicity" valueReference="33" description="Equivalent conicity of the linearised contact geometry [1] (default 0.15, engineering estimate [L])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" min="0.0" max="1.0" start="0.15"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.contact_angle" valueReference="20" description="Tread contact angle of the linearised geometry [rad] (default 0.025, the 1:40 rail cant [L])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.contact_angle" valueReference="34" description="Tread contact angle of the linearised geometry [rad] (default 0.025, the 1:40 rail cant [L])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" min="-1.0" max="1.0" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.flange_clearance" valueReference="21" description="Lateral clearance before flange contact [m] (default 0.008 [L])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.flange_clearance" valueReference="35" description="Lateral clearance before flange contact [m] (default 0.008 [L])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="0.1" start="0.008"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.flange_stiffness" valueReference="22" description="Flange contact stiffness [N/m] (default 15e6 [L])." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.flange_stiffness" valueReference="36" description="Flange contact stiffness [N/m] (default 15e6 [L])." causality="parameter" variability="fixed" initial="exact">
       <Real unit="N/m" min="0.0" max="10000000000000.0" start="15000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheel.radius" valueReference="23" description="Nominal wheel rolling radius r0 [m] (default 0.46, Table 1), the reference of the wheelsets&apos; z." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.radius" valueReference="37" description="Nominal wheel rolling radius r0 [m] (default 0.46, Table 1), the reference of the wheelsets&apos; z." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.05" max="2.0" start="0.46"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.shortest_wavelength" valueReference="24" description="Shortest wavelength of the track irregularity&apos;s band [m] (default 2: TB/T 3352-2014&apos;s band, railway-data.md §1)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="irregularity.shortest_wavelength" valueReference="38" description="Shortest wavelength of the track irregularity&apos;s band [m] (default 2: TB/T 3352-2014&apos;s band, railway-data.md §1)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.01" max="100.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.longest_wavelength" valueReference="25" description="Longest wavelength of the band [m] (default 200, TB/T 3352-2014)." causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="irregularity.longest_wavelength" valueReference="39" description="Longest wavelength of the band [m] (default 200, TB/T 3352-2014)." causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.1" max="10000.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="variant" valueReference="26" description="Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss), 3 Model-C (the preloaded track), as the paper defines them (section 2.2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="variant" valueReference="40" description="Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss), 3 Model-C (the preloaded track), as the paper defines them (section 2.2)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="mesh" valueReference="27" description="Mesh: 0 coarse (0.315 m along the track), 1 paper-class (0.105 m)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="1" start="0"/>
+    <ScalarVariable name="mesh" valueReference="41" description="Mesh: 0 coarse (0.315 m along the track), 1 paper-class (0.105 m), 2 custom (mesh.elements_per_bay, mesh.lateral_size, mesh.slab_layers); a mesh larger than the available memory is refused at initialisation" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="threads" valueReference="28" description="Worker threads of the explicit step (0: one per core)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="mesh.elements_per_bay" valueReference="42" description="Custom mesh (mesh = 2): concrete elements per 0.63 m fastener bay along the track (2: 0.315 m, 6: 0.105 m)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="63" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="mesh.slab_layers" valueReference="43" description="Custom mesh (mesh = 2): element layers through the slab depth" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="16" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="threads" valueReference="44" description="Worker threads of the explicit step (0: one per core)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="256" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="coupling" valueReference="29" description="Coupling: 0 the wheel-rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state (wheel contact forces and positions in, rail surface position, velocity and slope out: for a vehicle with its own contact law)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="coupling" valueReference="45" description="Coupling: 0 the wheel-rail contact inside the track (wheelset kinematics in, wrenches out), 1 rail state (wheel contact forces and positions in, rail surface position, velocity and slope out: for a vehicle with its own contact law)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.spectrum" valueReference="30" description="Track irregularity on both rails: 0 none, 1 the Chinese HSR ballastless-track spectrum (TB/T 3352-2014), 2 German low interference, 3 German high interference; sampled by inverse FFT over the track (irregularity.file, when given, is used instead)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="irregularity.spectrum" valueReference="46" description="Track irregularity on both rails: 0 none, 1 the Chinese HSR ballastless-track spectrum (TB/T 3352-2014), 2 German low interference, 3 German high interference; sampled by inverse FFT over the track (irregularity.file, when given, is used instead)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="3" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.seed" valueReference="31" description="Seed of the irregularity&apos;s random phases: the same seed, band and track give the same rails, bit for bit" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="irregularity.seed" valueReference="47" description="Seed of the irregularity&apos;s random phases: the same seed, band and track give the same rails, bit for bit" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.geometry" valueReference="32" description="Contact geometry: 0 linearised (contact.conicity, contact_angle, flange_clearance, flange_stiffness), 1 the S1002 wheel on the UIC60 rail canted 1:40 (Manchester benchmark profiles, tabulated over +-15 mm; the four linearised parameters unused)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.geometry" valueReference="48" description="Contact geometry: 0 linearised (contact.conicity, contact_angle, flange_clearance, flange_stiffness), 1 the S1002 wheel on the UIC60 rail canted 1:40 (Manchester benchmark profiles, tabulated over +-15 mm; the four linearised parameters unused)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="contact.tread" valueReference="33" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.tread" valueReference="49" description="Hertz contact constant: 0 worn tread (the paper&apos;s Eq. 4), 1 conical tread" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="preload.cache" valueReference="34" description="Preload cache directory: the variant&apos;s start state is kept there, keyed by a hash of every parameter it depends on, and reused by the next run with the same track (empty: no cache)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="preload.cache" valueReference="50" description="Preload cache directory: the variant&apos;s start state is kept there, keyed by a hash of every parameter it depends on, and reused by the next run with the same track (empty: no cache)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.file" valueReference="35" description="Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="irregularity.file" valueReference="51" description="Measured track irregularity CSV (columns x [m], vertical_left [m], vertical_right [m], lateral_left [m], lateral_right [m]; linear between stations, zero outside), used instead of irregularity.spectrum (empty: none)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="heave.file" valueReference="36" description="Measured frost-heave profile CSV (header row; columns x [m], z [m], upward; linear between stations, the end values held beyond them) used instead of the cosine of heave.amplitude, heave.wavelength and heave.crest; the probes are placed at its highest station (empty: the cosine)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="heave.file" valueReference="52" description="Measured frost-heave profile CSV (header row; columns x [m], z [m], upward; linear between stations, the end values held beyond them) used instead of the cosine of heave.amplitude, heave.wavelength and heave.crest; the probes are placed at its highest station (empty: the cosine)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.x" valueReference="37" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.x" valueReference="53" description="Wheelset 1 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vx" valueReference="38" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vx" valueReference="54" description="Wheelset 1 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.y" valueReference="39" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.y" valueReference="55" description="Wheelset 1 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.z" valueReference="40" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.z" valueReference="56" description="Wheelset 1 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.roll" valueReference="41" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.roll" valueReference="57" description="Wheelset 1 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.yaw" valueReference="42" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.yaw" valueReference="58" description="Wheelset 1 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vy" valueReference="43" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vy" valueReference="59" description="Wheelset 1 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vz" valueReference="44" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vz" valueReference="60" description="Wheelset 1 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vroll" valueReference="45" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vroll" valueReference="61" description="Wheelset 1 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.vyaw" valueReference="46" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.vyaw" valueReference="62" description="Wheelset 1 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.omega" valueReference="47" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.omega" valueReference="63" description="Wheelset 1 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.x" valueReference="48" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.x" valueReference="64" description="Wheelset 2 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vx" valueReference="49" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vx" valueReference="65" description="Wheelset 2 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.y" valueReference="50" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.y" valueReference="66" description="Wheelset 2 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.z" valueReference="51" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.z" valueReference="67" description="Wheelset 2 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.roll" valueReference="52" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.roll" valueReference="68" description="Wheelset 2 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.yaw" valueReference="53" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.yaw" valueReference="69" description="Wheelset 2 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vy" valueReference="54" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vy" valueReference="70" description="Wheelset 2 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vz" valueReference="55" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vz" valueReference="71" description="Wheelset 2 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vroll" valueReference="56" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vroll" valueReference="72" description="Wheelset 2 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.vyaw" valueReference="57" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.vyaw" valueReference="73" description="Wheelset 2 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.omega" valueReference="58" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.omega" valueReference="74" description="Wheelset 2 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.x" valueReference="59" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.x" valueReference="75" description="Wheelset 3 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vx" valueReference="60" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vx" valueReference="76" description="Wheelset 3 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.y" valueReference="61" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.y" valueReference="77" description="Wheelset 3 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.z" valueReference="62" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.z" valueReference="78" description="Wheelset 3 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.roll" valueReference="63" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.roll" valueReference="79" description="Wheelset 3 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.yaw" valueReference="64" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.yaw" valueReference="80" description="Wheelset 3 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vy" valueReference="65" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vy" valueReference="81" description="Wheelset 3 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vz" valueReference="66" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vz" valueReference="82" description="Wheelset 3 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vroll" valueReference="67" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vroll" valueReference="83" description="Wheelset 3 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.vyaw" valueReference="68" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.vyaw" valueReference="84" description="Wheelset 3 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.omega" valueReference="69" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.omega" valueReference="85" description="Wheelset 3 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.x" valueReference="70" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.x" valueReference="86" description="Wheelset 4 longitudinal position of the centre from the start of the track model (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vx" valueReference="71" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vx" valueReference="87" description="Wheelset 4 longitudinal velocity (&gt; 0) (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="83.33"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.y" valueReference="72" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.y" valueReference="88" description="Wheelset 4 lateral displacement of the centre, +y left (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.z" valueReference="73" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.z" valueReference="89" description="Wheelset 4 vertical displacement of the centre from r0 above the undeformed rail, +z up (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.roll" valueReference="74" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.roll" valueReference="90" description="Wheelset 4 roll angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.yaw" valueReference="75" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.yaw" valueReference="91" description="Wheelset 4 yaw angle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vy" valueReference="76" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vy" valueReference="92" description="Wheelset 4 lateral velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vz" valueReference="77" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vz" valueReference="93" description="Wheelset 4 vertical velocity (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vroll" valueReference="78" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vroll" valueReference="94" description="Wheelset 4 roll rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.vyaw" valueReference="79" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.vyaw" valueReference="95" description="Wheelset 4 yaw rate (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.omega" valueReference="80" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.omega" valueReference="96" description="Wheelset 4 rolling angular velocity about the axle (from the vehicle; extrapolated linearly over the step)" causality="input" variability="continuous">
       <Real unit="rad/s" start="181.15217391304347"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_x" valueReference="81" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_x" valueReference="97" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_y" valueReference="82" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_y" valueReference="98" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.force_z" valueReference="83" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.force_z" valueReference="99" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.contact_x" valueReference="84" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.left.contact_x" valueReference="100" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_x" valueReference="85" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_x" valueReference="101" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_y" valueReference="86" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_y" valueReference="102" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.force_z" valueReference="87" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.force_z" valueReference="103" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.contact_x" valueReference="88" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset1.right.contact_x" valueReference="104" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 1; held over the step, the position moved on with wheelset1.vx" causality="input" variability="continuous">
       <Real unit="m" start="25.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_x" valueReference="89" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_x" valueReference="105" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_y" valueReference="90" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_y" valueReference="106" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.force_z" valueReference="91" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.force_z" valueReference="107" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.contact_x" valueReference="92" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.left.contact_x" valueReference="108" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_x" valueReference="93" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_x" valueReference="109" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_y" valueReference="94" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_y" valueReference="110" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.force_z" valueReference="95" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.force_z" valueReference="111" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.contact_x" valueReference="96" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset2.right.contact_x" valueReference="112" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 2; held over the step, the position moved on with wheelset2.vx" causality="input" variability="continuous">
       <Real unit="m" start="22.5"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_x" valueReference="97" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_x" valueReference="113" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_y" valueReference="98" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_y" valueReference="114" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.force_z" valueReference="99" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.force_z" valueReference="115" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.contact_x" valueReference="100" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.left.contact_x" valueReference="116" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_x" valueReference="101" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_x" valueReference="117" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_y" valueReference="102" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_y" valueReference="118" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.force_z" valueReference="103" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.force_z" valueReference="119" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.contact_x" valueReference="104" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset3.right.contact_x" valueReference="120" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 3; held over the step, the position moved on with wheelset3.vx" causality="input" variability="continuous">
       <Real unit="m" start="7.625"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_x" valueReference="105" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_x" valueReference="121" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_y" valueReference="106" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_y" valueReference="122" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.force_z" valueReference="107" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.force_z" valueReference="123" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.contact_x" valueReference="108" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.left.contact_x" valueReference="124" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, left wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_x" valueReference="109" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_x" valueReference="125" description="Rail-state coupling (coupling = 1) only: longitudinal force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_y" valueReference="110" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_y" valueReference="126" description="Rail-state coupling (coupling = 1) only: lateral force of the rail on the wheel, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.force_z" valueReference="111" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.force_z" valueReference="127" description="Rail-state coupling (coupling = 1) only: vertical force of the rail on the wheel (+ up: the wheel load), right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.contact_x" valueReference="112" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
+    <ScalarVariable name="wheelset4.right.contact_x" valueReference="128" description="Rail-state coupling (coupling = 1) only: position of the wheel&apos;s contact point along the track, right wheel of wheelset 4; held over the step, the position moved on with wheelset4.vx" causality="input" variability="continuous">
       <Real unit="m" start="5.125"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_y" valueReference="113" description="Under the left wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_y" valueReference="129" description="Under the left wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_z" valueReference="114" description="Under the left wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_z" valueReference="130" description="Under the left wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_vy" valueReference="115" description="Under the left wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_vy" valueReference="131" description="Under the left wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_vz" valueReference="116" description="Under the left wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_vz" valueReference="132" description="Under the left wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_slope_y" valueReference="117" description="Under the left wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_slope_y" valueReference="133" description="Under the left wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.surface_slope_z" valueReference="118" description="Under the left wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.surface_slope_z" valueReference="134" description="Under the left wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_y" valueReference="119" description="Under the right wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_y" valueReference="135" description="Under the right wheel of wheelset 1 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_z" valueReference="120" description="Under the right wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_z" valueReference="136" description="Under the right wheel of wheelset 1 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_vy" valueReference="121" description="Under the right wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_vy" valueReference="137" description="Under the right wheel of wheelset 1 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_vz" valueReference="122" description="Under the right wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_vz" valueReference="138" description="Under the right wheel of wheelset 1 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_slope_y" valueReference="123" description="Under the right wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_slope_y" valueReference="139" description="Under the right wheel of wheelset 1 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.surface_slope_z" valueReference="124" description="Under the right wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.surface_slope_z" valueReference="140" description="Under the right wheel of wheelset 1 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fx" valueReference="125" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fx" valueReference="141" description="Wheel-rail wrench on wheelset 1: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fy" valueReference="126" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fy" valueReference="142" description="Wheel-rail wrench on wheelset 1: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Fz" valueReference="127" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Fz" valueReference="143" description="Wheel-rail wrench on wheelset 1: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mx" valueReference="128" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mx" valueReference="144" description="Wheel-rail wrench on wheelset 1: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.My" valueReference="129" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.My" valueReference="145" description="Wheel-rail wrench on wheelset 1: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.Mz" valueReference="130" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.Mz" valueReference="146" description="Wheel-rail wrench on wheelset 1: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fx" valueReference="131" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fx" valueReference="147" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fy" valueReference="132" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fy" valueReference="148" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz" valueReference="133" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz" valueReference="149" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="134" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.Fz_peak" valueReference="150" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.compression" valueReference="135" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.compression" valueReference="151" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_x" valueReference="136" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_x" valueReference="152" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.creep_y" valueReference="137" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.creep_y" valueReference="153" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.spin" valueReference="138" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.spin" valueReference="154" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.rail_z" valueReference="139" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.left.rail_z" valueReference="155" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.left.in_contact" valueReference="140" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.left.in_contact" valueReference="156" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fx" valueReference="141" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fx" valueReference="157" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fy" valueReference="142" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fy" valueReference="158" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz" valueReference="143" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz" valueReference="159" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="144" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.Fz_peak" valueReference="160" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.compression" valueReference="145" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.compression" valueReference="161" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_x" valueReference="146" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_x" valueReference="162" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.creep_y" valueReference="147" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.creep_y" valueReference="163" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.spin" valueReference="148" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.spin" valueReference="164" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.rail_z" valueReference="149" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset1.right.rail_z" valueReference="165" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset1.right.in_contact" valueReference="150" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset1.right.in_contact" valueReference="166" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_y" valueReference="151" description="Under the left wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_y" valueReference="167" description="Under the left wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_z" valueReference="152" description="Under the left wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_z" valueReference="168" description="Under the left wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_vy" valueReference="153" description="Under the left wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_vy" valueReference="169" description="Under the left wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_vz" valueReference="154" description="Under the left wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_vz" valueReference="170" description="Under the left wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_slope_y" valueReference="155" description="Under the left wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_slope_y" valueReference="171" description="Under the left wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.surface_slope_z" valueReference="156" description="Under the left wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.surface_slope_z" valueReference="172" description="Under the left wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_y" valueReference="157" description="Under the right wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_y" valueReference="173" description="Under the right wheel of wheelset 2 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_z" valueReference="158" description="Under the right wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_z" valueReference="174" description="Under the right wheel of wheelset 2 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_vy" valueReference="159" description="Under the right wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_vy" valueReference="175" description="Under the right wheel of wheelset 2 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_vz" valueReference="160" description="Under the right wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_vz" valueReference="176" description="Under the right wheel of wheelset 2 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_slope_y" valueReference="161" description="Under the right wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_slope_y" valueReference="177" description="Under the right wheel of wheelset 2 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.surface_slope_z" valueReference="162" description="Under the right wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.surface_slope_z" valueReference="178" description="Under the right wheel of wheelset 2 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fx" valueReference="163" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fx" valueReference="179" description="Wheel-rail wrench on wheelset 2: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fy" valueReference="164" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fy" valueReference="180" description="Wheel-rail wrench on wheelset 2: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Fz" valueReference="165" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Fz" valueReference="181" description="Wheel-rail wrench on wheelset 2: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mx" valueReference="166" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mx" valueReference="182" description="Wheel-rail wrench on wheelset 2: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.My" valueReference="167" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.My" valueReference="183" description="Wheel-rail wrench on wheelset 2: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.Mz" valueReference="168" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.Mz" valueReference="184" description="Wheel-rail wrench on wheelset 2: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fx" valueReference="169" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fx" valueReference="185" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fy" valueReference="170" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fy" valueReference="186" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz" valueReference="171" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz" valueReference="187" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="172" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.Fz_peak" valueReference="188" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.compression" valueReference="173" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.compression" valueReference="189" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_x" valueReference="174" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_x" valueReference="190" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.creep_y" valueReference="175" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.creep_y" valueReference="191" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.spin" valueReference="176" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.spin" valueReference="192" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.rail_z" valueReference="177" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.left.rail_z" valueReference="193" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.left.in_contact" valueReference="178" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.left.in_contact" valueReference="194" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fx" valueReference="179" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fx" valueReference="195" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fy" valueReference="180" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fy" valueReference="196" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz" valueReference="181" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz" valueReference="197" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="182" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.Fz_peak" valueReference="198" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.compression" valueReference="183" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.compression" valueReference="199" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_x" valueReference="184" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_x" valueReference="200" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.creep_y" valueReference="185" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.creep_y" valueReference="201" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.spin" valueReference="186" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.spin" valueReference="202" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.rail_z" valueReference="187" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset2.right.rail_z" valueReference="203" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset2.right.in_contact" valueReference="188" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset2.right.in_contact" valueReference="204" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_y" valueReference="189" description="Under the left wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_y" valueReference="205" description="Under the left wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_z" valueReference="190" description="Under the left wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_z" valueReference="206" description="Under the left wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_vy" valueReference="191" description="Under the left wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_vy" valueReference="207" description="Under the left wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_vz" valueReference="192" description="Under the left wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_vz" valueReference="208" description="Under the left wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_slope_y" valueReference="193" description="Under the left wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_slope_y" valueReference="209" description="Under the left wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.surface_slope_z" valueReference="194" description="Under the left wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.surface_slope_z" valueReference="210" description="Under the left wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_y" valueReference="195" description="Under the right wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_y" valueReference="211" description="Under the right wheel of wheelset 3 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_z" valueReference="196" description="Under the right wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_z" valueReference="212" description="Under the right wheel of wheelset 3 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_vy" valueReference="197" description="Under the right wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_vy" valueReference="213" description="Under the right wheel of wheelset 3 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_vz" valueReference="198" description="Under the right wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_vz" valueReference="214" description="Under the right wheel of wheelset 3 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_slope_y" valueReference="199" description="Under the right wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_slope_y" valueReference="215" description="Under the right wheel of wheelset 3 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.surface_slope_z" valueReference="200" description="Under the right wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.surface_slope_z" valueReference="216" description="Under the right wheel of wheelset 3 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fx" valueReference="201" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fx" valueReference="217" description="Wheel-rail wrench on wheelset 3: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fy" valueReference="202" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fy" valueReference="218" description="Wheel-rail wrench on wheelset 3: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Fz" valueReference="203" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Fz" valueReference="219" description="Wheel-rail wrench on wheelset 3: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mx" valueReference="204" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mx" valueReference="220" description="Wheel-rail wrench on wheelset 3: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.My" valueReference="205" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.My" valueReference="221" description="Wheel-rail wrench on wheelset 3: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.Mz" valueReference="206" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.Mz" valueReference="222" description="Wheel-rail wrench on wheelset 3: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fx" valueReference="207" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fx" valueReference="223" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fy" valueReference="208" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fy" valueReference="224" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz" valueReference="209" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz" valueReference="225" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="210" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.Fz_peak" valueReference="226" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.compression" valueReference="211" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.compression" valueReference="227" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_x" valueReference="212" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_x" valueReference="228" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.creep_y" valueReference="213" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.creep_y" valueReference="229" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.spin" valueReference="214" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.spin" valueReference="230" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.rail_z" valueReference="215" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.left.rail_z" valueReference="231" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.left.in_contact" valueReference="216" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.left.in_contact" valueReference="232" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fx" valueReference="217" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fx" valueReference="233" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fy" valueReference="218" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fy" valueReference="234" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz" valueReference="219" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz" valueReference="235" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="220" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.Fz_peak" valueReference="236" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.compression" valueReference="221" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.compression" valueReference="237" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_x" valueReference="222" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_x" valueReference="238" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.creep_y" valueReference="223" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.creep_y" valueReference="239" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.spin" valueReference="224" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.spin" valueReference="240" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.rail_z" valueReference="225" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset3.right.rail_z" valueReference="241" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset3.right.in_contact" valueReference="226" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset3.right.in_contact" valueReference="242" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_y" valueReference="227" description="Under the left wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_y" valueReference="243" description="Under the left wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_z" valueReference="228" description="Under the left wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_z" valueReference="244" description="Under the left wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_vy" valueReference="229" description="Under the left wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_vy" valueReference="245" description="Under the left wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_vz" valueReference="230" description="Under the left wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_vz" valueReference="246" description="Under the left wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_slope_y" valueReference="231" description="Under the left wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_slope_y" valueReference="247" description="Under the left wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.surface_slope_z" valueReference="232" description="Under the left wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.surface_slope_z" valueReference="248" description="Under the left wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_y" valueReference="233" description="Under the right wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_y" valueReference="249" description="Under the right wheel of wheelset 4 at the end of the step: lateral position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_z" valueReference="234" description="Under the right wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_z" valueReference="250" description="Under the right wheel of wheelset 4 at the end of the step: vertical position of the rail surface (rail displacement plus irregularity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_vy" valueReference="235" description="Under the right wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_vy" valueReference="251" description="Under the right wheel of wheelset 4 at the end of the step: lateral velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_vz" valueReference="236" description="Under the right wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_vz" valueReference="252" description="Under the right wheel of wheelset 4 at the end of the step: vertical velocity of the rail" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_slope_y" valueReference="237" description="Under the right wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_slope_y" valueReference="253" description="Under the right wheel of wheelset 4 at the end of the step: lateral slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.surface_slope_z" valueReference="238" description="Under the right wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.surface_slope_z" valueReference="254" description="Under the right wheel of wheelset 4 at the end of the step: vertical slope of the rail surface along x" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fx" valueReference="239" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fx" valueReference="255" description="Wheel-rail wrench on wheelset 4: longitudinal force; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fy" valueReference="240" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fy" valueReference="256" description="Wheel-rail wrench on wheelset 4: lateral force, +y left; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Fz" valueReference="241" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Fz" valueReference="257" description="Wheel-rail wrench on wheelset 4: vertical force, +z up; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mx" valueReference="242" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mx" valueReference="258" description="Wheel-rail wrench on wheelset 4: moment about x; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.My" valueReference="243" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.My" valueReference="259" description="Wheel-rail wrench on wheelset 4: moment about y; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.Mz" valueReference="244" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.Mz" valueReference="260" description="Wheel-rail wrench on wheelset 4: moment about z; track frame, about the wheelset centre, mean over the last step (impulse / h)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fx" valueReference="245" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fx" valueReference="261" description="Force of the rail on the left wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fy" valueReference="246" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fy" valueReference="262" description="Force of the rail on the left wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz" valueReference="247" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz" valueReference="263" description="Force of the rail on the left wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="248" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.Fz_peak" valueReference="264" description="Largest vertical force on the left wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.compression" valueReference="249" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.compression" valueReference="265" description="Hertz compression of the left wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_x" valueReference="250" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_x" valueReference="266" description="Creepage x of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.creep_y" valueReference="251" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.creep_y" valueReference="267" description="Creepage y of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.spin" valueReference="252" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.spin" valueReference="268" description="Spin creepage of the left wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.rail_z" valueReference="253" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.left.rail_z" valueReference="269" description="Vertical displacement of the left rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.left.in_contact" valueReference="254" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.left.in_contact" valueReference="270" description="The left wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fx" valueReference="255" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fx" valueReference="271" description="Force of the rail on the right wheel along x, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fy" valueReference="256" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fy" valueReference="272" description="Force of the rail on the right wheel along y, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz" valueReference="257" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz" valueReference="273" description="Force of the rail on the right wheel along z, mean over the last step" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="258" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.Fz_peak" valueReference="274" description="Largest vertical force on the right wheel over the last step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.compression" valueReference="259" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.compression" valueReference="275" description="Hertz compression of the right wheel at the end of the step (negative: the gap)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_x" valueReference="260" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_x" valueReference="276" description="Creepage x of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.creep_y" valueReference="261" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.creep_y" valueReference="277" description="Creepage y of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.spin" valueReference="262" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.spin" valueReference="278" description="Spin creepage of the right wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="1/m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.rail_z" valueReference="263" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset4.right.rail_z" valueReference="279" description="Vertical displacement of the right rail under the wheel at the end of the step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset4.right.in_contact" valueReference="264" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="wheelset4.right.in_contact" valueReference="280" description="The right wheel touches its rail at the end of the step" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="energy.kinetic" valueReference="265" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.kinetic" valueReference="281" description="Kinetic energy of the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.stored" valueReference="266" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.stored" valueReference="282" description="Strain, hourglass and contact energy stored in the track" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.external_work" valueReference="267" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.external_work" valueReference="283" description="Work done on the track by the wheels since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="energy.dissipated" valueReference="268" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="energy.dissipated" valueReference="284" description="Energy dissipated in the track since the start" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.z" valueReference="269" description="Position A (slab end over the plate end nearest the heave crest, paper Figure 7): vertical displacement from the undeformed mesh, end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.z" valueReference="285" description="Position A (slab end over the plate end nearest the heave crest, paper Figure 7): vertical displacement from the undeformed mesh, end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.z_running" valueReference="270" description="Position A vertical displacement relative to the start of running (t = start time), end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.z_running" valueReference="286" description="Position A vertical displacement relative to the start of running (t = start time), end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.az" valueReference="271" description="Position A vertical acceleration of the step&apos;s last substep (unfiltered)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.az" valueReference="287" description="Position A vertical acceleration of the step&apos;s last substep (unfiltered)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="positionA.az_step" valueReference="272" description="Position A vertical acceleration averaged over the step: velocity change / h" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionA.az_step" valueReference="288" description="Position A vertical acceleration averaged over the step: velocity change / h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.pressure" valueReference="273" description="Position B: largest plate-subgrade contact pressure k_s*&lt;-gap&gt; over every support node with a start gap (the contact-loss zone) and over the step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.pressure" valueReference="289" description="Position B: largest plate-subgrade contact pressure k_s*&lt;-gap&gt; over every support node with a start gap (the contact-loss zone) and over the step&apos;s substeps" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.pressure_damped" valueReference="274" description="Position B: the same with the subgrade dashpot term" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.pressure_damped" valueReference="290" description="Position B: the same with the subgrade dashpot term" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.x" valueReference="275" description="Position B: where along the track the largest elastic pressure of the step occurred (0: the zone stayed open)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.x" valueReference="291" description="Position B: where along the track the largest elastic pressure of the step occurred (0: the zone stayed open)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.time" valueReference="276" description="Position B: when in the step it occurred" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.time" valueReference="292" description="Position B: when in the step it occurred" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
-    <ScalarVariable name="positionB.deepest_pressure" valueReference="277" description="Contact pressure at the support node with the deepest start gap, end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="positionB.deepest_pressure" valueReference="293" description="Contact pressure at the support node with the deepest start gap, end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="plate.stress_crest" valueReference="278" description="Foundation plate at the heave crest: longitudinal stress sigma_xx on its top surface at the track centre line (+ tension), end of step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plate.stress_crest" valueReference="294" description="Foundation plate at the heave crest: longitudinal stress sigma_xx on its top surface at the track centre line (+ tension), end of step" causality="output" variability="continuous" initial="calculated">
       <Real unit="Pa"/>
     </ScalarVariable>
-    <ScalarVariable name="track.substep" valueReference="279" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="track.substep" valueReference="295" description="The explicit substep of the last communication step" causality="output" variability="continuous" initial="calculated">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
       <Unknown index="130" dependencies=""/>
       <Unknown index="131" dependencies=""/>
       <Unknown index="132" dependencies=""/>
@@ -1040,24 +1072,24 @@
       <Unknown index="278" dependencies=""/>
       <Unknown index="279" dependencies=""/>
       <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
       <Unknown index="130"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
@@ -1209,6 +1241,22 @@
       <Unknown index="278"/>
       <Unknown index="279"/>
       <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -29,6 +29,34 @@ fmi2_export::parameter_table! {
     heave_crest: "heave.crest" ["m"] = 59.535, 0.0, 1e5;
     /// Model length [m], rounded to whole foundation plates (default 124.74: eleven plates, the paper's ≈ 120 m).
     length: "track.length" ["m"] = 124.74, 11.34, 1e4;
+    /// Rail Young's modulus [Pa] (default 205e9, Table 2).
+    rail_young: "rail.young" ["Pa"] = 2.05e11, 1e6, 1e13;
+    /// Rail density [kg/m³] (default 7830, Table 2).
+    rail_density: "rail.density" ["kg/m3"] = 7830.0, 1.0, 1e5;
+    /// Track-slab width [m] (default 2.50, Table 2).
+    slab_width: "slab.width" ["m"] = 2.5, 1.6, 5.0;
+    /// Track-slab depth [m] (default 0.21, Table 2).
+    slab_depth: "slab.depth" ["m"] = 0.21, 0.02, 2.0;
+    /// Track-slab Poisson's ratio [1] (default 0.20, Table 2).
+    slab_poisson: "slab.poisson" ["1"] = 0.2, 0.0, 0.49;
+    /// Self-compacting-concrete depth [m] (default 0.10, Table 2).
+    scc_depth: "scc.depth" ["m"] = 0.10, 0.02, 2.0;
+    /// Self-compacting-concrete density [kg/m³] (default 2500, Table 2).
+    scc_density: "scc.density" ["kg/m3"] = 2500.0, 1.0, 1e5;
+    /// Self-compacting-concrete Poisson's ratio [1] (default 0.20, Table 2).
+    scc_poisson: "scc.poisson" ["1"] = 0.2, 0.0, 0.49;
+    /// Foundation-plate width [m] (default 3.10, Table 2).
+    plate_width: "plate.width" ["m"] = 3.1, 1.6, 10.0;
+    /// Foundation-plate density [kg/m³] (default 2500, Table 2).
+    plate_density: "plate.density" ["kg/m3"] = 2500.0, 1.0, 1e5;
+    /// Foundation-plate Poisson's ratio [1] (default 0.20, Table 2).
+    plate_poisson: "plate.poisson" ["1"] = 0.2, 0.0, 0.49;
+    /// Concave-groove length along the track [m] (default 0.60, Table 2).
+    groove_length: "groove.length" ["m"] = 0.6, 0.01, 5.0;
+    /// Concave-groove width [m] (default 0.40, Table 2).
+    groove_width: "groove.width" ["m"] = 0.4, 0.01, 3.0;
+    /// Lateral element size of a custom mesh (`mesh = 2`) [m] (default 0.4, the coarse mesh's).
+    mesh_lateral_size: "mesh.lateral_size" ["m"] = 0.4, 0.01, 2.5;
     /// Track-slab Young's modulus [Pa] (default 36.5e9, C60, Table 2).
     slab_young: "slab.young" ["Pa"] = 36.5e9, 1e6, 1e12;
     /// Track-slab density [kg/m³] (default 2500, Table 2).
@@ -77,8 +105,13 @@ fmi2_export::parameter_table! {
         /// Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss),
         /// 3 Model-C (the preloaded track), as the paper defines them (§2.2, [`track_solver::track::variants`]).
         variant: i32 = 0;
-        /// Mesh: 0 coarse (0.315 m along the track, the fast default), 1 paper-class (0.105 m).
+        /// Mesh: 0 coarse (0.315 m along the track, the fast default), 1 paper-class (0.105 m), 2 custom
+        /// (`mesh.elements_per_bay`, `mesh.lateral_size`, `mesh.slab_layers`).
         mesh: i32 = 0;
+        /// Custom mesh: concrete elements per 0.63 m fastener bay along the track (default 2, the coarse mesh's).
+        mesh_elements_per_bay: i32 = 2;
+        /// Custom mesh: element layers through the slab depth (default 1, the coarse mesh's).
+        mesh_slab_layers: i32 = 1;
         /// Worker threads of the explicit step (0: one per core).
         threads: i32 = 0;
         /// Hertz contact constant: 0 worn tread (the paper's Eq. 4), 1 conical tread.
@@ -141,10 +174,25 @@ pub const INTEGERS: &[IntegerParameter<TrackFmuParams>] = &[
     },
     IntegerParameter {
         name: "mesh",
-        range: (0, 1),
-        doc: "Mesh: 0 coarse (0.315 m along the track), 1 paper-class (0.105 m)",
+        range: (0, 2),
+        doc: "Mesh: 0 coarse (0.315 m along the track), 1 paper-class (0.105 m), 2 custom (mesh.elements_per_bay, \
+mesh.lateral_size, mesh.slab_layers); a mesh larger than the available memory is refused at initialisation",
         get: |p| p.mesh,
         set: |p, v| p.mesh = v,
+    },
+    IntegerParameter {
+        name: "mesh.elements_per_bay",
+        range: (1, 63),
+        doc: "Custom mesh (mesh = 2): concrete elements per 0.63 m fastener bay along the track (2: 0.315 m, 6: 0.105 m)",
+        get: |p| p.mesh_elements_per_bay,
+        set: |p, v| p.mesh_elements_per_bay = v,
+    },
+    IntegerParameter {
+        name: "mesh.slab_layers",
+        range: (1, 16),
+        doc: "Custom mesh (mesh = 2): element layers through the slab depth",
+        get: |p| p.mesh_slab_layers,
+        set: |p, v| p.mesh_slab_layers = v,
     },
     IntegerParameter {
         name: "threads",
@@ -199,7 +247,14 @@ parameters unused)",
 impl TrackFmuParams {
     /// Check every parameter: the reals against their table, the integers against theirs.
     pub fn validate(&self) -> Result<(), String> {
-        fmi2_export::parameter::check_every(SPECS, INTEGERS, self).map_err(|e| e.to_string())
+        fmi2_export::parameter::check_every(SPECS, INTEGERS, self).map_err(|e| e.to_string())?;
+        if self.plate_width < self.slab_width {
+            return Err(format!(
+                "parameter plate.width = {} [m] is invalid: it must be ≥ slab.width = {} m (the slab rests on the plate)",
+                self.plate_width, self.slab_width
+            ));
+        }
+        Ok(())
     }
 
     /// The variant.
@@ -216,6 +271,25 @@ impl TrackFmuParams {
     pub fn track(&self) -> TrackParameters {
         let mut t = if self.mesh == 1 { TrackParameters::paper_class() } else { TrackParameters::default() };
         t.length = self.length;
+        if self.mesh == 2 {
+            t.mesh.elements_per_bay = self.mesh_elements_per_bay as usize;
+            t.mesh.lateral_size = self.mesh_lateral_size;
+            t.mesh.layers[0] = self.mesh_slab_layers as usize;
+        }
+        t.rail.young = self.rail_young;
+        t.rail.density = self.rail_density;
+        t.slab.width = self.slab_width;
+        t.slab.depth = self.slab_depth;
+        t.slab.material.poisson = self.slab_poisson;
+        t.scc.width = self.slab_width;
+        t.scc.depth = self.scc_depth;
+        t.scc.material.density = self.scc_density;
+        t.scc.material.poisson = self.scc_poisson;
+        t.plate.width = self.plate_width;
+        t.plate.material.density = self.plate_density;
+        t.plate.material.poisson = self.plate_poisson;
+        t.groove.length = self.groove_length;
+        t.groove.width = self.groove_width;
         t.slab.material.young = self.slab_young;
         t.slab.material.density = self.slab_density;
         t.scc.material.young = self.scc_young;

@@ -377,3 +377,34 @@ fn a_measured_heave_file_preloads_as_the_heave_it_samples() {
     let e = d.initialise(0.0).unwrap_err();
     assert!(e.contains("heave.file") && e.contains("/nonexistent/heave.csv"), "{e}");
 }
+
+/// The custom mesh (`mesh = 2`) with the coarse mesh's numbers is the coarse mesh, bit for bit; a custom mesh larger
+/// than the memory is refused at initialisation, before any allocation of its size, and a plate narrower than the
+/// slab is named.
+#[test]
+fn a_custom_mesh_builds_and_one_too_fine_for_the_memory_is_refused() {
+    let run = |mesh: i32| {
+        let d = Driver::<SlabTrackFmu>::instantiate("mesh").unwrap();
+        short_track(&d).unwrap();
+        d.set(vr("mesh"), &Value::Integer(mesh)).unwrap();
+        d.initialise(0.0).unwrap();
+        for n in 0..5 {
+            drive(&d, n as f64 * 1e-4, 1e-4).unwrap();
+        }
+        outputs(&d)
+    };
+    assert!(run(0).iter().zip(&run(2)).all(|(a, b)| a.same(b)));
+    // 0.01 m elements, 16 slab layers over 10 km: terabytes by any estimate, refused before anything is built.
+    let d = Driver::<SlabTrackFmu>::instantiate("too fine").unwrap();
+    d.set(vr("track.length"), &Value::Real(1e4)).unwrap();
+    d.set(vr("mesh"), &Value::Integer(2)).unwrap();
+    d.set(vr("mesh.elements_per_bay"), &Value::Integer(63)).unwrap();
+    d.set(vr("mesh.slab_layers"), &Value::Integer(16)).unwrap();
+    d.set(vr("mesh.lateral_size"), &Value::Real(0.01)).unwrap();
+    let e = d.initialise(0.0).unwrap_err();
+    assert!(e.contains("mesh too fine"), "{e}");
+    let d = Driver::<SlabTrackFmu>::instantiate("narrow plate").unwrap();
+    d.set(vr("plate.width"), &Value::Real(2.0)).unwrap();
+    let e = d.initialise(0.0).unwrap_err();
+    assert!(e.contains("plate.width = 2") && e.contains("slab.width = 2.5"), "{e}");
+}

@@ -88,7 +88,8 @@ impl WinklerRail {
             value: x.first().copied().unwrap_or(0.0),
             range: "distinct positions",
         })?;
-        Ok((0..n * n).map(|e| k[(e / n, e % n)]).collect())
+        // Symmetric to the last bit (the inverse of a Cholesky factor is only to rounding).
+        Ok((0..n * n).map(|e| 0.5 * (k[(e / n, e % n)] + k[(e % n, e / n)])).collect())
     }
 
     /// The largest natural frequency of the wheels' points with a contact stiffness `contact` [N/m] at each

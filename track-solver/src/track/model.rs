@@ -107,8 +107,10 @@ pub struct SlabTrack {
 }
 
 /// Bytes the model needs per element and per node (measured layout: connectivity and shape index per element;
-/// displacement, velocity, force, mass and scratch per degree of freedom), used to refuse a model before building it.
-const BYTES_PER_ELEMENT: f64 = 36.0 + 80.0;
+/// displacement, velocity, force, mass and scratch per degree of freedom; and the assembly of the static solve every
+/// start state begins with, the lower triangle of each element's 24×24 matrix, 300 entries of 24 B), used to refuse
+/// a model before building it.
+const BYTES_PER_ELEMENT: f64 = 36.0 + 80.0 + 300.0 * 24.0;
 const BYTES_PER_NODE: f64 = 3.0 * 8.0 * 10.0 + 24.0;
 
 impl SlabTrack {
@@ -398,7 +400,7 @@ fn face_area(x: &[f64], y: &[f64], ix: usize, first: usize, last: usize, j: usiz
 }
 
 /// MemAvailable from /proc/meminfo [B], or 4 GiB where it cannot be read.
-fn available_memory() -> f64 {
+pub(crate) fn available_memory() -> f64 {
     std::fs::read_to_string("/proc/meminfo")
         .ok()
         .and_then(|s| {

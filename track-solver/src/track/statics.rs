@@ -108,6 +108,18 @@ fn spring(indices: &mut Vec<Pair<usize, usize>>, values: &mut Vec<f64>, a: usize
     }
 }
 
+/// Refuse `needed` bytes above `limit`.
+fn check_memory(name: &'static str, needed: f64, limit: f64) -> Result<(), TrackError> {
+    if needed > limit {
+        return Err(TrackError::InvalidParameter {
+            name,
+            value: needed,
+            range: "≤ the memory limit (the available memory unless `memory_limit` is set); coarsen the mesh",
+        });
+    }
+    Ok(())
+}
+
 impl StaticSolver {
     /// Assemble the pattern and the constant part of the stiffness, and factorise the pattern symbolically in the
     /// nested-dissection order of the track's node graph ([`crate::ordering`]).
@@ -119,6 +131,15 @@ impl StaticSolver {
     /// minimum degree.
     pub fn with_ordering(track: &SlabTrack, nested_dissection: bool) -> Result<Self, TrackError> {
         let n = track.dofs();
+        // The assembly holds the lower triangle of each element's 24×24 matrix (300 entries of 24 B); the factor
+        // is checked once its pattern is known. A mesh the explicit model fits but this does not is refused here,
+        // before the allocation.
+        let limit = track.parameters.memory_limit.unwrap_or_else(super::model::available_memory);
+        check_memory(
+            "estimated static-solve assembly memory [B] (mesh too fine)",
+            track.solid.connectivity.len() as f64 * 300.0 * 24.0,
+            limit,
+        )?;
         let mut indices = Vec::new();
         let mut values = Vec::new();
         // Concrete: each shape's 24×24 matrix from its linear force function, then every element of that shape.
@@ -192,6 +213,11 @@ impl StaticSolver {
         let node_of = |d: usize| if d < ns { d / 3 } else { ns / 3 + (d - ns) / RAIL_DOFS };
         let units = super::units::plate_units(track)?;
         let pattern = SubstructuredPattern::new(n, &indices, &units, node_of, nested_dissection)?;
+        check_memory(
+            "static-solve factor memory [B] (mesh too fine)",
+            (pattern.factor_len() + values.len()) as f64 * 8.0,
+            limit,
+        )?;
         values.truncate(base_len);
         let unit_of = |node: usize| units[3 * node].unwrap_or(0);
         let unit_of_contact = track

@@ -103,6 +103,19 @@ fn bench(c: &mut Criterion) {
                 black_box(a[0][2])
             })
         });
+        // The element form the block form replaced (the reference of tests/linear_part.rs), for the before/after.
+        let inverse_mass = vehicle.mass.map(|m| m.map(|x| 1.0 / x));
+        group.bench_function("internal_accelerations_element_form", |b| {
+            b.iter(|| {
+                vehicle.generalized_forces(black_box(&q), black_box(&v), &[[0.0; 6]; 4], &mut a);
+                for (row, inv) in a.iter_mut().zip(&inverse_mass) {
+                    for (x, i) in row.iter_mut().zip(inv) {
+                        *x *= i;
+                    }
+                }
+                black_box(a[0][2])
+            })
+        });
     }
     group.finish();
 }

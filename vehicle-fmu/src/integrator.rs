@@ -33,6 +33,32 @@ pub trait Vector: Copy {
     fn components(&self) -> &[f64];
     /// The components as one mutable slice.
     fn components_mut(&mut self) -> &mut [f64];
+    /// The first half of a Verlet step, per component: a = a_int + a_ext, v += ½Δt·a, q += Δt·v, ṽ = v + ½Δt·a.
+    #[inline(always)]
+    fn kick_drift_predict(q: &mut Self, v: &mut Self, predicted: &mut Self, a_int: &Self, a_ext: &Self, dt: f64) {
+        let half = 0.5 * dt;
+        for ((((qi, vi), pi), ai), ei) in q
+            .components_mut()
+            .iter_mut()
+            .zip(v.components_mut().iter_mut())
+            .zip(predicted.components_mut().iter_mut())
+            .zip(a_int.components())
+            .zip(a_ext.components())
+        {
+            let a = ai + ei;
+            *vi += half * a;
+            *qi += dt * *vi;
+            *pi = *vi + half * a;
+        }
+    }
+    /// The second half: v += ½Δt·(a_int + a_ext) with the new internal accelerations.
+    #[inline(always)]
+    fn kick(v: &mut Self, a_int: &Self, a_ext: &Self, dt: f64) {
+        let half = 0.5 * dt;
+        for ((vi, ai), ei) in v.components_mut().iter_mut().zip(a_int.components()).zip(a_ext.components()) {
+            *vi += half * (ai + ei);
+        }
+    }
 }
 
 impl<const N: usize> Vector for [f64; N] {
@@ -66,8 +92,16 @@ impl<const N: usize, const M: usize> Vector for [[f64; M]; N] {
             self[i].add_scaled(s, &other[i]);
         }
     }
+    #[inline(always)]
     fn is_finite(&self) -> bool {
-        self.iter().all(|r| r.is_finite())
+        // Every component tested (no early exit), so the test compiles to vector compares.
+        let mut finite = true;
+        for row in self {
+            for x in row {
+                finite &= x.abs() < f64::INFINITY;
+            }
+        }
+        finite
     }
     fn components(&self) -> &[f64] {
         self.as_flattened()
@@ -75,11 +109,33 @@ impl<const N: usize, const M: usize> Vector for [[f64; M]; N] {
     fn components_mut(&mut self) -> &mut [f64] {
         self.as_flattened_mut()
     }
+    // Loops over the fixed sizes, which the compiler unrolls and vectorises (the slice zip of the default it did not).
+    #[inline(always)]
+    fn kick_drift_predict(q: &mut Self, v: &mut Self, predicted: &mut Self, a_int: &Self, a_ext: &Self, dt: f64) {
+        let half = 0.5 * dt;
+        for i in 0..N {
+            for j in 0..M {
+                let a = a_int[i][j] + a_ext[i][j];
+                v[i][j] += half * a;
+                q[i][j] += dt * v[i][j];
+                predicted[i][j] = v[i][j] + half * a;
+            }
+        }
+    }
+    #[inline(always)]
+    fn kick(v: &mut Self, a_int: &Self, a_ext: &Self, dt: f64) {
+        let half = 0.5 * dt;
+        for i in 0..N {
+            for j in 0..M {
+                v[i][j] += half * (a_int[i][j] + a_ext[i][j]);
+            }
+        }
+    }
 }
 
 /// Advance with the modified velocity Verlet method (see the module documentation). `a_int` holds a_int(q_n, ṽ_n)
 /// on entry and is updated; `a_ext` is constant over the `n` substeps of `dt`.
-#[inline]
+#[inline(always)]
 pub fn advance_verlet<V: Vector>(
     q: &mut V,
     v: &mut V,
@@ -89,27 +145,11 @@ pub fn advance_verlet<V: Vector>(
     n: u64,
     mut internal: impl FnMut(&V, &V, &mut V),
 ) {
-    let half = 0.5 * dt;
     let mut predicted = V::zero();
     for _ in 0..n {
-        // Kick, drift and predict in one pass.
-        for ((((qi, vi), pi), ai), ei) in q
-            .components_mut()
-            .iter_mut()
-            .zip(v.components_mut().iter_mut())
-            .zip(predicted.components_mut().iter_mut())
-            .zip(a_int.components())
-            .zip(a_ext.components())
-        {
-            let a = ai + ei;
-            *vi += half * a;
-            *qi += dt * *vi;
-            *pi = *vi + half * a;
-        }
+        V::kick_drift_predict(q, v, &mut predicted, a_int, a_ext, dt);
         internal(q, &predicted, a_int);
-        for ((vi, ai), ei) in v.components_mut().iter_mut().zip(a_int.components()).zip(a_ext.components()) {
-            *vi += half * (ai + ei);
-        }
+        V::kick(v, a_int, a_ext, dt);
     }
 }
 

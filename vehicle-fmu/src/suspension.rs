@@ -368,6 +368,12 @@ impl CompiledSuspension {
     /// ḋ likewise, F = F_s(d) + F_d(ḋ), and −F·J_u, +F·J_l as generalized forces (virtual work of the force pair).
     #[inline]
     pub fn add_forces(&self, q: &Pose, v: &Pose, f: &mut Pose) {
+        self.add_linear_forces(q, v, f);
+        self.add_nonlinear_forces(q, v, f);
+    }
+
+    /// Add the generalized forces of the linear elements and the anti-roll bars (linear in `q` and `v`).
+    pub fn add_linear_forces(&self, q: &Pose, v: &Pose, f: &mut Pose) {
         for g in &self.groups {
             let (u, l) = (g.upper, g.lower);
             let (qu, ql, vu, vl) = (q[u], q[l], v[u], v[l]);
@@ -376,18 +382,6 @@ impl CompiledSuspension {
             add_linear_axis::<0, 4, 5>(&g.linear[0], state, &mut fu, &mut fl);
             add_linear_axis::<1, 3, 5>(&g.linear[1], state, &mut fu, &mut fl);
             add_linear_axis::<2, 3, 4>(&g.linear[2], state, &mut fu, &mut fl);
-            for e in &g.elements {
-                let d = dot6(&e.j_upper, &qu) - dot6(&e.j_lower, &ql) + e.d_ref;
-                let dv = dot6(&e.j_upper, &vu) - dot6(&e.j_lower, &vl);
-                let force = match &e.law {
-                    ElementLaw::Linear { k, c } => k * d + c * dv,
-                    ElementLaw::General { spring, damper } => spring.force(d) + damper.force(dv),
-                };
-                for i in 0..6 {
-                    fu[i] -= force * e.j_upper[i];
-                    fl[i] += force * e.j_lower[i];
-                }
-            }
             for i in 0..6 {
                 f[u][i] += fu[i];
                 f[l][i] += fl[i];
@@ -398,6 +392,30 @@ impl CompiledSuspension {
             let m = r.k * (q[u][3] - q[l][3]);
             f[u][3] -= m;
             f[l][3] += m;
+        }
+    }
+
+    /// Add the generalized forces of the nonlinear elements (bump stops, nonlinear damper curves).
+    #[inline(always)]
+    pub fn add_nonlinear_forces(&self, q: &Pose, v: &Pose, f: &mut Pose) {
+        for g in &self.groups {
+            if g.elements.is_empty() {
+                continue;
+            }
+            let (u, l) = (g.upper, g.lower);
+            let (qu, ql, vu, vl) = (&q[u], &q[l], &v[u], &v[l]);
+            for e in &g.elements {
+                let d = dot6(&e.j_upper, qu) - dot6(&e.j_lower, ql) + e.d_ref;
+                let dv = dot6(&e.j_upper, vu) - dot6(&e.j_lower, vl);
+                let force = match &e.law {
+                    ElementLaw::Linear { k, c } => k * d + c * dv,
+                    ElementLaw::General { spring, damper } => spring.force(d) + damper.force(dv),
+                };
+                for i in 0..6 {
+                    f[u][i] -= force * e.j_upper[i];
+                    f[l][i] += force * e.j_lower[i];
+                }
+            }
         }
     }
 

@@ -17,14 +17,18 @@
 
 use crate::dof::{Axis, Body, NUM_BODIES, Pose};
 use crate::error::VehicleError;
+use crate::integrator::{Vector, advance_verlet};
+use crate::linear_part::LinearPart;
 use crate::params::VehicleParams;
 use crate::suspension::{CompiledSuspension, Suspension, nominal_positions};
 
 /// Wheel–rail wrench on each wheelset: (Fx, Fy, Fz, Mx, My, Mz) [N, N·m], track frame, about the wheelset centre.
 pub type Wrenches = [[f64; 6]; 4];
 
-/// The vehicle model: parameters and everything derived from them once.
+/// The vehicle model: parameters and everything derived from them once. It is saved as its parameters and rebuilt
+/// from them when restored (the build is deterministic).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(into = "VehicleParams", try_from = "VehicleParams")]
 pub struct Vehicle {
     /// The parameters it was built from.
     pub params: VehicleParams,
@@ -42,6 +46,23 @@ pub struct Vehicle {
     spin_momentum: f64,
     /// Generalized forces that do not depend on the state: gravity and, with levelling, the springs' preload [N, N·m].
     static_load: Pose,
+    /// The linear part of the internal accelerations as block matrices, evaluated once per substep.
+    linear: LinearPart,
+    /// Whether [`Self::advance`] runs its AVX2 build (the CPU has AVX2 and it was not turned off).
+    avx2: bool,
+}
+
+impl From<Vehicle> for VehicleParams {
+    fn from(v: Vehicle) -> Self {
+        v.params
+    }
+}
+
+impl TryFrom<VehicleParams> for Vehicle {
+    type Error = VehicleError;
+    fn try_from(p: VehicleParams) -> Result<Self, VehicleError> {
+        Vehicle::new(p)
+    }
 }
 
 impl Vehicle {
@@ -78,13 +99,24 @@ impl Vehicle {
             mass,
             inverse_mass,
             static_load,
+            linear: LinearPart::default(),
+            avx2: avx2_detected(),
             params,
         };
+        vehicle.rebuild_linear_part();
         if vehicle.params.levelling {
             let (sag, _) = crate::equilibrium::static_equilibrium(&vehicle)?;
             vehicle.level(&sag);
+            vehicle.rebuild_linear_part();
         }
         Ok(vehicle)
+    }
+
+    /// Build the block form of the linear part from the compiled suspension and the static load.
+    fn rebuild_linear_part(&mut self) {
+        let wheelsets = Body::WHEELSETS.map(Body::index);
+        self.linear =
+            LinearPart::new(&self.compiled, &self.static_load, &self.inverse_mass, self.spin_momentum, &wheelsets);
     }
 
     /// Shift the springs' reference lengths so that pose `q_s` of the unlevelled vehicle becomes pose 0 (module doc).
@@ -100,6 +132,11 @@ impl Vehicle {
                 self.static_load[b][k] += at_sag[b][k] - shifted[b][k];
             }
         }
+    }
+
+    /// The linear part of the internal accelerations in block form.
+    pub fn linear_part(&self) -> &LinearPart {
+        &self.linear
     }
 
     /// The generalized forces that do not depend on the state: gravity and the levelling preload [N, N·m].
@@ -131,11 +168,63 @@ impl Vehicle {
         self.scale_by_inverse_mass(a);
     }
 
-    /// The internal part of the accelerations (suspension, gravity, gyroscopic moments), without the wheel–rail input.
-    #[inline]
+    /// The internal part of the accelerations (suspension, gravity, gyroscopic moments), without the wheel–rail input:
+    /// the nonlinear elements in element form plus the linear part in block form ([`crate::linear_part`]); equal to
+    /// M⁻¹·[`Self::generalized_forces`] without inputs to rounding.
+    #[inline(always)]
     pub fn internal_accelerations(&self, q: &Pose, v: &Pose, a: &mut Pose) {
-        self.generalized_forces(q, v, &[[0.0; 6]; 4], a);
+        *a = [[0.0; 6]; NUM_BODIES];
+        self.compiled.add_nonlinear_forces(q, v, a);
         self.scale_by_inverse_mass(a);
+        self.linear.add_accelerations(q, v, a);
+    }
+
+    /// Advance poses `q` and rates `v` by `n` substeps of `dt` with the modified velocity Verlet method
+    /// ([`advance_verlet`]), the internal accelerations `a_int` carried and the input accelerations `a_ext` held;
+    /// returns whether every pose and rate is still finite. The whole step is compiled for the x86-64 baseline and for
+    /// AVX2 and runs the AVX2 build where the CPU has it: the same operations in the same order, so the same bits.
+    pub fn advance(&self, q: &mut Pose, v: &mut Pose, a_int: &mut Pose, a_ext: &Pose, dt: f64, n: u64) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2 {
+            // SAFETY: `avx2` is true only where the CPU reported AVX2 (`avx2_detected`).
+            #[allow(unsafe_code)]
+            unsafe {
+                return self.advance_avx2(q, v, a_int, a_ext, dt, n);
+            }
+        }
+        self.advance_portable(q, v, a_int, a_ext, dt, n)
+    }
+
+    #[inline(always)]
+    fn advance_portable(&self, q: &mut Pose, v: &mut Pose, a_int: &mut Pose, a_ext: &Pose, dt: f64, n: u64) -> bool {
+        advance_verlet(
+            q,
+            v,
+            a_int,
+            a_ext,
+            dt,
+            n,
+            #[inline(always)]
+            |q, v, a| self.internal_accelerations(q, v, a),
+        );
+        q.is_finite() && v.is_finite()
+    }
+
+    /// [`Self::advance`] compiled for AVX2.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[allow(unsafe_code)]
+    #[target_feature(enable = "avx2")]
+    unsafe fn advance_avx2(&self, q: &mut Pose, v: &mut Pose, a_int: &mut Pose, a_ext: &Pose, dt: f64, n: u64) -> bool {
+        self.advance_portable(q, v, a_int, a_ext, dt, n)
+    }
+
+    /// The same vehicle with [`Self::advance`] on the x86-64 baseline build even where the CPU has AVX2 (for the test
+    /// that both builds give the same bits).
+    pub fn without_avx2(&self) -> Self {
+        Self { avx2: false, ..self.clone() }
     }
 
     /// The accelerations the wheel–rail wrenches alone cause (they enter linearly).
@@ -150,7 +239,7 @@ impl Vehicle {
         a
     }
 
-    #[inline]
+    #[inline(always)]
     fn scale_by_inverse_mass(&self, a: &mut Pose) {
         for b in 0..NUM_BODIES {
             for k in 0..6 {
@@ -172,6 +261,7 @@ impl Vehicle {
         let mut v = self.clone();
         v.compiled = suspension.compile();
         v.suspension = suspension;
+        v.rebuild_linear_part();
         v
     }
 
@@ -183,6 +273,17 @@ impl Vehicle {
             out[k] = x1 - self.nominal[w.index()][0];
         }
         out
+    }
+}
+
+fn avx2_detected() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
     }
 }
 

@@ -21,9 +21,15 @@ const KNOWN: &[(&str, &str, Option<f64>, &str)] = &[
     ),
     (
         "vehicle/internal_accelerations",
-        "the physics alone: one evaluation of suspension, gravity and gyroscopic accelerations (one per substep)",
+        "the physics alone: one evaluation of suspension, gravity and gyroscopic accelerations (one per substep), the linear part in block form (`vehicle-fmu/src/linear_part.rs`), called outside the step and so in baseline instructions",
         None,
         "(no target; the share of the step spent in the model)",
+    ),
+    (
+        "vehicle/internal_accelerations_element_form",
+        "the same in the element form the step used before the block form (`Vehicle::generalized_forces` element by element, then M⁻¹), baseline instructions",
+        None,
+        "(no target; the before of the block form)",
     ),
     (
         "track_fmu/fmi2DoStep_1e-4s_coarse",

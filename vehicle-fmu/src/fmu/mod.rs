@@ -13,7 +13,7 @@ pub mod variables;
 
 use crate::dof::{Axis, Body, Pose};
 use crate::equilibrium::static_equilibrium;
-use crate::integrator::{Vector, advance_verlet, substeps_for};
+use crate::integrator::{Vector, substeps_for};
 use crate::linearise::{linearise, stable_substep};
 use crate::params::{SPECS, VehicleParams};
 use crate::vehicle::{Vehicle, Wrenches};
@@ -240,14 +240,11 @@ impl CoSimulation for VehicleFmu {
         let r = self.running.as_mut().ok_or_else(|| error("not initialised"))?;
         let n = substeps_for(h, r.max_substep);
         let dt = h / n as f64;
-        let vehicle = &r.vehicle;
-        let external = vehicle.input_accelerations(&inputs);
-        advance_verlet(&mut r.q, &mut r.v, &mut r.a_internal, &external, dt, n, |q, v, a| {
-            vehicle.internal_accelerations(q, v, a)
-        });
+        let external = r.vehicle.input_accelerations(&inputs);
+        let finite = r.vehicle.advance(&mut r.q, &mut r.v, &mut r.a_internal, &external, dt, n);
         r.time = t + h;
         self.accelerations = None;
-        if !(r.q.is_finite() && r.v.is_finite()) {
+        if !finite {
             let bad = crate::dof::Dof::all()
                 .into_iter()
                 .find(|d| {

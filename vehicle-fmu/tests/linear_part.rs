@@ -1,0 +1,129 @@
+//! The block form of the linear accelerations ([`crh3_vehicle::linear_part`]) against the element form it replaces in
+//! the step: the same accelerations to rounding for any pose and rate, the same motion to rounding over a run, and the
+//! AVX2 and baseline builds of the step bit for bit.
+
+use crh3_vehicle::dof::{Axis, Body, Dof, Pose};
+use crh3_vehicle::integrator::advance_verlet;
+use crh3_vehicle::{Vehicle, VehicleParams};
+
+/// A fixed pseudo-random pose and rate of the sizes met in a run (centimetres, milliradians).
+fn sample(seed: &mut u64) -> (Pose, Pose) {
+    let mut rnd = |scale: f64| {
+        *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((*seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 2.0 * scale
+    };
+    let (mut q, mut v) = ([[0.0; 6]; 7], [[0.0; 6]; 7]);
+    for b in Body::ALL {
+        for a in Axis::ALL {
+            if Dof::is_free(b, a) {
+                let i = a as usize;
+                q[b.index()][i] = rnd(if i < 3 { 0.05 } else { 0.01 });
+                v[b.index()][i] = rnd(if i < 3 { 0.5 } else { 0.1 });
+            }
+        }
+    }
+    (q, v)
+}
+
+/// The element form: M⁻¹ times the generalized forces without wheel–rail input.
+fn element_form(vehicle: &Vehicle, q: &Pose, v: &Pose) -> Pose {
+    let mut f = [[0.0; 6]; 7];
+    vehicle.generalized_forces(q, v, &[[0.0; 6]; 4], &mut f);
+    for b in Body::ALL {
+        for a in Axis::ALL {
+            let i = a as usize;
+            f[b.index()][i] = if Dof::is_free(b, a) { f[b.index()][i] / vehicle.mass[b.index()][i] } else { 0.0 };
+        }
+    }
+    f
+}
+
+fn vehicles() -> Vec<(&'static str, Vehicle)> {
+    vec![
+        ("default (levelled, linear yaw dampers)", Vehicle::new(VehicleParams::default()).unwrap()),
+        ("unlevelled", Vehicle::new(VehicleParams { levelling: false, ..Default::default() }).unwrap()),
+        (
+            "nonlinear yaw-damper curve",
+            Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap(),
+        ),
+    ]
+}
+
+#[test]
+fn the_block_form_gives_the_element_form_accelerations_to_rounding() {
+    for (name, vehicle) in vehicles() {
+        assert!(vehicle.linear_part().is_split(), "{name}: the CRH3 is symmetric about its centre plane");
+        let mut seed = 7;
+        for _ in 0..50 {
+            let (q, v) = sample(&mut seed);
+            let reference = element_form(&vehicle, &q, &v);
+            let mut a = [[0.0; 6]; 7];
+            vehicle.internal_accelerations(&q, &v, &mut a);
+            let scale = reference.as_flattened().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+            for b in 0..7 {
+                for k in 0..6 {
+                    let d = (a[b][k] - reference[b][k]).abs();
+                    assert!(d <= 1e-13 * scale, "{name}: body {b} slot {k}: {} vs {}", a[b][k], reference[b][k]);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_run_in_block_form_follows_the_element_form_run_to_rounding() {
+    let vehicle = Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap();
+    let (mut q, mut v) = sample(&mut 11);
+    let (mut q_ref, mut v_ref) = (q, v);
+    let mut a = [[0.0; 6]; 7];
+    vehicle.internal_accelerations(&q, &v, &mut a);
+    let mut a_ref = element_form(&vehicle, &q_ref, &v_ref);
+    // Static wheel loads and a lateral kick on wheelset 1, 1 s at 1e-4 s.
+    let mut wrenches = [[0.0; 6]; 4];
+    for w in &mut wrenches {
+        w[2] = 156_960.0;
+    }
+    wrenches[0][1] = 2e4;
+    let external = vehicle.input_accelerations(&wrenches);
+    for _ in 0..10_000 {
+        assert!(vehicle.advance(&mut q, &mut v, &mut a, &external, 1e-4, 1));
+        advance_verlet(&mut q_ref, &mut v_ref, &mut a_ref, &external, 1e-4, 1, |q, v, a| {
+            *a = element_form(&vehicle, q, v)
+        });
+    }
+    for d in Dof::all() {
+        let (b, i) = (d.body.index(), d.axis as usize);
+        let scale = 1e-3 + q_ref[b][i].abs();
+        assert!((q[b][i] - q_ref[b][i]).abs() <= 1e-10 * scale, "{}: {} vs {}", d.name(), q[b][i], q_ref[b][i]);
+        let scale = 1e-3 + v_ref[b][i].abs();
+        assert!((v[b][i] - v_ref[b][i]).abs() <= 1e-9 * scale, "{} rate: {} vs {}", d.name(), v[b][i], v_ref[b][i]);
+    }
+}
+
+/// The step compiled for AVX2 and for the x86-64 baseline run the same operations in the same order. On a CPU
+/// without AVX2 both runs take the baseline build and the test says so.
+#[test]
+fn the_avx2_and_baseline_steps_give_the_same_bits() {
+    if !std::is_x86_feature_detected!("avx2") {
+        eprintln!("this CPU has no AVX2: both runs use the baseline build");
+    }
+    let fast = Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap();
+    let baseline = fast.without_avx2();
+    let start = sample(&mut 3);
+    let wrenches = [[0.0, 1.5e4, 156_960.0, 1e3, 0.0, -2e3]; 4];
+    let external = fast.input_accelerations(&wrenches);
+    let run = |vehicle: &Vehicle| {
+        let (mut q, mut v) = start;
+        let mut a = [[0.0; 6]; 7];
+        vehicle.internal_accelerations(&q, &v, &mut a);
+        for _ in 0..2000 {
+            assert!(vehicle.advance(&mut q, &mut v, &mut a, &external, 1e-4, 1));
+        }
+        (q, v, a)
+    };
+    let (one, other) = (run(&fast), run(&baseline));
+    let bits = |p: &Pose| p.as_flattened().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&one.0), bits(&other.0));
+    assert_eq!(bits(&one.1), bits(&other.1));
+    assert_eq!(bits(&one.2), bits(&other.2));
+}

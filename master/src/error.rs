@@ -51,6 +51,14 @@ pub enum MasterError {
         /// What was written before the failure.
         written: String,
     },
+    /// An SSP system structure (or a file it binds) cannot be read or run.
+    #[error("system {file}: {why}")]
+    System {
+        /// The package and member (`package.ssp!SystemStructure.ssd`), or the file.
+        file: String,
+        /// What is wrong.
+        why: String,
+    },
     /// Writing results failed.
     #[error("writing {path}: {why}")]
     Output {

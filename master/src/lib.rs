@@ -2,11 +2,14 @@
 #![deny(missing_docs)]
 #![forbid(unsafe_code)]
 
+pub mod algorithm;
 pub mod case;
 pub mod description;
 pub mod error;
 pub mod recorder;
 pub mod single;
 pub mod slave;
+pub mod ssp;
+pub mod system;
 
 pub use error::MasterError;

@@ -6,6 +6,8 @@ use clap::{Parser, Subcommand};
 use master::case::{DEFAULT_CASE, SingleCaseConfig};
 use master::single::run_single;
 use master::slave::FmiSlave;
+use master::ssp::SystemStructure;
+use master::system::{RunSettings, System};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -19,6 +21,29 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Run an SSP 1.0 system (a .ssp archive or a directory holding SystemStructure.ssd) and record CSV.
+    Run {
+        /// The system.
+        system: PathBuf,
+        /// Stop time [s] (default: the system's default experiment).
+        #[arg(long)]
+        stop_time: Option<f64>,
+        /// Macro step [s].
+        #[arg(long, default_value_t = 1e-4)]
+        step: f64,
+        /// Co-simulation algorithm: jacobi or gauss-seidel.
+        #[arg(long, default_value = "jacobi")]
+        algorithm: String,
+        /// A parameter value, component.variable=value (repeatable), applied after the system's own.
+        #[arg(short = 'p', long = "parameter", value_name = "COMPONENT.NAME=VALUE")]
+        parameters: Vec<String>,
+        /// Variables to record, component.variable (repeatable); default every output of every component.
+        #[arg(long = "record", value_name = "COMPONENT.NAME")]
+        record: Vec<String>,
+        /// CSV output path.
+        #[arg(long, default_value = "out/system.csv")]
+        output: PathBuf,
+    },
     /// Run one FMU alone with constant inputs and record its outputs to CSV.
     Single {
         /// Case file (JSON); without it, the embedded default case: the CRH3 vehicle under static wheel loads, 2 s.
@@ -35,6 +60,45 @@ enum Command {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Run { system, stop_time, step, algorithm, parameters, record, output } => {
+            let structure = SystemStructure::read(&system)?;
+            let parameters = parameters
+                .iter()
+                .map(|p| {
+                    p.split_once('=')
+                        .map(|(n, v)| (n.to_string(), v.to_string()))
+                        .ok_or_else(|| anyhow::anyhow!("-p {p}: write component.variable=value"))
+                })
+                .collect::<anyhow::Result<Vec<_>>>()?;
+            let settings = RunSettings { stop_time, step_size: step, parameters, record };
+            let stop = settings
+                .stop_time
+                .or(structure.default_experiment.stop_time)
+                .ok_or_else(|| anyhow::anyhow!("the system has no default stop time: give --stop-time"))?;
+            let scratch = std::env::temp_dir().join(format!("master-{}", std::process::id()));
+            let loaded = System::load(&structure, &settings, &scratch);
+            let mut sys = match loaded {
+                Ok(s) => s,
+                Err(e) => {
+                    let _ = std::fs::remove_dir_all(&scratch);
+                    return Err(e.into());
+                }
+            };
+            let mut algo = master::algorithm::by_name(&algorithm, &sys).map_err(|e| anyhow::anyhow!(e))?;
+            let outcome = master::system::run(&mut sys, algo.as_mut(), stop, step, &output);
+            drop(sys);
+            let _ = std::fs::remove_dir_all(&scratch);
+            let summary = outcome?;
+            println!(
+                "{} steps of {step} s ({algorithm}), {} s simulated in {:.3} s wall ({:.1}× real time); {}",
+                summary.steps,
+                summary.simulated,
+                summary.wall,
+                summary.simulated / summary.wall,
+                summary.written
+            );
+            Ok(())
+        }
         Command::Single { case, fmu, output } => {
             let (text, origin) = match &case {
                 Some(path) => (std::fs::read_to_string(path)?, path.clone()),

@@ -28,6 +28,16 @@ pub trait Slave {
     fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallFailure>;
     /// `fmi2GetReal`.
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), CallFailure>;
+    /// `fmi2SetInteger`.
+    fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), CallFailure>;
+    /// `fmi2GetInteger`.
+    fn get_integers(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), CallFailure>;
+    /// `fmi2SetBoolean`.
+    fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), CallFailure>;
+    /// `fmi2GetBoolean`.
+    fn get_booleans(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), CallFailure>;
+    /// `fmi2SetString`.
+    fn set_strings(&mut self, vrs: &[u32], values: &[String]) -> Result<(), CallFailure>;
     /// `fmi2DoStep`.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallFailure>;
     /// `fmi2Terminate`.
@@ -80,6 +90,37 @@ impl Slave for FmiSlave {
 
     fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), CallFailure> {
         Common::get_real(&mut self.instance, vrs, values).map_err(failure("fmi2GetReal")).map(|_| ())
+    }
+
+    fn set_integers(&mut self, vrs: &[u32], values: &[i32]) -> Result<(), CallFailure> {
+        Common::set_integer(&mut self.instance, vrs, values).map_err(failure("fmi2SetInteger")).map(|_| ())
+    }
+
+    fn get_integers(&mut self, vrs: &[u32], values: &mut [i32]) -> Result<(), CallFailure> {
+        Common::get_integer(&mut self.instance, vrs, values).map_err(failure("fmi2GetInteger")).map(|_| ())
+    }
+
+    fn set_booleans(&mut self, vrs: &[u32], values: &[bool]) -> Result<(), CallFailure> {
+        let raw: Vec<i32> = values.iter().map(|&b| i32::from(b)).collect();
+        Common::set_boolean(&mut self.instance, vrs, &raw).map_err(failure("fmi2SetBoolean")).map(|_| ())
+    }
+
+    fn get_booleans(&mut self, vrs: &[u32], values: &mut [bool]) -> Result<(), CallFailure> {
+        let mut raw = vec![0; values.len()];
+        Common::get_boolean(&mut self.instance, vrs, &mut raw).map_err(failure("fmi2GetBoolean"))?;
+        for (b, r) in values.iter_mut().zip(raw) {
+            *b = r != 0;
+        }
+        Ok(())
+    }
+
+    fn set_strings(&mut self, vrs: &[u32], values: &[String]) -> Result<(), CallFailure> {
+        let raw = values
+            .iter()
+            .map(|s| std::ffi::CString::new(s.as_str()))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(|e| CallFailure { call: "fmi2SetString", status: format!("a value holds a NUL byte: {e}") })?;
+        Common::set_string(&mut self.instance, vrs, &raw).map_err(failure("fmi2SetString"))
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallFailure> {

@@ -4,3 +4,4 @@
 
 mod fmi_import;
 mod modal;
+mod system_run;

@@ -1,0 +1,37 @@
+//! Co-simulation algorithms: how one macro step of a [`System`] orders the components' input sets, steps and output
+//! reads. One trait, one file per algorithm: [`jacobi`] (every component steps on the outputs of the previous
+//! communication point) and [`gauss_seidel`] (in the connection graph's order, each on the newest outputs).
+
+pub mod gauss_seidel;
+pub mod jacobi;
+
+use crate::slave::CallFailure;
+use crate::system::System;
+
+/// One macro step of a system.
+pub trait Algorithm {
+    /// Advance every component of `system` from `t` by `h`; on failure, the component's index and the call.
+    fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<(), (usize, CallFailure)>;
+}
+
+/// What a finished run did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSummary {
+    /// Macro steps taken.
+    pub steps: u64,
+    /// Simulated time [s].
+    pub simulated: f64,
+    /// Wall-clock time [s].
+    pub wall: f64,
+    /// What was written where.
+    pub written: String,
+}
+
+/// The algorithm named `name` (`jacobi`, `gauss-seidel`) for `system`.
+pub fn by_name(name: &str, system: &System) -> Result<Box<dyn Algorithm>, String> {
+    match name {
+        "jacobi" => Ok(Box::new(jacobi::Jacobi)),
+        "gauss-seidel" => Ok(Box::new(gauss_seidel::GaussSeidel::new(system))),
+        other => Err(format!("algorithm {other:?} is unknown: jacobi or gauss-seidel")),
+    }
+}

@@ -1,0 +1,478 @@
+//! An SSP system made runnable: each component's FMU loaded, every name resolved to a value reference once, the
+//! connections turned into typed links, the parameter values applied — then stepped by an [`crate::algorithm`] with a
+//! fixed macro step, time counted from the step index (t_n = t0 + n·h), and recorded.
+//!
+//! The values flow through one store per component: after a component steps, its linked and recorded outputs are
+//! read into its store; before it steps, its linked inputs are filled from the stores of their sources
+//! (y = factor·x + offset for a Real link with a linear transformation) and set. What an algorithm decides is only
+//! the order of those reads, sets and steps.
+
+use crate::description::{Description, VariableInfo};
+use crate::error::MasterError;
+use crate::recorder::Recorder;
+use crate::slave::{CallFailure, FmiSlave, Slave};
+use crate::ssp::{Component, SystemStructure, Value};
+use std::io::Read;
+use std::path::{Path, PathBuf};
+
+/// The base type of a linked or recorded variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Real,
+    Integer,
+    Boolean,
+}
+
+fn kind_of(v: &VariableInfo) -> Option<Kind> {
+    match v.base_type.as_str() {
+        "Real" => Some(Kind::Real),
+        "Integer" | "Enumeration" => Some(Kind::Integer),
+        "Boolean" => Some(Kind::Boolean),
+        _ => None,
+    }
+}
+
+/// Values of one type with their value references.
+#[derive(Debug, Default, Clone)]
+struct Store {
+    real: (Vec<u32>, Vec<f64>),
+    integer: (Vec<u32>, Vec<i32>),
+    boolean: (Vec<u32>, Vec<bool>),
+}
+
+impl Store {
+    /// Add `v` (once) and return its kind and index.
+    fn slot(&mut self, v: &VariableInfo, kind: Kind) -> (Kind, usize) {
+        let vr = v.value_reference;
+        let index = match kind {
+            Kind::Real => push_unique(&mut self.real, vr, 0.0),
+            Kind::Integer => push_unique(&mut self.integer, vr, 0),
+            Kind::Boolean => push_unique(&mut self.boolean, vr, false),
+        };
+        (kind, index)
+    }
+
+    fn read(&mut self, slave: &mut dyn Slave) -> Result<(), CallFailure> {
+        if !self.real.0.is_empty() {
+            slave.get_reals(&self.real.0, &mut self.real.1)?;
+        }
+        if !self.integer.0.is_empty() {
+            slave.get_integers(&self.integer.0, &mut self.integer.1)?;
+        }
+        if !self.boolean.0.is_empty() {
+            slave.get_booleans(&self.boolean.0, &mut self.boolean.1)?;
+        }
+        Ok(())
+    }
+
+    fn write(&self, slave: &mut dyn Slave) -> Result<(), CallFailure> {
+        if !self.real.0.is_empty() {
+            slave.set_reals(&self.real.0, &self.real.1)?;
+        }
+        if !self.integer.0.is_empty() {
+            slave.set_integers(&self.integer.0, &self.integer.1)?;
+        }
+        if !self.boolean.0.is_empty() {
+            slave.set_booleans(&self.boolean.0, &self.boolean.1)?;
+        }
+        Ok(())
+    }
+
+    fn value(&self, (kind, i): (Kind, usize)) -> f64 {
+        match kind {
+            Kind::Real => self.real.1[i],
+            Kind::Integer => f64::from(self.integer.1[i]),
+            Kind::Boolean => f64::from(u8::from(self.boolean.1[i])),
+        }
+    }
+}
+
+fn push_unique<T: Copy>(list: &mut (Vec<u32>, Vec<T>), vr: u32, zero: T) -> usize {
+    match list.0.iter().position(|&v| v == vr) {
+        Some(i) => i,
+        None => {
+            list.0.push(vr);
+            list.1.push(zero);
+            list.0.len() - 1
+        }
+    }
+}
+
+/// One connection, resolved: from output slot `from` of component `source` to input slot `to` of component `target`.
+#[derive(Debug, Clone)]
+struct Link {
+    source: usize,
+    from: (Kind, usize),
+    target: usize,
+    to: (Kind, usize),
+    factor: f64,
+    offset: f64,
+}
+
+/// A component at run time.
+pub struct Member {
+    /// Instance name (the SSP component's).
+    pub name: String,
+    /// The FMU.
+    pub slave: Box<dyn Slave>,
+    outputs: Store,
+    inputs: Store,
+}
+
+/// A resolved system, ready to step.
+pub struct System {
+    /// The components, in the system file's order.
+    pub members: Vec<Member>,
+    links: Vec<Link>,
+    /// Recorded columns: (component, slot, `component.variable`, unit).
+    columns: Vec<(usize, (Kind, usize), String, String)>,
+    /// Start time [s].
+    pub start_time: f64,
+}
+
+/// Settings of a run that the command line may override.
+#[derive(Debug, Clone, Default)]
+pub struct RunSettings {
+    /// Stop time [s] (default: the system's default experiment).
+    pub stop_time: Option<f64>,
+    /// Macro step [s].
+    pub step_size: f64,
+    /// Parameter values `component.variable` → value text, applied after the system's own.
+    pub parameters: Vec<(String, String)>,
+    /// Variables to record (`component.variable`); empty: every output of every component.
+    pub record: Vec<String>,
+}
+
+fn system_error(s: &SystemStructure, why: String) -> MasterError {
+    MasterError::System { file: format!("{}!SystemStructure.ssd", s.package.display()), why }
+}
+
+/// Where component `c`'s FMU is on disk: in a directory package, the file itself; in an archive, extracted into
+/// `scratch`.
+fn fmu_path(s: &SystemStructure, c: &Component, scratch: &Path) -> Result<PathBuf, MasterError> {
+    if s.package.is_dir() {
+        return Ok(s.package.join(&c.source));
+    }
+    let fail = |why: String| MasterError::System { file: format!("{}!{}", s.package.display(), c.source), why };
+    let file = std::fs::File::open(&s.package).map_err(|e| fail(format!("cannot open the package: {e}")))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| fail(format!("not a zip archive: {e}")))?;
+    let mut member = zip.by_name(&c.source).map_err(|e| fail(format!("not in the package: {e}")))?;
+    let mut bytes = Vec::new();
+    member.read_to_end(&mut bytes).map_err(|e| fail(format!("unreadable: {e}")))?;
+    std::fs::create_dir_all(scratch).map_err(|e| fail(format!("cannot create {}: {e}", scratch.display())))?;
+    let path = scratch.join(format!("{}.fmu", c.name));
+    std::fs::write(&path, bytes).map_err(|e| fail(format!("cannot write {}: {e}", path.display())))?;
+    Ok(path)
+}
+
+/// Apply one parameter value to a slave, typed by its model description.
+fn apply(slave: &mut dyn Slave, v: &VariableInfo, value: &Value, owner: &str) -> Result<(), String> {
+    let vr = [v.value_reference];
+    let mismatch = || format!("{owner}.{} is {}, the value {value:?} is not", v.name, v.base_type);
+    let call = |r: Result<(), CallFailure>| {
+        r.map_err(|f| format!("{} of {owner}.{} failed ({}; the FMU's log says why)", f.call, v.name, f.status))
+    };
+    match (v.base_type.as_str(), value) {
+        ("Real", Value::Real(x, _)) => call(slave.set_reals(&vr, &[*x])),
+        ("Real", Value::Integer(i)) => call(slave.set_reals(&vr, &[*i as f64])),
+        ("Integer" | "Enumeration", Value::Integer(i)) => {
+            let i = i32::try_from(*i).map_err(|_| format!("{owner}.{} = {i} does not fit an FMI Integer", v.name))?;
+            call(slave.set_integers(&vr, &[i]))
+        }
+        ("Boolean", Value::Boolean(b)) => call(slave.set_booleans(&vr, &[*b])),
+        ("String", Value::String(text)) => call(slave.set_strings(&vr, std::slice::from_ref(text))),
+        _ => Err(mismatch()),
+    }
+}
+
+/// A command-line value `text` for variable `v`, typed by the variable.
+fn parse_value(v: &VariableInfo, text: &str, owner: &str) -> Result<Value, String> {
+    let bad = |what: &str| {
+        format!("-p {owner}.{}={text}: {} is {}, so the value must be {what}", v.name, v.name, v.base_type)
+    };
+    Ok(match v.base_type.as_str() {
+        "Real" => Value::Real(text.trim().parse().map_err(|_| bad("a number"))?, None),
+        "Integer" | "Enumeration" => Value::Integer(text.trim().parse().map_err(|_| bad("an integer"))?),
+        "Boolean" => Value::Boolean(match text.trim() {
+            "true" | "1" => true,
+            "false" | "0" => false,
+            _ => return Err(bad("true or false")),
+        }),
+        _ => Value::String(text.to_string()),
+    })
+}
+
+/// Variable `name` of component `c`, or an error naming both.
+fn lookup<'a>(
+    s: &SystemStructure,
+    descriptions: &'a [(String, Description)],
+    c: usize,
+    name: &str,
+) -> Result<&'a VariableInfo, MasterError> {
+    let (component, d) = &descriptions[c];
+    d.variable(name)
+        .ok_or_else(|| system_error(s, format!("component {component} ({}) has no variable {name:?}", d.model_name)))
+}
+
+impl System {
+    /// Load every component of `s` (FMUs from the package, extracted into `scratch` when it is an archive), resolve
+    /// the connections, apply the parameter values, and choose the recorded columns.
+    pub fn load(s: &SystemStructure, settings: &RunSettings, scratch: &Path) -> Result<Self, MasterError> {
+        let mut members = Vec::new();
+        for c in &s.components {
+            let path = fmu_path(s, c, scratch)?;
+            let slave = FmiSlave::load(&path, &c.name)?;
+            members.push(Member {
+                name: c.name.clone(),
+                slave: Box::new(slave),
+                outputs: Store::default(),
+                inputs: Store::default(),
+            });
+        }
+        let boxed: Vec<(String, Description)> =
+            members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
+        Self::assemble(s, settings, members, &boxed)
+    }
+
+    /// Build from already-loaded members (one per component, in order).
+    pub fn from_members(
+        s: &SystemStructure,
+        settings: &RunSettings,
+        members: Vec<(String, Box<dyn Slave>)>,
+    ) -> Result<Self, MasterError> {
+        let members: Vec<Member> = members
+            .into_iter()
+            .map(|(name, slave)| Member { name, slave, outputs: Store::default(), inputs: Store::default() })
+            .collect();
+        let descriptions: Vec<(String, Description)> =
+            members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
+        Self::assemble(s, settings, members, &descriptions)
+    }
+
+    fn assemble(
+        s: &SystemStructure,
+        settings: &RunSettings,
+        mut members: Vec<Member>,
+        descriptions: &[(String, Description)],
+    ) -> Result<Self, MasterError> {
+        let fail = |why: String| system_error(s, why);
+        let index_of = |name: &str| descriptions.iter().position(|(n, _)| n == name);
+        let variable = |c: usize, name: &str| lookup(s, descriptions, c, name);
+        // Connections: both ends on components, kinds and units agreeing.
+        let mut links = Vec::new();
+        for conn in &s.connections {
+            let (Some(se), Some(ee)) = (&conn.start_element, &conn.end_element) else {
+                return Err(fail(format!(
+                    "connection {}.{} → {}.{}: connections to the system's own connectors are not supported",
+                    conn.start_element.as_deref().unwrap_or("<system>"),
+                    conn.start_connector,
+                    conn.end_element.as_deref().unwrap_or("<system>"),
+                    conn.end_connector
+                )));
+            };
+            let source = index_of(se).ok_or_else(|| fail(format!("connection from unknown component {se:?}")))?;
+            let target = index_of(ee).ok_or_else(|| fail(format!("connection to unknown component {ee:?}")))?;
+            let from = variable(source, &conn.start_connector)?;
+            let to = variable(target, &conn.end_connector)?;
+            let what = format!("connection {se}.{} → {ee}.{}", conn.start_connector, conn.end_connector);
+            if !matches!(from.causality.as_str(), "output") {
+                return Err(fail(format!(
+                    "{what}: the start {se}.{} has causality {}, not output",
+                    from.name, from.causality
+                )));
+            }
+            if to.causality != "input" {
+                return Err(fail(format!(
+                    "{what}: the end {ee}.{} has causality {}, not input",
+                    to.name, to.causality
+                )));
+            }
+            let (Some(kf), Some(kt)) = (kind_of(from), kind_of(to)) else {
+                return Err(fail(format!("{what}: {} → {} values cannot be connected", from.base_type, to.base_type)));
+            };
+            if kf != kt {
+                return Err(fail(format!("{what}: a {} output cannot feed a {} input", from.base_type, to.base_type)));
+            }
+            let (factor, offset) = match conn.transformation {
+                Some(t) if kf != Kind::Real => {
+                    return Err(fail(format!(
+                        "{what}: a linear transformation (factor {}, offset {}) needs Real ends, not {}",
+                        t.factor, t.offset, from.base_type
+                    )));
+                }
+                Some(t) => (t.factor, t.offset),
+                None => (1.0, 0.0),
+            };
+            if conn.transformation.is_none() && from.unit != to.unit && from.unit != "1" && to.unit != "1" {
+                return Err(fail(format!(
+                    "{what}: unit {} → {} (give a linear transformation to convert)",
+                    from.unit, to.unit
+                )));
+            }
+            let from_slot = members[source].outputs.slot(from, kf);
+            let to_slot = members[target].inputs.slot(to, kt);
+            if links.iter().any(|l: &Link| l.target == target && l.to == to_slot) {
+                return Err(fail(format!("{what}: {ee}.{} is already connected", to.name)));
+            }
+            links.push(Link { source, from: from_slot, target, to: to_slot, factor, offset });
+        }
+        // Parameters: the system's bindings, the components' own, then the command line's.
+        for (c, member) in members.iter_mut().enumerate() {
+            for p in s.parameters_of(&member.name) {
+                let v = variable(c, &p.name)?;
+                apply(member.slave.as_mut(), v, &p.value, &member.name).map_err(&fail)?;
+            }
+        }
+        for (name, text) in &settings.parameters {
+            let (component, var) = name
+                .split_once('.')
+                .ok_or_else(|| fail(format!("-p {name}={text}: name the component, as component.variable")))?;
+            let c = index_of(component).ok_or_else(|| fail(format!("-p {name}={text}: no component {component:?}")))?;
+            let v = variable(c, var)?;
+            let value = parse_value(v, text, component).map_err(&fail)?;
+            apply(members[c].slave.as_mut(), v, &value, component).map_err(&fail)?;
+        }
+        // Recorded columns.
+        let mut columns = Vec::new();
+        let mut add = |members: &mut Vec<Member>, c: usize, v: &VariableInfo| -> Result<(), MasterError> {
+            let kind = kind_of(v).ok_or_else(|| {
+                fail(format!(
+                    "{}.{} is a {}; only Real, Integer and Boolean variables are recorded",
+                    descriptions[c].0, v.name, v.base_type
+                ))
+            })?;
+            let slot = members[c].outputs.slot(v, kind);
+            columns.push((c, slot, format!("{}.{}", descriptions[c].0, v.name), v.unit.clone()));
+            Ok(())
+        };
+        if settings.record.is_empty() {
+            for (c, (_, d)) in descriptions.iter().enumerate() {
+                for v in d.variables.iter().filter(|v| v.causality == "output" && kind_of(v).is_some()) {
+                    add(&mut members, c, v)?;
+                }
+            }
+        } else {
+            for name in &settings.record {
+                let (component, var) = name
+                    .split_once('.')
+                    .ok_or_else(|| fail(format!("record {name:?}: name the component, as component.variable")))?;
+                let c =
+                    index_of(component).ok_or_else(|| fail(format!("record {name:?}: no component {component:?}")))?;
+                let v = variable(c, var)?;
+                add(&mut members, c, v)?;
+            }
+        }
+        Ok(Self { members, links, columns, start_time: s.default_experiment.start_time.unwrap_or(0.0) })
+    }
+
+    /// The recorded columns' (name, unit) pairs.
+    pub fn header(&self) -> Vec<(String, String)> {
+        self.columns.iter().map(|(_, _, n, u)| (n.clone(), u.clone())).collect()
+    }
+
+    /// The recorded values, from the stores.
+    pub fn row(&self, values: &mut Vec<f64>) {
+        values.clear();
+        values.extend(self.columns.iter().map(|(c, slot, _, _)| self.members[*c].outputs.value(*slot)));
+    }
+
+    /// Fill component `c`'s linked inputs from the stores and set them.
+    pub fn set_inputs(&mut self, c: usize) -> Result<(), CallFailure> {
+        for l in self.links.iter().filter(|l| l.target == c) {
+            let x = self.members[l.source].outputs.value(l.from);
+            let inputs = &mut self.members[c].inputs;
+            match l.to {
+                (Kind::Real, i) => inputs.real.1[i] = l.factor * x + l.offset,
+                (Kind::Integer, i) => inputs.integer.1[i] = x as i32,
+                (Kind::Boolean, i) => inputs.boolean.1[i] = x != 0.0,
+            }
+        }
+        let m = &mut self.members[c];
+        m.inputs.write(m.slave.as_mut())
+    }
+
+    /// Read component `c`'s linked and recorded outputs into its store.
+    pub fn read_outputs(&mut self, c: usize) -> Result<(), CallFailure> {
+        let m = &mut self.members[c];
+        m.outputs.read(m.slave.as_mut())
+    }
+
+    /// Component indices in Gauss–Seidel order: a component after the components that feed it, where the connection
+    /// graph allows; within a loop (the vehicle and the track feed each other) in the system file's order.
+    pub fn gauss_seidel_order(&self) -> Vec<usize> {
+        let n = self.members.len();
+        let mut placed = vec![false; n];
+        let mut order = Vec::with_capacity(n);
+        while order.len() < n {
+            let ready = (0..n)
+                .find(|&c| !placed[c] && self.links.iter().all(|l| l.target != c || l.source == c || placed[l.source]));
+            let next = ready.unwrap_or_else(|| (0..n).find(|&c| !placed[c]).unwrap_or(0));
+            placed[next] = true;
+            order.push(next);
+        }
+        order
+    }
+}
+
+/// Run `system` from its start time to `stop` with macro step `h` under `algorithm`, recording into `output`.
+/// On a failed FMI call the rows recorded so far stay in the CSV, a file beside it (`….incomplete`) says why, and the
+/// error names the call, the component and the time.
+pub fn run(
+    system: &mut System,
+    algorithm: &mut dyn crate::algorithm::Algorithm,
+    stop: f64,
+    h: f64,
+    output: &Path,
+) -> Result<crate::algorithm::RunSummary, MasterError> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(MasterError::InvalidValue { name: "step size", value: h, range: "finite and > 0 s" });
+    }
+    let t0 = system.start_time;
+    if !(stop.is_finite() && stop > t0) {
+        return Err(MasterError::InvalidValue {
+            name: "stop time",
+            value: stop,
+            range: "finite and after the start time",
+        });
+    }
+    let steps = ((stop - t0) / h - 1e-9).ceil().max(1.0) as u64;
+    let mut recorder = Recorder::create(output, &system.header())?;
+    let incomplete = output.with_extension("csv.incomplete");
+    let _ = std::fs::remove_file(&incomplete);
+    let started = std::time::Instant::now();
+    let fail = |recorder: &mut Recorder, who: &str, f: CallFailure, time: f64| {
+        let written = format!("{} (incomplete: the run stopped here)", recorder.finish());
+        let _ = std::fs::write(&incomplete, format!("{who}: {} failed at t = {time} s ({})\n", f.call, f.status));
+        MasterError::Call { call: f.call, time, status: format!("{who}: {}", f.status), written }
+    };
+    // Initialise each component on its own start values and parameters; the links act from the first step on.
+    for c in 0..system.members.len() {
+        let who = system.members[c].name.clone();
+        let m = &mut system.members[c];
+        let init = m.slave.enter_initialization(t0, Some(stop)).and_then(|_| m.slave.exit_initialization());
+        init.map_err(|f| fail(&mut recorder, &who, f, t0))?;
+    }
+    for c in 0..system.members.len() {
+        let who = system.members[c].name.clone();
+        system.read_outputs(c).map_err(|f| fail(&mut recorder, &who, f, t0))?;
+    }
+    let mut row = Vec::new();
+    system.row(&mut row);
+    recorder.record(t0, &row)?;
+    for n in 0..steps {
+        let t = t0 + n as f64 * h;
+        let next = if n + 1 == steps { stop } else { t0 + (n + 1) as f64 * h };
+        if let Err((c, f)) = algorithm.step(system, t, next - t) {
+            let who = system.members[c].name.clone();
+            return Err(fail(&mut recorder, &who, f, t));
+        }
+        system.row(&mut row);
+        recorder.record(next, &row)?;
+    }
+    for c in 0..system.members.len() {
+        let who = system.members[c].name.clone();
+        system.members[c].slave.terminate().map_err(|f| fail(&mut recorder, &who, f, stop))?;
+    }
+    let wall = started.elapsed().as_secs_f64();
+    Ok(crate::algorithm::RunSummary { steps, simulated: stop - t0, wall, written: recorder.finish() })
+}

@@ -1,0 +1,290 @@
+//! The master running an SSP system of the packaged FMUs: the CRH3 vehicle over the light track, coupled over the
+//! vehicle slot (44 kinematics one way, 24 wrench components back). The system run equals a hand-written Jacobi loop
+//! over the same FMUs bit for bit; the archive and the directory give the same CSV; Gauss–Seidel orders the vehicle
+//! first and agrees with Jacobi to the coupling error; parameter bindings and overrides arrive; failures are
+//! named and keep the rows recorded before them.
+
+use master::algorithm::{gauss_seidel::GaussSeidel, jacobi::Jacobi};
+use master::slave::{FmiSlave, Slave};
+use master::ssp::SystemStructure;
+use master::system::{RunSettings, System, run};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use system_tests::packaged_fmu;
+
+const KINEMATICS: [&str; 11] = ["x", "vx", "y", "z", "roll", "yaw", "vy", "vz", "vroll", "vyaw", "omega"];
+const WRENCH: [&str; 6] = ["Fx", "Fy", "Fz", "Mx", "My", "Mz"];
+const H: f64 = 1e-4;
+
+fn names(fields: &[&str]) -> Vec<String> {
+    (1..=4).flat_map(|k| fields.iter().map(move |f| format!("wheelset{k}.{f}"))).collect()
+}
+
+/// The system structure: the slot's connections, a parameter binding on the track, the default experiment.
+fn ssd(extra_track_parameters: &str) -> String {
+    let mut connections = String::new();
+    for n in names(&KINEMATICS) {
+        connections += &format!(
+            "      <ssd:Connection startElement=\"vehicle\" startConnector=\"{n}\" endElement=\"track\" endConnector=\"{n}\"/>\n"
+        );
+    }
+    for n in names(&WRENCH) {
+        connections += &format!(
+            "      <ssd:Connection startElement=\"track\" startConnector=\"{n}\" endElement=\"vehicle\" endConnector=\"{n}\"/>\n"
+        );
+    }
+    format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="light">
+  <ssd:System name="vehicle_on_light_track">
+    <ssd:Elements>
+      <ssd:Component name="vehicle" source="resources/CRH3Vehicle.fmu"/>
+      <ssd:Component name="track" source="resources/LightTrack.fmu">
+        <ssd:ParameterBindings>
+          <ssd:ParameterBinding>
+            <ssd:ParameterValues>
+              <ssv:ParameterSet version="1.0" name="track">
+                <ssv:Parameters>
+                  <ssv:Parameter name="rails"><ssv:Integer value="1"/></ssv:Parameter>
+                  {extra_track_parameters}
+                </ssv:Parameters>
+              </ssv:ParameterSet>
+            </ssd:ParameterValues>
+          </ssd:ParameterBinding>
+        </ssd:ParameterBindings>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+{connections}    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="0.02"/>
+</ssd:SystemStructureDescription>
+"#
+    )
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("system-run-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("resources")).unwrap();
+    dir
+}
+
+fn package(dir: &Path, ssd: &str) {
+    std::fs::write(dir.join("SystemStructure.ssd"), ssd).unwrap();
+    for fmu in ["CRH3Vehicle", "LightTrack"] {
+        std::fs::copy(packaged_fmu(fmu), dir.join(format!("resources/{fmu}.fmu"))).unwrap();
+    }
+}
+
+fn archive(dir: &Path, ssd: &str) -> PathBuf {
+    let path = dir.with_extension("ssp");
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(&path).unwrap());
+    let options = zip::write::SimpleFileOptions::default();
+    zip.start_file("SystemStructure.ssd", options).unwrap();
+    zip.write_all(ssd.as_bytes()).unwrap();
+    for fmu in ["CRH3Vehicle", "LightTrack"] {
+        zip.start_file(format!("resources/{fmu}.fmu"), options).unwrap();
+        zip.write_all(&std::fs::read(packaged_fmu(fmu)).unwrap()).unwrap();
+    }
+    zip.finish().unwrap();
+    path
+}
+
+fn recorded() -> Vec<String> {
+    vec![
+        "track.wheelset1.Fz".into(),
+        "track.wheelset1.left.Fz".into(),
+        "vehicle.wheelset1.z".into(),
+        "vehicle.carbody.az_centre".into(),
+    ]
+}
+
+fn run_system(path: &Path, settings: &RunSettings, gauss_seidel: bool, output: &Path) -> String {
+    let s = SystemStructure::read(path).unwrap();
+    let scratch = output.with_extension("fmus");
+    let mut system = System::load(&s, settings, &scratch).unwrap();
+    let stop = settings.stop_time.or(s.default_experiment.stop_time).unwrap();
+    if gauss_seidel {
+        let mut gs = GaussSeidel::new(&system);
+        assert_eq!(gs.order(), [0, 1], "vehicle first: the loop is broken in the file's order");
+        run(&mut system, &mut gs, stop, H, output).unwrap();
+    } else {
+        run(&mut system, &mut Jacobi, stop, H, output).unwrap();
+    }
+    std::fs::read_to_string(output).unwrap()
+}
+
+/// The same coupling written out by hand: Jacobi, 200 steps, the recorded values printed as the recorder does.
+fn hand_jacobi(steps: u64) -> Vec<[f64; 4]> {
+    let mut vehicle = FmiSlave::load(&packaged_fmu("CRH3Vehicle"), "vehicle").unwrap();
+    let mut track = FmiSlave::load(&packaged_fmu("LightTrack"), "track").unwrap();
+    let vr = |s: &FmiSlave, n: &str| s.description().variable(n).unwrap().value_reference;
+    let rails = vr(&track, "rails");
+    track.set_integers(&[rails], &[1]).unwrap();
+    let (k, w) = (names(&KINEMATICS), names(&WRENCH));
+    let kin: (Vec<u32>, Vec<u32>) =
+        (k.iter().map(|n| vr(&vehicle, n)).collect(), k.iter().map(|n| vr(&track, n)).collect());
+    let wr: (Vec<u32>, Vec<u32>) =
+        (w.iter().map(|n| vr(&track, n)).collect(), w.iter().map(|n| vr(&vehicle, n)).collect());
+    let rec_t = [vr(&track, "wheelset1.Fz"), vr(&track, "wheelset1.left.Fz")];
+    let rec_v = [vr(&vehicle, "wheelset1.z"), vr(&vehicle, "carbody.az_centre")];
+    for s in [&mut vehicle, &mut track] {
+        s.enter_initialization(0.0, Some(0.02)).unwrap();
+        s.exit_initialization().unwrap();
+    }
+    let (mut a, mut b) = (vec![0.0; 44], vec![0.0; 24]);
+    let mut rows = Vec::new();
+    let row = |vehicle: &mut FmiSlave, track: &mut FmiSlave| {
+        let (mut t2, mut v2) = ([0.0; 2], [0.0; 2]);
+        track.get_reals(&rec_t, &mut t2).unwrap();
+        vehicle.get_reals(&rec_v, &mut v2).unwrap();
+        [t2[0], t2[1], v2[0], v2[1]]
+    };
+    rows.push(row(&mut vehicle, &mut track));
+    for n in 0..steps {
+        let t = n as f64 * H;
+        vehicle.get_reals(&kin.0, &mut a).unwrap();
+        track.get_reals(&wr.0, &mut b).unwrap();
+        track.set_reals(&kin.1, &a).unwrap();
+        vehicle.set_reals(&wr.1, &b).unwrap();
+        let next = if n + 1 == steps { 0.02 } else { (n + 1) as f64 * H };
+        vehicle.do_step(t, next - t).unwrap();
+        track.do_step(t, next - t).unwrap();
+        rows.push(row(&mut vehicle, &mut track));
+    }
+    rows
+}
+
+fn parse(csv: &str) -> Vec<Vec<f64>> {
+    csv.lines().skip(1).map(|l| l.split(',').map(|x| x.parse().unwrap()).collect()).collect()
+}
+
+#[test]
+fn the_system_run_is_a_hand_written_jacobi_loop_bit_for_bit_from_a_directory_or_an_archive() {
+    let dir = scratch("jacobi");
+    let text = ssd("");
+    package(&dir, &text);
+    let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
+    let from_dir = run_system(&dir, &settings, false, &dir.join("dir.csv"));
+    let from_zip = run_system(&archive(&dir, &text), &settings, false, &dir.join("zip.csv"));
+    assert_eq!(from_dir, from_zip);
+    let header = from_dir.lines().next().unwrap();
+    assert_eq!(
+        header,
+        "time [s],track.wheelset1.Fz [N],track.wheelset1.left.Fz [N],vehicle.wheelset1.z [m],vehicle.carbody.az_centre [m/s2]"
+    );
+    let rows = parse(&from_dir);
+    let hand = hand_jacobi(200);
+    assert_eq!(rows.len(), 201);
+    for (n, (r, h)) in rows.iter().zip(&hand).enumerate() {
+        assert_eq!(r[0].to_bits(), (if n == 200 { 0.02 } else { n as f64 * H }).to_bits(), "time of row {n}");
+        for i in 0..4 {
+            assert_eq!(r[1 + i].to_bits(), h[i].to_bits(), "row {n} column {i}: {} vs {}", r[1 + i], h[i]);
+        }
+    }
+    // The wheelsets start at their nominal height on undeflected rails and drop onto them: the first wheelset's
+    // vertical force rises from 0 through its static share (156.96 kN) to a peak below twice it.
+    let peak = rows.iter().map(|r| r[1]).fold(0.0, f64::max);
+    assert_eq!(rows[0][1], 0.0);
+    assert!(peak > 156_960.0 && peak < 2.0 * 156_960.0, "{peak} N");
+}
+
+#[test]
+fn gauss_seidel_steps_the_vehicle_first_and_agrees_with_jacobi_to_the_coupling_error() {
+    let dir = scratch("gs");
+    package(&dir, &ssd(""));
+    let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
+    let jacobi = parse(&run_system(&dir, &settings, false, &dir.join("j.csv")));
+    let gs = parse(&run_system(&dir, &settings, true, &dir.join("gs.csv")));
+    assert_ne!(jacobi[200][1].to_bits(), gs[200][1].to_bits(), "the two algorithms exchange different values");
+    // The drop's peak force: the same instant, within 2% (1.4% on the reference machine).
+    let peak =
+        |rows: &[Vec<f64>]| rows.iter().map(|r| (r[1], r[0])).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+    let ((j, tj), (g, tg)) = (peak(&jacobi), peak(&gs));
+    assert!((tj - tg).abs() < 5e-4, "peak at {tj} s and {tg} s");
+    assert!((j - g).abs() < 0.02 * j, "Jacobi {j} N, Gauss–Seidel {g} N");
+}
+
+#[test]
+fn parameter_bindings_and_overrides_arrive_and_bad_ones_are_named() {
+    let dir = scratch("params");
+    // Rigid rails from the system file, then an override of the heave to zero from the command line.
+    package(
+        &dir,
+        &ssd(r#"<ssv:Parameter name="geometry.amplitude"><ssv:Real value="0.002" unit="m"/></ssv:Parameter>"#),
+    );
+    let s = SystemStructure::read(&dir).unwrap();
+    assert_eq!(s.parameters_of("track").len(), 2);
+    let settings = RunSettings {
+        step_size: H,
+        record: vec!["track.wheelset1.left.rail_z".into()],
+        parameters: vec![("track.rails".into(), "0".into())],
+        ..Default::default()
+    };
+    let rows = parse(&run_system(&dir, &settings, false, &dir.join("p.csv")));
+    assert_eq!(rows[200][1], 0.0, "rigid rails do not deflect");
+
+    let bad = [
+        (vec![("track.rails".into(), "rigid".into())], "the value must be an integer"),
+        (vec![("track.no_such".into(), "1".into())], "has no variable \"no_such\""),
+        (vec![("train.rails".into(), "1".into())], "no component \"train\""),
+        (vec![("track.geometry.amplitude".into(), "5".into())], "geometry.amplitude"),
+    ];
+    for (parameters, expected) in bad {
+        let settings = RunSettings { step_size: H, parameters, ..Default::default() };
+        let scratch_dir = dir.join("bad.fmus");
+        let e = match System::load(&s, &settings, &scratch_dir) {
+            Ok(mut system) => run(&mut system, &mut Jacobi, 0.001, H, &dir.join("bad.csv")).unwrap_err().to_string(),
+            Err(e) => e.to_string(),
+        };
+        assert!(e.contains(expected), "{e}");
+    }
+}
+
+#[test]
+fn a_failing_component_is_named_with_the_time_and_the_rows_before_it_are_kept() {
+    let dir = scratch("fail");
+    package(&dir, &ssd(""));
+    // A wheelset 1 placed past the end of the light track's rails: the first step fails in the track.
+    let s = SystemStructure::read(&dir).unwrap();
+    let settings = RunSettings {
+        step_size: H,
+        record: recorded(),
+        parameters: vec![("vehicle.x0".into(), "1e6".into())],
+        ..Default::default()
+    };
+    let output = dir.join("fail.csv");
+    let mut system = System::load(&s, &settings, &dir.join("fmus")).unwrap();
+    let e = run(&mut system, &mut Jacobi, 0.02, H, &output).unwrap_err().to_string();
+    assert!(e.contains("fmi2DoStep") && e.contains("track") && e.contains("t = 0 s"), "{e}");
+    assert!(e.contains("wrote 1 rows") && e.contains("incomplete"), "{e}");
+    let kept = std::fs::read_to_string(&output).unwrap();
+    assert_eq!(kept.lines().count(), 2, "the header and the row at t = 0");
+    let why = std::fs::read_to_string(output.with_extension("csv.incomplete")).unwrap();
+    assert!(why.contains("track: fmi2DoStep failed at t = 0 s"), "{why}");
+}
+
+#[test]
+fn a_connection_to_a_missing_variable_or_of_the_wrong_direction_is_refused() {
+    let dir = scratch("conn");
+    let text = ssd("").replace(
+        r#"startConnector="wheelset1.x" endElement="track" endConnector="wheelset1.x""#,
+        r#"startConnector="wheelset1.xx" endElement="track" endConnector="wheelset1.x""#,
+    );
+    package(&dir, &text);
+    let s = SystemStructure::read(&dir).unwrap();
+    let settings = RunSettings { step_size: H, ..Default::default() };
+    let e = System::load(&s, &settings, &dir.join("fmus")).err().unwrap().to_string();
+    assert!(e.contains("component vehicle (CRH3Vehicle) has no variable \"wheelset1.xx\""), "{e}");
+    let reversed = ssd("").replace(
+        r#"startElement="vehicle" startConnector="wheelset1.x" endElement="track""#,
+        r#"startElement="track" startConnector="wheelset1.x" endElement="vehicle""#,
+    );
+    package(&dir, &reversed);
+    let s = SystemStructure::read(&dir).unwrap();
+    let e = System::load(&s, &settings, &dir.join("fmus")).err().unwrap().to_string();
+    assert!(e.contains("not output"), "{e}");
+}

@@ -31,6 +31,13 @@ pub struct VariableInfo {
 pub struct Description {
     /// modelName.
     pub model_name: String,
+    /// fmiVersion.
+    pub fmi_version: String,
+    /// guid.
+    pub guid: String,
+    /// The attributes of `<CoSimulation>` (modelIdentifier, capability flags), in file order; empty when the FMU
+    /// offers no co-simulation.
+    pub co_simulation: Vec<(String, String)>,
     /// Variables in file order.
     pub variables: Vec<VariableInfo>,
 }
@@ -53,6 +60,8 @@ impl Description {
     pub fn parse(xml: &str) -> Result<Self, String> {
         let mut reader = quick_xml::Reader::from_str(xml);
         let mut model_name = String::new();
+        let (mut fmi_version, mut guid) = (String::new(), String::new());
+        let mut co_simulation = Vec::new();
         let mut variables = Vec::new();
         let mut type_units: Vec<(String, String)> = Vec::new();
         let mut current_type: Option<String> = None;
@@ -83,7 +92,21 @@ impl Description {
                     .map(|v| v.into_owned())
             };
             match e.name().as_ref() {
-                b"fmiModelDescription" => model_name = attr("modelName").unwrap_or_default(),
+                b"fmiModelDescription" => {
+                    model_name = attr("modelName").unwrap_or_default();
+                    fmi_version = attr("fmiVersion").unwrap_or_default();
+                    guid = attr("guid").unwrap_or_default();
+                }
+                b"CoSimulation" => {
+                    co_simulation = e
+                        .attributes()
+                        .flatten()
+                        .map(|a| {
+                            let value = a.unescape_value().map(|v| v.into_owned()).unwrap_or_default();
+                            (String::from_utf8_lossy(a.key.as_ref()).into_owned(), value)
+                        })
+                        .collect();
+                }
                 b"SimpleType" => current_type = attr("name"),
                 b"ScalarVariable" => {
                     let vr = attr("valueReference")
@@ -122,7 +145,7 @@ impl Description {
                 _ => {}
             }
         }
-        Ok(Self { model_name, variables })
+        Ok(Self { model_name, fmi_version, guid, co_simulation, variables })
     }
 
     /// The variable called `name`.

@@ -6,6 +6,7 @@ pub mod algorithm;
 pub mod case;
 pub mod description;
 pub mod error;
+pub mod inspect;
 pub mod recorder;
 pub mod single;
 pub mod slave;

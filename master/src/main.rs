@@ -21,6 +21,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Show what an FMU (.fmu) or an SSP system (.ssp or a directory) holds: variables, units, capabilities,
+    /// components, parameter values, connections.
+    Inspect {
+        /// The FMU or system.
+        path: PathBuf,
+    },
     /// Run an SSP 1.0 system (a .ssp archive or a directory holding SystemStructure.ssd) and record CSV.
     Run {
         /// The system.
@@ -60,6 +66,14 @@ enum Command {
 
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Inspect { path } => {
+            if path.extension().is_some_and(|e| e == "fmu") {
+                print!("{}", master::inspect::fmu(&master::description::Description::from_fmu(&path)?));
+            } else {
+                print!("{}", master::inspect::system(&SystemStructure::read(&path)?));
+            }
+            Ok(())
+        }
         Command::Run { system, stop_time, step, algorithm, parameters, record, output } => {
             let structure = SystemStructure::read(&system)?;
             let parameters = parameters

@@ -199,3 +199,24 @@ fn what_cannot_be_run_is_refused_by_name() {
     let e = SystemStructure::read(&not_zip).unwrap_err().to_string();
     assert!(e.contains("not a zip archive"), "{e}");
 }
+
+#[test]
+fn inspect_lists_components_parameters_and_connections() {
+    let dir = scratch("inspect");
+    write_package(&dir, SSD);
+    let text = master::inspect::system(&SystemStructure::read(&dir).unwrap());
+    for expected in [
+        "system \"vehicle_on_track\"",
+        "default experiment: start 0 s, stop 1.4 s",
+        "component vehicle ← resources/CRH3Vehicle.fmu",
+        "  input wheelset1.Fz [N]",
+        "  parameter carbody.mass = 40000 [kg]",
+        "  parameter initial.carbody.z = 0.01",
+        "  parameter levelling = false",
+        "3 connections:",
+        "  track.wheelset1.Fz → vehicle.wheelset1.Fz (× -1 + 2.5)",
+        "  <system>.speed_in → vehicle.speed",
+    ] {
+        assert!(text.contains(expected), "{expected:?} missing from:\n{text}");
+    }
+}

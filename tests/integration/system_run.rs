@@ -288,3 +288,14 @@ fn a_connection_to_a_missing_variable_or_of_the_wrong_direction_is_refused() {
     let e = System::load(&s, &settings, &dir.join("fmus")).err().unwrap().to_string();
     assert!(e.contains("not output"), "{e}");
 }
+
+#[test]
+fn inspect_shows_an_fmus_identity_capabilities_and_variables_with_units() {
+    let d = master::description::Description::from_fmu(&packaged_fmu("CRH3Vehicle")).unwrap();
+    let text = master::inspect::fmu(&d);
+    assert!(text.starts_with("CRH3Vehicle (FMI 2.0, guid {"), "{text}");
+    assert!(text.contains("  canGetAndSetFMUstate = true"), "{text}");
+    let line = text.lines().find(|l| l.trim_start().starts_with("wheelset1.Fz ")).unwrap();
+    let fields: Vec<&str> = line.split_whitespace().collect();
+    assert_eq!(fields[..5], ["wheelset1.Fz", "input", "continuous", "Real", "N"], "{line}");
+}

@@ -47,7 +47,17 @@ impl Description {
     pub fn from_fmu(path: &Path) -> Result<Self, MasterError> {
         let fail = |why: String| MasterError::Fmu { path: path.to_path_buf(), why };
         let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot open: {e}")))?;
-        let mut zip = zip::ZipArchive::new(file).map_err(|e| fail(format!("not a zip archive: {e}")))?;
+        Self::from_zip(file, path)
+    }
+
+    /// Read from the bytes of an .fmu archive (e.g. a member of an SSP package), `origin` naming it in errors.
+    pub fn from_fmu_bytes(bytes: &[u8], origin: &Path) -> Result<Self, MasterError> {
+        Self::from_zip(std::io::Cursor::new(bytes), origin)
+    }
+
+    fn from_zip(reader: impl Read + std::io::Seek, path: &Path) -> Result<Self, MasterError> {
+        let fail = |why: String| MasterError::Fmu { path: path.to_path_buf(), why };
+        let mut zip = zip::ZipArchive::new(reader).map_err(|e| fail(format!("not a zip archive: {e}")))?;
         let mut xml = String::new();
         zip.by_name("modelDescription.xml")
             .map_err(|e| fail(format!("no modelDescription.xml at the archive root: {e}")))?

@@ -27,6 +27,16 @@ enum Command {
         /// The FMU or system.
         path: PathBuf,
     },
+    /// Check an SSP system without running it: every component's FMU and variable found, every connection from an
+    /// output to an input of the same type and unit, every parameter value of its variable's type; lists the inputs
+    /// that keep their start values.
+    Check {
+        /// The system (.ssp or a directory).
+        system: PathBuf,
+        /// A parameter value, component.variable=value (repeatable), checked like the system's own.
+        #[arg(short = 'p', long = "parameter", value_name = "COMPONENT.NAME=VALUE")]
+        parameters: Vec<String>,
+    },
     /// Run an SSP 1.0 system (a .ssp archive or a directory holding SystemStructure.ssd) and record CSV.
     Run {
         /// The system.
@@ -64,6 +74,18 @@ enum Command {
     },
 }
 
+/// `component.variable=value` flags as pairs.
+fn parameter_pairs(flags: &[String]) -> anyhow::Result<Vec<(String, String)>> {
+    flags
+        .iter()
+        .map(|p| {
+            p.split_once('=')
+                .map(|(n, v)| (n.to_string(), v.to_string()))
+                .ok_or_else(|| anyhow::anyhow!("-p {p}: write component.variable=value"))
+        })
+        .collect()
+}
+
 fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Inspect { path } => {
@@ -74,16 +96,15 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             }
             Ok(())
         }
+        Command::Check { system, parameters } => {
+            let structure = SystemStructure::read(&system)?;
+            let settings = RunSettings { parameters: parameter_pairs(&parameters)?, ..Default::default() };
+            print!("{}", master::system::check(&structure, &settings)?);
+            Ok(())
+        }
         Command::Run { system, stop_time, step, algorithm, parameters, record, output } => {
             let structure = SystemStructure::read(&system)?;
-            let parameters = parameters
-                .iter()
-                .map(|p| {
-                    p.split_once('=')
-                        .map(|(n, v)| (n.to_string(), v.to_string()))
-                        .ok_or_else(|| anyhow::anyhow!("-p {p}: write component.variable=value"))
-                })
-                .collect::<anyhow::Result<Vec<_>>>()?;
+            let parameters = parameter_pairs(&parameters)?;
             let settings = RunSettings { stop_time, step_size: step, parameters, record };
             let stop = settings
                 .stop_time

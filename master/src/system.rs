@@ -147,22 +147,67 @@ fn system_error(s: &SystemStructure, why: String) -> MasterError {
     MasterError::System { file: format!("{}!SystemStructure.ssd", s.package.display()), why }
 }
 
+/// The bytes of component `c`'s FMU from the package.
+fn fmu_bytes(s: &SystemStructure, c: &Component) -> Result<Vec<u8>, MasterError> {
+    let fail = |why: String| MasterError::System { file: format!("{}!{}", s.package.display(), c.source), why };
+    if s.package.is_dir() {
+        return std::fs::read(s.package.join(&c.source)).map_err(|e| fail(format!("unreadable: {e}")));
+    }
+    let file = std::fs::File::open(&s.package).map_err(|e| fail(format!("cannot open the package: {e}")))?;
+    let mut zip = zip::ZipArchive::new(file).map_err(|e| fail(format!("not a zip archive: {e}")))?;
+    let mut member = zip.by_name(&c.source).map_err(|e| fail(format!("not in the package: {e}")))?;
+    let mut bytes = Vec::new();
+    member.read_to_end(&mut bytes).map_err(|e| fail(format!("unreadable: {e}")))?;
+    Ok(bytes)
+}
+
 /// Where component `c`'s FMU is on disk: in a directory package, the file itself; in an archive, extracted into
 /// `scratch`.
 fn fmu_path(s: &SystemStructure, c: &Component, scratch: &Path) -> Result<PathBuf, MasterError> {
     if s.package.is_dir() {
         return Ok(s.package.join(&c.source));
     }
+    let bytes = fmu_bytes(s, c)?;
     let fail = |why: String| MasterError::System { file: format!("{}!{}", s.package.display(), c.source), why };
-    let file = std::fs::File::open(&s.package).map_err(|e| fail(format!("cannot open the package: {e}")))?;
-    let mut zip = zip::ZipArchive::new(file).map_err(|e| fail(format!("not a zip archive: {e}")))?;
-    let mut member = zip.by_name(&c.source).map_err(|e| fail(format!("not in the package: {e}")))?;
-    let mut bytes = Vec::new();
-    member.read_to_end(&mut bytes).map_err(|e| fail(format!("unreadable: {e}")))?;
     std::fs::create_dir_all(scratch).map_err(|e| fail(format!("cannot create {}: {e}", scratch.display())))?;
     let path = scratch.join(format!("{}.fmu", c.name));
     std::fs::write(&path, bytes).map_err(|e| fail(format!("cannot write {}: {e}", path.display())))?;
     Ok(path)
+}
+
+/// The model description of every component, read from the package without instantiating anything.
+pub fn descriptions(s: &SystemStructure) -> Result<Vec<(String, Description)>, MasterError> {
+    s.components
+        .iter()
+        .map(|c| {
+            let origin = PathBuf::from(format!("{}!{}", s.package.display(), c.source));
+            Ok((c.name.clone(), Description::from_fmu_bytes(&fmu_bytes(s, c)?, &origin)?))
+        })
+        .collect()
+}
+
+/// `master check`: the system resolved against its components' descriptions; the inputs that keep their start
+/// values are listed (not an error: every FMI input has one).
+pub fn check(s: &SystemStructure, settings: &RunSettings) -> Result<String, MasterError> {
+    let d = descriptions(s)?;
+    let plan = Plan::resolve(s, settings, &d)?;
+    let mut out = format!(
+        "{}: {} components, {} connections, {} parameter values: every name, direction, type and unit agrees\n",
+        s.package.display(),
+        d.len(),
+        plan.links(),
+        plan.assignments()
+    );
+    if !plan.unconnected.is_empty() {
+        out += &format!(
+            "{} inputs are neither connected nor given a value and keep their start values:\n",
+            plan.unconnected.len()
+        );
+        for name in &plan.unconnected {
+            out += &format!("  {name}\n");
+        }
+    }
+    Ok(out)
 }
 
 /// Apply one parameter value to a slave, typed by its model description.
@@ -214,47 +259,26 @@ fn lookup<'a>(
         .ok_or_else(|| system_error(s, format!("component {component} ({}) has no variable {name:?}", d.model_name)))
 }
 
-impl System {
-    /// Load every component of `s` (FMUs from the package, extracted into `scratch` when it is an archive), resolve
-    /// the connections, apply the parameter values, and choose the recorded columns.
-    pub fn load(s: &SystemStructure, settings: &RunSettings, scratch: &Path) -> Result<Self, MasterError> {
-        let mut members = Vec::new();
-        for c in &s.components {
-            let path = fmu_path(s, c, scratch)?;
-            let slave = FmiSlave::load(&path, &c.name)?;
-            members.push(Member {
-                name: c.name.clone(),
-                slave: Box::new(slave),
-                outputs: Store::default(),
-                inputs: Store::default(),
-            });
-        }
-        let boxed: Vec<(String, Description)> =
-            members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
-        Self::assemble(s, settings, members, &boxed)
-    }
+/// A system resolved against its components' model descriptions, before any FMU is instantiated: what
+/// [`System`] is built from and what `master check` reports.
+pub struct Plan {
+    stores: Vec<(Store, Store)>,
+    links: Vec<Link>,
+    assignments: Vec<(usize, VariableInfo, Value)>,
+    columns: Vec<(usize, (Kind, usize), String, String)>,
+    /// Inputs (`component.variable`) neither connected nor given a value: they keep their start values.
+    pub unconnected: Vec<String>,
+}
 
-    /// Build from already-loaded members (one per component, in order).
-    pub fn from_members(
+impl Plan {
+    /// Resolve the system against the components' model descriptions (one per component, in order): every name to
+    /// a value reference, every connection checked and typed, every parameter value typed.
+    pub fn resolve(
         s: &SystemStructure,
         settings: &RunSettings,
-        members: Vec<(String, Box<dyn Slave>)>,
-    ) -> Result<Self, MasterError> {
-        let members: Vec<Member> = members
-            .into_iter()
-            .map(|(name, slave)| Member { name, slave, outputs: Store::default(), inputs: Store::default() })
-            .collect();
-        let descriptions: Vec<(String, Description)> =
-            members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
-        Self::assemble(s, settings, members, &descriptions)
-    }
-
-    fn assemble(
-        s: &SystemStructure,
-        settings: &RunSettings,
-        mut members: Vec<Member>,
         descriptions: &[(String, Description)],
     ) -> Result<Self, MasterError> {
+        let mut stores: Vec<(Store, Store)> = vec![(Store::default(), Store::default()); descriptions.len()];
         let fail = |why: String| system_error(s, why);
         let index_of = |name: &str| descriptions.iter().position(|(n, _)| n == name);
         let variable = |c: usize, name: &str| lookup(s, descriptions, c, name);
@@ -309,18 +333,19 @@ impl System {
                     from.unit, to.unit
                 )));
             }
-            let from_slot = members[source].outputs.slot(from, kf);
-            let to_slot = members[target].inputs.slot(to, kt);
+            let from_slot = stores[source].0.slot(from, kf);
+            let to_slot = stores[target].1.slot(to, kt);
             if links.iter().any(|l: &Link| l.target == target && l.to == to_slot) {
                 return Err(fail(format!("{what}: {ee}.{} is already connected", to.name)));
             }
             links.push(Link { source, from: from_slot, target, to: to_slot, factor, offset });
         }
         // Parameters: the system's bindings, the components' own, then the command line's.
-        for (c, member) in members.iter_mut().enumerate() {
-            for p in s.parameters_of(&member.name) {
+        let mut assignments = Vec::new();
+        for (c, (name, _)) in descriptions.iter().enumerate() {
+            for p in s.parameters_of(name) {
                 let v = variable(c, &p.name)?;
-                apply(member.slave.as_mut(), v, &p.value, &member.name).map_err(&fail)?;
+                assignments.push((c, v.clone(), p.value));
             }
         }
         for (name, text) in &settings.parameters {
@@ -330,25 +355,25 @@ impl System {
             let c = index_of(component).ok_or_else(|| fail(format!("-p {name}={text}: no component {component:?}")))?;
             let v = variable(c, var)?;
             let value = parse_value(v, text, component).map_err(&fail)?;
-            apply(members[c].slave.as_mut(), v, &value, component).map_err(&fail)?;
+            assignments.push((c, v.clone(), value));
         }
         // Recorded columns.
         let mut columns = Vec::new();
-        let mut add = |members: &mut Vec<Member>, c: usize, v: &VariableInfo| -> Result<(), MasterError> {
+        let mut add = |stores: &mut Vec<(Store, Store)>, c: usize, v: &VariableInfo| -> Result<(), MasterError> {
             let kind = kind_of(v).ok_or_else(|| {
                 fail(format!(
                     "{}.{} is a {}; only Real, Integer and Boolean variables are recorded",
                     descriptions[c].0, v.name, v.base_type
                 ))
             })?;
-            let slot = members[c].outputs.slot(v, kind);
+            let slot = stores[c].0.slot(v, kind);
             columns.push((c, slot, format!("{}.{}", descriptions[c].0, v.name), v.unit.clone()));
             Ok(())
         };
         if settings.record.is_empty() {
             for (c, (_, d)) in descriptions.iter().enumerate() {
                 for v in d.variables.iter().filter(|v| v.causality == "output" && kind_of(v).is_some()) {
-                    add(&mut members, c, v)?;
+                    add(&mut stores, c, v)?;
                 }
             }
         } else {
@@ -359,10 +384,100 @@ impl System {
                 let c =
                     index_of(component).ok_or_else(|| fail(format!("record {name:?}: no component {component:?}")))?;
                 let v = variable(c, var)?;
-                add(&mut members, c, v)?;
+                add(&mut stores, c, v)?;
             }
         }
-        Ok(Self { members, links, columns, start_time: s.default_experiment.start_time.unwrap_or(0.0) })
+        // Inputs neither connected nor given a value.
+        let mut unconnected = Vec::new();
+        for (c, (name, d)) in descriptions.iter().enumerate() {
+            for v in d.variables.iter().filter(|v| v.causality == "input") {
+                let connected = kind_of(v).is_some_and(|k| {
+                    let vr = v.value_reference;
+                    match k {
+                        Kind::Real => stores[c].1.real.0.contains(&vr),
+                        Kind::Integer => stores[c].1.integer.0.contains(&vr),
+                        Kind::Boolean => stores[c].1.boolean.0.contains(&vr),
+                    }
+                });
+                let given = assignments.iter().any(|(a, p, _)| *a == c && p.name == v.name);
+                if !connected && !given {
+                    unconnected.push(format!("{name}.{}", v.name));
+                }
+            }
+        }
+        Ok(Self { stores, links, assignments, columns, unconnected })
+    }
+
+    /// Number of connections.
+    pub fn links(&self) -> usize {
+        self.links.len()
+    }
+
+    /// Number of parameter values applied.
+    pub fn assignments(&self) -> usize {
+        self.assignments.len()
+    }
+}
+
+impl System {
+    /// Load every component of `s` (FMUs from the package, extracted into `scratch` when it is an archive), resolve
+    /// the connections, apply the parameter values, and choose the recorded columns.
+    pub fn load(s: &SystemStructure, settings: &RunSettings, scratch: &Path) -> Result<Self, MasterError> {
+        let mut members = Vec::new();
+        for c in &s.components {
+            let path = fmu_path(s, c, scratch)?;
+            let slave = FmiSlave::load(&path, &c.name)?;
+            members.push(Member {
+                name: c.name.clone(),
+                slave: Box::new(slave),
+                outputs: Store::default(),
+                inputs: Store::default(),
+            });
+        }
+        let boxed: Vec<(String, Description)> =
+            members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
+        Self::assemble(s, settings, members, &boxed)
+    }
+
+    /// Build from already-loaded members (one per component, in order).
+    pub fn from_members(
+        s: &SystemStructure,
+        settings: &RunSettings,
+        members: Vec<(String, Box<dyn Slave>)>,
+    ) -> Result<Self, MasterError> {
+        let members: Vec<Member> = members
+            .into_iter()
+            .map(|(name, slave)| Member { name, slave, outputs: Store::default(), inputs: Store::default() })
+            .collect();
+        let descriptions: Vec<(String, Description)> =
+            members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
+        Self::assemble(s, settings, members, &descriptions)
+    }
+
+    fn assemble(
+        s: &SystemStructure,
+        settings: &RunSettings,
+        mut members: Vec<Member>,
+        descriptions: &[(String, Description)],
+    ) -> Result<Self, MasterError> {
+        let plan = Plan::resolve(s, settings, descriptions)?;
+        for name in &plan.unconnected {
+            log::info!("{name} is neither connected nor given a value: it keeps its start value");
+        }
+        for (c, v, value) in &plan.assignments {
+            let m = &mut members[*c];
+            apply(m.slave.as_mut(), v, value, &m.name).map_err(|why| system_error(s, why))?;
+        }
+        for (m, (outputs, inputs)) in members.iter_mut().zip(plan.stores) {
+            m.outputs = outputs;
+            m.inputs = inputs;
+        }
+        Ok(Self {
+            members,
+            links: plan.links,
+            columns: plan.columns,
+            start_time: s.default_experiment.start_time.unwrap_or(0.0),
+        })
     }
 
     /// The recorded columns' (name, unit) pairs.

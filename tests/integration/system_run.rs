@@ -299,3 +299,33 @@ fn inspect_shows_an_fmus_identity_capabilities_and_variables_with_units() {
     let fields: Vec<&str> = line.split_whitespace().collect();
     assert_eq!(fields[..5], ["wheelset1.Fz", "input", "continuous", "Real", "N"], "{line}");
 }
+
+#[test]
+fn check_resolves_without_running_and_lists_the_inputs_left_at_their_start_values() {
+    let dir = scratch("check");
+    let full = ssd("");
+    package(&dir, &full);
+    let archive = archive(&dir, &full);
+    let settings = RunSettings::default();
+    for path in [&dir, &archive] {
+        let report = master::system::check(&SystemStructure::read(path).unwrap(), &settings).unwrap();
+        assert!(report.contains("2 components, 68 connections, 1 parameter values"), "{report}");
+        assert!(!report.contains("keep their start values"), "{report}");
+    }
+    let partial = full.replace(
+        r#"      <ssd:Connection startElement="track" startConnector="wheelset3.Fz" endElement="vehicle" endConnector="wheelset3.Fz"/>
+"#,
+        "",
+    );
+    assert_ne!(partial, full);
+    package(&dir, &partial);
+    let report = master::system::check(&SystemStructure::read(&dir).unwrap(), &settings).unwrap();
+    assert!(
+        report.contains("1 inputs are neither connected nor given a value")
+            && report.contains("  vehicle.wheelset3.Fz"),
+        "{report}"
+    );
+    let bad = RunSettings { parameters: vec![("vehicle.levelling".into(), "maybe".into())], ..Default::default() };
+    let e = master::system::check(&SystemStructure::read(&dir).unwrap(), &bad).unwrap_err().to_string();
+    assert!(e.contains("levelling is Boolean, so the value must be true or false"), "{e}");
+}

@@ -59,6 +59,14 @@ pub enum MasterError {
         /// What is wrong.
         why: String,
     },
+    /// The run was stopped (Ctrl-C) before its stop time.
+    #[error("interrupted at t = {time} s; {written}")]
+    Interrupted {
+        /// Simulation time reached [s].
+        time: f64,
+        /// What was written.
+        written: String,
+    },
     /// Writing results failed.
     #[error("writing {path}: {why}")]
     Output {

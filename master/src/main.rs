@@ -120,18 +120,30 @@ fn run(cli: Cli) -> anyhow::Result<()> {
                 }
             };
             let mut algo = master::algorithm::by_name(&algorithm, &sys).map_err(|e| anyhow::anyhow!(e))?;
-            let outcome = master::system::run(&mut sys, algo.as_mut(), stop, step, &output);
+            // A progress bar on a terminal (indicatif draws nothing when stderr is piped); Ctrl-C stops after the
+            // current step and keeps what was recorded.
+            let bar = indicatif::ProgressBar::new(0);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {elapsed} elapsed, {eta} to go")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            let interrupted = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+            let flag = interrupted.clone();
+            let _ = ctrlc::set_handler(move || flag.store(true, std::sync::atomic::Ordering::Relaxed));
+            let mut progress = |done: u64, all: u64| {
+                if done == 1 {
+                    bar.set_length(all);
+                }
+                if done.is_multiple_of(100) || done == all {
+                    bar.set_position(done);
+                }
+            };
+            let controls = master::system::Controls { progress: &mut progress, stop: &interrupted };
+            let outcome = master::system::run(&mut sys, algo.as_mut(), stop, step, &output, controls);
+            bar.finish_and_clear();
             drop(sys);
             let _ = std::fs::remove_dir_all(&scratch);
-            let summary = outcome?;
-            println!(
-                "{} steps of {step} s ({algorithm}), {} s simulated in {:.3} s wall ({:.1}× real time); {}",
-                summary.steps,
-                summary.simulated,
-                summary.wall,
-                summary.simulated / summary.wall,
-                summary.written
-            );
+            println!("{} ({algorithm}, macro step {step} s)", outcome?);
             Ok(())
         }
         Command::Single { case, fmu, output } => {

@@ -117,6 +117,8 @@ pub struct Member {
     pub slave: Box<dyn Slave>,
     outputs: Store,
     inputs: Store,
+    /// Wall-clock time spent in its `fmi2DoStep` so far.
+    pub step_time: std::time::Duration,
 }
 
 /// A resolved system, ready to step.
@@ -432,6 +434,7 @@ impl System {
                 slave: Box::new(slave),
                 outputs: Store::default(),
                 inputs: Store::default(),
+                step_time: std::time::Duration::ZERO,
             });
         }
         let boxed: Vec<(String, Description)> =
@@ -447,7 +450,13 @@ impl System {
     ) -> Result<Self, MasterError> {
         let members: Vec<Member> = members
             .into_iter()
-            .map(|(name, slave)| Member { name, slave, outputs: Store::default(), inputs: Store::default() })
+            .map(|(name, slave)| Member {
+                name,
+                slave,
+                outputs: Store::default(),
+                inputs: Store::default(),
+                step_time: std::time::Duration::ZERO,
+            })
             .collect();
         let descriptions: Vec<(String, Description)> =
             members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
@@ -506,6 +515,15 @@ impl System {
         m.inputs.write(m.slave.as_mut())
     }
 
+    /// `fmi2DoStep` of component `c` from `t` by `h`, timed.
+    pub fn step_member(&mut self, c: usize, t: f64, h: f64) -> Result<(), CallFailure> {
+        let m = &mut self.members[c];
+        let started = std::time::Instant::now();
+        let outcome = m.slave.do_step(t, h);
+        m.step_time += started.elapsed();
+        outcome
+    }
+
     /// Read component `c`'s linked and recorded outputs into its store.
     pub fn read_outputs(&mut self, c: usize) -> Result<(), CallFailure> {
         let m = &mut self.members[c];
@@ -529,15 +547,24 @@ impl System {
     }
 }
 
+/// How a run reports progress and learns that it should stop early.
+pub struct Controls<'a> {
+    /// Called after every macro step with (steps done, steps in all).
+    pub progress: &'a mut dyn FnMut(u64, u64),
+    /// Set (e.g. by a Ctrl-C handler) to stop after the current step.
+    pub stop: &'a std::sync::atomic::AtomicBool,
+}
+
 /// Run `system` from its start time to `stop` with macro step `h` under `algorithm`, recording into `output`.
-/// On a failed FMI call the rows recorded so far stay in the CSV, a file beside it (`….incomplete`) says why, and the
-/// error names the call, the component and the time.
+/// On a failed FMI call — or when `controls.stop` is set — the rows recorded so far stay in the CSV, a file beside it
+/// (`….csv.incomplete`) says why, and the error names the call, the component and the time.
 pub fn run(
     system: &mut System,
     algorithm: &mut dyn crate::algorithm::Algorithm,
     stop: f64,
     h: f64,
     output: &Path,
+    controls: Controls,
 ) -> Result<crate::algorithm::RunSummary, MasterError> {
     if !(h.is_finite() && h > 0.0) {
         return Err(MasterError::InvalidValue { name: "step size", value: h, range: "finite and > 0 s" });
@@ -583,11 +610,21 @@ pub fn run(
         }
         system.row(&mut row);
         recorder.record(next, &row)?;
+        (controls.progress)(n + 1, steps);
+        if controls.stop.load(std::sync::atomic::Ordering::Relaxed) && n + 1 < steps {
+            for m in &mut system.members {
+                let _ = m.slave.terminate();
+            }
+            let written = format!("{} (incomplete: interrupted)", recorder.finish());
+            let _ = std::fs::write(&incomplete, format!("interrupted at t = {next} s\n"));
+            return Err(MasterError::Interrupted { time: next, written });
+        }
     }
     for c in 0..system.members.len() {
         let who = system.members[c].name.clone();
         system.members[c].slave.terminate().map_err(|f| fail(&mut recorder, &who, f, stop))?;
     }
     let wall = started.elapsed().as_secs_f64();
-    Ok(crate::algorithm::RunSummary { steps, simulated: stop - t0, wall, written: recorder.finish() })
+    let per_component = system.members.iter().map(|m| (m.name.clone(), m.step_time.as_secs_f64())).collect();
+    Ok(crate::algorithm::RunSummary { steps, simulated: stop - t0, wall, per_component, written: recorder.finish() })
 }

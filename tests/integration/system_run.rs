@@ -7,9 +7,10 @@
 use master::algorithm::{gauss_seidel::GaussSeidel, jacobi::Jacobi};
 use master::slave::{FmiSlave, Slave};
 use master::ssp::SystemStructure;
-use master::system::{RunSettings, System, run};
+use master::system::{Controls, RunSettings, System, run};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
 use system_tests::packaged_fmu;
 
 const KINEMATICS: [&str; 11] = ["x", "vx", "y", "z", "roll", "yaw", "vy", "vz", "vroll", "vyaw", "omega"];
@@ -65,6 +66,11 @@ fn ssd(extra_track_parameters: &str) -> String {
     )
 }
 
+/// No progress report, no interruption (the closure is zero-sized: leaking its box allocates nothing).
+fn quiet(stop: &AtomicBool) -> Controls<'_> {
+    Controls { progress: Box::leak(Box::new(|_, _| {})), stop }
+}
+
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("system-run-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
@@ -110,9 +116,9 @@ fn run_system(path: &Path, settings: &RunSettings, gauss_seidel: bool, output: &
     if gauss_seidel {
         let mut gs = GaussSeidel::new(&system);
         assert_eq!(gs.order(), [0, 1], "vehicle first: the loop is broken in the file's order");
-        run(&mut system, &mut gs, stop, H, output).unwrap();
+        run(&mut system, &mut gs, stop, H, output, quiet(&AtomicBool::new(false))).unwrap();
     } else {
-        run(&mut system, &mut Jacobi, stop, H, output).unwrap();
+        run(&mut system, &mut Jacobi, stop, H, output, quiet(&AtomicBool::new(false))).unwrap();
     }
     std::fs::read_to_string(output).unwrap()
 }
@@ -237,7 +243,11 @@ fn parameter_bindings_and_overrides_arrive_and_bad_ones_are_named() {
         let settings = RunSettings { step_size: H, parameters, ..Default::default() };
         let scratch_dir = dir.join("bad.fmus");
         let e = match System::load(&s, &settings, &scratch_dir) {
-            Ok(mut system) => run(&mut system, &mut Jacobi, 0.001, H, &dir.join("bad.csv")).unwrap_err().to_string(),
+            Ok(mut system) => {
+                run(&mut system, &mut Jacobi, 0.001, H, &dir.join("bad.csv"), quiet(&AtomicBool::new(false)))
+                    .unwrap_err()
+                    .to_string()
+            }
             Err(e) => e.to_string(),
         };
         assert!(e.contains(expected), "{e}");
@@ -258,7 +268,7 @@ fn a_failing_component_is_named_with_the_time_and_the_rows_before_it_are_kept() 
     };
     let output = dir.join("fail.csv");
     let mut system = System::load(&s, &settings, &dir.join("fmus")).unwrap();
-    let e = run(&mut system, &mut Jacobi, 0.02, H, &output).unwrap_err().to_string();
+    let e = run(&mut system, &mut Jacobi, 0.02, H, &output, quiet(&AtomicBool::new(false))).unwrap_err().to_string();
     assert!(e.contains("fmi2DoStep") && e.contains("track") && e.contains("t = 0 s"), "{e}");
     assert!(e.contains("wrote 1 rows") && e.contains("incomplete"), "{e}");
     let kept = std::fs::read_to_string(&output).unwrap();
@@ -328,4 +338,49 @@ fn check_resolves_without_running_and_lists_the_inputs_left_at_their_start_value
     let bad = RunSettings { parameters: vec![("vehicle.levelling".into(), "maybe".into())], ..Default::default() };
     let e = master::system::check(&SystemStructure::read(&dir).unwrap(), &bad).unwrap_err().to_string();
     assert!(e.contains("levelling is Boolean, so the value must be true or false"), "{e}");
+}
+
+#[test]
+fn an_interrupted_run_stops_after_the_current_step_keeps_its_rows_and_reports_progress() {
+    let dir = scratch("interrupt");
+    package(&dir, &ssd(""));
+    let s = SystemStructure::read(&dir).unwrap();
+    let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
+    let mut system = System::load(&s, &settings, &dir.join("fmus")).unwrap();
+    let stop = AtomicBool::new(false);
+    let mut reports = Vec::new();
+    let mut progress = |done: u64, all: u64| {
+        reports.push((done, all));
+        if done == 5 {
+            stop.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+    };
+    let output = dir.join("interrupted.csv");
+    let e = run(&mut system, &mut Jacobi, 0.02, H, &output, Controls { progress: &mut progress, stop: &stop })
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("interrupted at t = 0.0005 s") && e.contains("wrote 6 rows"), "{e}");
+    assert_eq!(reports, (1..=5).map(|n| (n, 200)).collect::<Vec<_>>());
+    assert_eq!(std::fs::read_to_string(&output).unwrap().lines().count(), 7);
+    let why = std::fs::read_to_string(output.with_extension("csv.incomplete")).unwrap();
+    assert_eq!(why, "interrupted at t = 0.0005 s\n");
+}
+
+#[test]
+fn the_run_summary_names_the_time_of_each_component() {
+    let dir = scratch("summary");
+    package(&dir, &ssd(""));
+    let s = SystemStructure::read(&dir).unwrap();
+    let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
+    let mut system = System::load(&s, &settings, &dir.join("fmus")).unwrap();
+    let summary = run(&mut system, &mut Jacobi, 0.01, H, &dir.join("s.csv"), quiet(&AtomicBool::new(false))).unwrap();
+    assert_eq!(summary.steps, 100);
+    let names: Vec<&str> = summary.per_component.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(names, ["vehicle", "track"]);
+    assert!(summary.per_component.iter().all(|(_, t)| *t > 0.0 && *t < summary.wall));
+    let text = summary.to_string();
+    assert!(
+        text.starts_with("100 steps, 0.01 s simulated in ") && text.contains("; vehicle ") && text.contains("; track "),
+        "{text}"
+    );
 }

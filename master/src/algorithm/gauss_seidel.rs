@@ -28,7 +28,7 @@ impl Algorithm for GaussSeidel {
     fn step(&mut self, system: &mut System, t: f64, h: f64) -> Result<(), (usize, CallFailure)> {
         for &c in &self.order {
             system.set_inputs(c).map_err(|f| (c, f))?;
-            system.members[c].slave.do_step(t, h).map_err(|f| (c, f))?;
+            system.step_member(c, t, h).map_err(|f| (c, f))?;
             system.read_outputs(c).map_err(|f| (c, f))?;
         }
         Ok(())

@@ -16,7 +16,7 @@ impl Algorithm for Jacobi {
             system.set_inputs(c).map_err(|f| (c, f))?;
         }
         for c in 0..n {
-            system.members[c].slave.do_step(t, h).map_err(|f| (c, f))?;
+            system.step_member(c, t, h).map_err(|f| (c, f))?;
         }
         for c in 0..n {
             system.read_outputs(c).map_err(|f| (c, f))?;

@@ -23,6 +23,8 @@ pub struct RunSummary {
     pub simulated: f64,
     /// Wall-clock time [s].
     pub wall: f64,
+    /// Wall-clock time in each component's `fmi2DoStep` [s], in the system's order.
+    pub per_component: Vec<(String, f64)>,
     /// What was written where.
     pub written: String,
 }
@@ -33,5 +35,23 @@ pub fn by_name(name: &str, system: &System) -> Result<Box<dyn Algorithm>, String
         "jacobi" => Ok(Box::new(jacobi::Jacobi)),
         "gauss-seidel" => Ok(Box::new(gauss_seidel::GaussSeidel::new(system))),
         other => Err(format!("algorithm {other:?} is unknown: jacobi or gauss-seidel")),
+    }
+}
+
+impl std::fmt::Display for RunSummary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} steps, {} s simulated in {:.3} s wall ({:.2}× real time)",
+            self.steps,
+            crate::recorder::number(self.simulated),
+            self.wall,
+            self.simulated / self.wall
+        )?;
+        for (name, t) in &self.per_component {
+            write!(f, "; {name} {t:.3} s")?;
+        }
+        let master = self.wall - self.per_component.iter().map(|(_, t)| t).sum::<f64>();
+        write!(f, "; master and data exchange {master:.3} s; {}", self.written)
     }
 }

@@ -14,6 +14,15 @@ pub struct CallFailure {
     pub call: &'static str,
     /// Status or reason.
     pub status: String,
+    /// Whether the status was `fmi2Discard` (the FMU may have ended itself: ask [`Slave::terminated`]).
+    pub discard: bool,
+}
+
+impl CallFailure {
+    /// A failure that is not a Discard.
+    pub fn new(call: &'static str, status: impl Into<String>) -> Self {
+        Self { call, status: status.into(), discard: false }
+    }
 }
 
 /// A co-simulation slave.
@@ -42,6 +51,10 @@ pub trait Slave {
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallFailure>;
     /// `fmi2Terminate`.
     fn terminate(&mut self) -> Result<(), CallFailure>;
+    /// `fmi2GetBooleanStatus(fmi2Terminated)`: after a Discard, whether the FMU ended the simulation itself.
+    fn terminated(&mut self) -> Result<bool, CallFailure>;
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)` [s].
+    fn last_successful_time(&mut self) -> Result<f64, CallFailure>;
 }
 
 /// An FMI 2.0 co-simulation FMU loaded through the `fmi` crate.
@@ -53,7 +66,7 @@ pub struct FmiSlave {
 }
 
 fn failure(call: &'static str) -> impl Fn(fmi::fmi2::Fmi2Error) -> CallFailure {
-    move |e| CallFailure { call, status: format!("{e:?}") }
+    move |e| CallFailure { call, status: format!("{e:?}"), discard: matches!(e, fmi::fmi2::Fmi2Error::Discard) }
 }
 
 impl FmiSlave {
@@ -119,7 +132,7 @@ impl Slave for FmiSlave {
             .iter()
             .map(|s| std::ffi::CString::new(s.as_str()))
             .collect::<Result<Vec<_>, _>>()
-            .map_err(|e| CallFailure { call: "fmi2SetString", status: format!("a value holds a NUL byte: {e}") })?;
+            .map_err(|e| CallFailure::new("fmi2SetString", format!("a value holds a NUL byte: {e}")))?;
         Common::set_string(&mut self.instance, vrs, &raw).map_err(failure("fmi2SetString"))
     }
 
@@ -129,5 +142,13 @@ impl Slave for FmiSlave {
 
     fn terminate(&mut self) -> Result<(), CallFailure> {
         Common::terminate(&mut self.instance).map_err(failure("fmi2Terminate")).map(|_| ())
+    }
+
+    fn terminated(&mut self) -> Result<bool, CallFailure> {
+        self.instance.terminated().map_err(failure("fmi2GetBooleanStatus(fmi2Terminated)"))
+    }
+
+    fn last_successful_time(&mut self) -> Result<f64, CallFailure> {
+        self.instance.last_successful_time().map_err(failure("fmi2GetRealStatus(fmi2LastSuccessfulTime)"))
     }
 }

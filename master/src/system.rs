@@ -606,6 +606,19 @@ pub fn run(
         let next = if n + 1 == steps { stop } else { t0 + (n + 1) as f64 * h };
         if let Err((c, f)) = algorithm.step(system, t, next - t) {
             let who = system.members[c].name.clone();
+            // A Discard from an FMU that has ended the simulation itself ends the run normally at the last
+            // communication point every component reached.
+            if f.discard && system.members[c].slave.terminated() == Ok(true) {
+                let at = system.members[c].slave.last_successful_time().unwrap_or(t);
+                for m in &mut system.members {
+                    let _ = m.slave.terminate();
+                }
+                let wall = started.elapsed().as_secs_f64();
+                let per_component =
+                    system.members.iter().map(|m| (m.name.clone(), m.step_time.as_secs_f64())).collect();
+                let written = format!("{} ({who} ended the simulation at t = {at} s)", recorder.finish());
+                return Ok(crate::algorithm::RunSummary { steps: n, simulated: t - t0, wall, per_component, written });
+            }
             return Err(fail(&mut recorder, &who, f, t));
         }
         system.row(&mut row);

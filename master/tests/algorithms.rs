@@ -1,0 +1,229 @@
+//! The master's algorithms and run loop on small slaves with closed-form answers, behind the master's own `Slave`
+//! trait: a clock (y = t at the communication point) feeding an integrator (ẋ = u, u held over the step).
+//!
+//! Jacobi hands the integrator the clock's value at t_n, so after N steps x = h²·N(N−1)/2; Gauss–Seidel steps the
+//! clock first and hands it t_{n+1}, so x = h²·N(N+1)/2. Slaves that return Discard (ending the simulation
+//! themselves, or not) or Error at a set time end the run as FMI 2.0 says, keeping the rows before.
+
+use master::algorithm::{Algorithm, gauss_seidel::GaussSeidel, jacobi::Jacobi};
+use master::description::Description;
+use master::slave::{CallFailure, Slave};
+use master::ssp::SystemStructure;
+use master::system::{Controls, RunSettings, System, run};
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+
+const H: f64 = 1e-3;
+
+fn description(name: &str) -> Description {
+    Description::parse(&format!(
+        r#"<fmiModelDescription fmiVersion="2.0" modelName="{name}" guid="{{{name}}}">
+  <CoSimulation modelIdentifier="{name}" canHandleVariableCommunicationStepSize="true"/>
+  <ModelVariables>
+    <ScalarVariable name="u" valueReference="0" causality="input"><Real start="0" unit="1"/></ScalarVariable>
+    <ScalarVariable name="y" valueReference="1" causality="output"><Real unit="1"/></ScalarVariable>
+  </ModelVariables>
+</fmiModelDescription>"#
+    ))
+    .unwrap()
+}
+
+/// What a slave does at `fail_at` [s] (the step that would pass it).
+#[derive(Clone, Copy, PartialEq)]
+enum Failure {
+    None,
+    /// Discard, and `fmi2Terminated` true: the model ended itself.
+    Terminates,
+    /// Discard, not terminated.
+    Discards,
+    Error,
+}
+
+/// y = t (clock) or ẋ = u, y = x (integrator), explicit Euler with u held.
+struct Mock {
+    description: Description,
+    integrator: bool,
+    t: f64,
+    x: f64,
+    u: f64,
+    fail_at: f64,
+    failure: Failure,
+    terminated: bool,
+}
+
+impl Mock {
+    fn new(integrator: bool, failure: Failure, fail_at: f64) -> Box<dyn Slave> {
+        let name = if integrator { "Integrator" } else { "Clock" };
+        Box::new(Self {
+            description: description(name),
+            integrator,
+            t: 0.0,
+            x: 0.0,
+            u: 0.0,
+            fail_at,
+            failure,
+            terminated: false,
+        })
+    }
+}
+
+impl Slave for Mock {
+    fn description(&self) -> &Description {
+        &self.description
+    }
+    fn enter_initialization(&mut self, start: f64, _stop: Option<f64>) -> Result<(), CallFailure> {
+        self.t = start;
+        Ok(())
+    }
+    fn exit_initialization(&mut self) -> Result<(), CallFailure> {
+        Ok(())
+    }
+    fn set_reals(&mut self, vrs: &[u32], values: &[f64]) -> Result<(), CallFailure> {
+        for (vr, v) in vrs.iter().zip(values) {
+            match vr {
+                0 => self.u = *v,
+                _ => return Err(CallFailure::new("fmi2SetReal", format!("vr {vr} is not an input"))),
+            }
+        }
+        Ok(())
+    }
+    fn get_reals(&mut self, vrs: &[u32], values: &mut [f64]) -> Result<(), CallFailure> {
+        for (vr, v) in vrs.iter().zip(values) {
+            *v = match vr {
+                0 => self.u,
+                _ if self.integrator => self.x,
+                _ => self.t,
+            };
+        }
+        Ok(())
+    }
+    fn set_integers(&mut self, _: &[u32], _: &[i32]) -> Result<(), CallFailure> {
+        Err(CallFailure::new("fmi2SetInteger", "no integers"))
+    }
+    fn get_integers(&mut self, _: &[u32], _: &mut [i32]) -> Result<(), CallFailure> {
+        Err(CallFailure::new("fmi2GetInteger", "no integers"))
+    }
+    fn set_booleans(&mut self, _: &[u32], _: &[bool]) -> Result<(), CallFailure> {
+        Err(CallFailure::new("fmi2SetBoolean", "no booleans"))
+    }
+    fn get_booleans(&mut self, _: &[u32], _: &mut [bool]) -> Result<(), CallFailure> {
+        Err(CallFailure::new("fmi2GetBoolean", "no booleans"))
+    }
+    fn set_strings(&mut self, _: &[u32], _: &[String]) -> Result<(), CallFailure> {
+        Err(CallFailure::new("fmi2SetString", "no strings"))
+    }
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallFailure> {
+        if self.failure != Failure::None && t + h > self.fail_at + 1e-12 {
+            return Err(match self.failure {
+                Failure::Terminates => {
+                    self.terminated = true;
+                    CallFailure { call: "fmi2DoStep", status: "Discard".into(), discard: true }
+                }
+                Failure::Discards => CallFailure { call: "fmi2DoStep", status: "Discard".into(), discard: true },
+                _ => CallFailure::new("fmi2DoStep", "Error"),
+            });
+        }
+        if self.integrator {
+            self.x += h * self.u;
+        }
+        self.t = t + h;
+        Ok(())
+    }
+    fn terminate(&mut self) -> Result<(), CallFailure> {
+        Ok(())
+    }
+    fn terminated(&mut self) -> Result<bool, CallFailure> {
+        Ok(self.terminated)
+    }
+    fn last_successful_time(&mut self) -> Result<f64, CallFailure> {
+        Ok(self.t)
+    }
+}
+
+/// The integrator listed first, so that Gauss–Seidel must reorder.
+fn structure() -> SystemStructure {
+    // One directory per call: the tests run in parallel.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let dir = std::env::temp_dir().join(format!("master-algorithms-{}-{call}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("SystemStructure.ssd"),
+        r#"<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="t">
+  <ssd:System name="clock_into_integrator">
+    <ssd:Elements>
+      <ssd:Component name="integrator" source="resources/Integrator.fmu"/>
+      <ssd:Component name="clock" source="resources/Clock.fmu"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="clock" startConnector="y" endElement="integrator" endConnector="u"/>
+    </ssd:Connections>
+  </ssd:System>
+</ssd:SystemStructureDescription>"#,
+    )
+    .unwrap();
+    SystemStructure::read(&dir).unwrap()
+}
+
+fn system(clock_failure: Failure, fail_at: f64) -> System {
+    let members = vec![
+        ("integrator".to_string(), Mock::new(true, Failure::None, 0.0)),
+        ("clock".to_string(), Mock::new(false, clock_failure, fail_at)),
+    ];
+    let settings = RunSettings { record: vec!["integrator.y".into(), "clock.y".into()], ..Default::default() };
+    System::from_members(&structure(), &settings, members).unwrap()
+}
+
+fn output(name: &str) -> PathBuf {
+    std::env::temp_dir().join(format!("master-algorithms-{}-{name}.csv", std::process::id()))
+}
+
+fn go(system: &mut System, algorithm: &mut dyn Algorithm, stop: f64, name: &str) -> Result<Vec<Vec<f64>>, String> {
+    let flag = AtomicBool::new(false);
+    let mut none = |_: u64, _: u64| {};
+    let path = output(name);
+    let outcome = run(system, algorithm, stop, H, &path, Controls { progress: &mut none, stop: &flag });
+    let rows = std::fs::read_to_string(&path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    outcome.map(|_| rows).map_err(|e| e.to_string())
+}
+
+#[test]
+fn jacobi_and_gauss_seidel_match_their_closed_forms() {
+    let n = 100.0;
+    let mut s = system(Failure::None, 0.0);
+    let rows = go(&mut s, &mut Jacobi, 0.1, "jacobi").unwrap();
+    let x = rows.last().unwrap()[1];
+    assert!((x - H * H * n * (n - 1.0) / 2.0).abs() < 1e-15, "Jacobi: {x}");
+    let mut s = system(Failure::None, 0.0);
+    let mut gs = GaussSeidel::new(&s);
+    assert_eq!(gs.order(), [1, 0], "the clock feeds the integrator, so it steps first");
+    let rows = go(&mut s, &mut gs, 0.1, "gs").unwrap();
+    let x = rows.last().unwrap()[1];
+    assert!((x - H * H * n * (n + 1.0) / 2.0).abs() < 1e-15, "Gauss–Seidel: {x}");
+    assert_eq!(rows.len(), 101);
+    assert_eq!(rows[100][0], 0.1, "the last row is at the stop time exactly");
+}
+
+#[test]
+fn a_slave_that_ends_the_simulation_ends_the_run_normally() {
+    let mut s = system(Failure::Terminates, 0.0305);
+    let rows = go(&mut s, &mut Jacobi, 0.1, "terminates").unwrap();
+    // Steps to 0.030 succeed; the step from 0.030 would pass 0.0305.
+    assert_eq!(rows.len(), 31);
+    assert!((rows[30][0] - 0.03).abs() < 1e-15);
+}
+
+#[test]
+fn discard_and_error_are_reported_with_the_component_and_the_time() {
+    for (failure, expected) in [(Failure::Discards, "Discard"), (Failure::Error, "Error")] {
+        let mut s = system(failure, 0.0305);
+        let e = go(&mut s, &mut Jacobi, 0.1, "fails").unwrap_err();
+        assert!(e.contains("fmi2DoStep failed at t = 0.03 s") && e.contains(&format!("clock: {expected}")), "{e}");
+        assert!(e.contains("wrote 31 rows"), "{e}");
+    }
+}

@@ -52,7 +52,7 @@ struct Mock {
 }
 
 impl Mock {
-    fn new(integrator: bool, failure: Failure, fail_at: f64) -> Box<dyn Slave> {
+    fn boxed(integrator: bool, failure: Failure, fail_at: f64) -> Box<dyn Slave> {
         let name = if integrator { "Integrator" } else { "Clock" };
         Box::new(Self {
             description: description(name),
@@ -167,8 +167,8 @@ fn structure() -> SystemStructure {
 
 fn system(clock_failure: Failure, fail_at: f64) -> System {
     let members = vec![
-        ("integrator".to_string(), Mock::new(true, Failure::None, 0.0)),
-        ("clock".to_string(), Mock::new(false, clock_failure, fail_at)),
+        ("integrator".to_string(), Mock::boxed(true, Failure::None, 0.0)),
+        ("clock".to_string(), Mock::boxed(false, clock_failure, fail_at)),
     ];
     let settings = RunSettings { record: vec!["integrator.y".into(), "clock.y".into()], ..Default::default() };
     System::from_members(&structure(), &settings, members).unwrap()

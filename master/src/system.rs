@@ -598,6 +598,7 @@ pub fn run(
         let who = system.members[c].name.clone();
         system.read_outputs(c).map_err(|f| fail(&mut recorder, &who, f, t0))?;
     }
+    let initialisation = started.elapsed().as_secs_f64();
     let mut row = Vec::new();
     system.row(&mut row);
     recorder.record(t0, &row)?;
@@ -617,7 +618,14 @@ pub fn run(
                 let per_component =
                     system.members.iter().map(|m| (m.name.clone(), m.step_time.as_secs_f64())).collect();
                 let written = format!("{} ({who} ended the simulation at t = {at} s)", recorder.finish());
-                return Ok(crate::algorithm::RunSummary { steps: n, simulated: t - t0, wall, per_component, written });
+                return Ok(crate::algorithm::RunSummary {
+                    steps: n,
+                    simulated: t - t0,
+                    wall,
+                    initialisation,
+                    per_component,
+                    written,
+                });
             }
             return Err(fail(&mut recorder, &who, f, t));
         }
@@ -639,5 +647,12 @@ pub fn run(
     }
     let wall = started.elapsed().as_secs_f64();
     let per_component = system.members.iter().map(|m| (m.name.clone(), m.step_time.as_secs_f64())).collect();
-    Ok(crate::algorithm::RunSummary { steps, simulated: stop - t0, wall, per_component, written: recorder.finish() })
+    Ok(crate::algorithm::RunSummary {
+        steps,
+        simulated: stop - t0,
+        wall,
+        initialisation,
+        per_component,
+        written: recorder.finish(),
+    })
 }

@@ -380,7 +380,53 @@ fn the_run_summary_names_the_time_of_each_component() {
     assert!(summary.per_component.iter().all(|(_, t)| *t > 0.0 && *t < summary.wall));
     let text = summary.to_string();
     assert!(
-        text.starts_with("100 steps, 0.01 s simulated in ") && text.contains("; vehicle ") && text.contains("; track "),
+        text.starts_with("100 steps, 0.01 s simulated in ")
+            && text.contains(", vehicle steps ")
+            && text.contains(", track steps "),
         "{text}"
+    );
+    assert!(summary.initialisation > 0.0 && summary.initialisation < summary.wall);
+}
+
+/// The systems `cargo xtask dist` writes for the paper's runs: every name resolves; the only inputs left at their start
+/// values are the rail-state coupling's; a few steps of the coarse Model-C system run (the preload in initialisation)
+/// with the slab raised over the heave and the wheels carrying the car.
+#[test]
+fn the_packaged_paper_systems_resolve_and_the_coarse_model_c_system_runs() {
+    let systems = packaged_fmu("CRH3Vehicle").parent().unwrap().join("systems");
+    for name in ["no_frost", "model_a", "model_b", "model_c"] {
+        for mesh in ["coarse", "paper"] {
+            let path = systems.join(format!("{name}_{mesh}.ssp"));
+            let s = SystemStructure::read(&path).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(s.default_experiment.stop_time, Some(1.4));
+            let report = master::system::check(&s, &RunSettings::default()).unwrap();
+            assert!(report.contains("2 components, 68 connections, 7 parameter values"), "{report}");
+            for line in report.lines().filter(|l| l.starts_with("  ")) {
+                let input = line.trim();
+                assert!(
+                    input.starts_with("track.wheelset") && (input.contains(".force_") || input.ends_with(".contact_x")),
+                    "{input} should be connected"
+                );
+            }
+        }
+    }
+    let s = SystemStructure::read(&systems.join("model_c_coarse.ssp")).unwrap();
+    let dir = scratch("model_c");
+    let settings = RunSettings {
+        step_size: H,
+        record: vec!["track.wheelset1.Fz".into(), "track.positionA.z".into()],
+        ..Default::default()
+    };
+    let mut system = System::load(&s, &settings, &dir.join("fmus")).unwrap();
+    let summary = run(&mut system, &mut Jacobi, 0.01, H, &dir.join("c.csv"), quiet(&AtomicBool::new(false))).unwrap();
+    assert_eq!(summary.steps, 100);
+    let rows = parse(&std::fs::read_to_string(dir.join("c.csv")).unwrap());
+    // The wheelsets start on undeflected rails and drop onto them: the force rises through the static share.
+    let peak = rows.iter().map(|r| r[1]).fold(0.0, f64::max);
+    let position_a = rows[100][2];
+    assert!(peak > 156_960.0 && peak < 2.0 * 156_960.0, "wheelset 1 carries its share: peak {peak} N");
+    assert!(
+        position_a > 1e-3 && position_a < 0.01,
+        "the Model-C preload lifts the slab end over the 10 mm heave: {position_a} m"
     );
 }

@@ -70,6 +70,16 @@ pub enum SlotRole {
     Wheel(usize, usize, WheelQuantity),
 }
 
+/// The names of the slot's kinematics (vehicle → track), wheelset by wheelset: `wheelset1.x` … `wheelset4.omega`.
+pub fn kinematics_names() -> Vec<String> {
+    (1..=WHEELSETS).flat_map(|k| KINEMATICS.iter().map(move |(n, _, _)| format!("wheelset{k}.{n}"))).collect()
+}
+
+/// The names of the slot's wrench components (track → vehicle): `wheelset1.Fx` … `wheelset4.Mz`.
+pub fn wrench_names() -> Vec<String> {
+    (1..=WHEELSETS).flat_map(|k| WRENCH.iter().map(move |(n, _, _)| format!("wheelset{k}.{n}"))).collect()
+}
+
 /// Start values of the inputs: the CRH3 of the vehicle FMU's defaults at rest on its wheels (wheelset 1 at 25 m,
 /// 2.5 m axle and 17.375 m bogie distance, 300 km/h, pure rolling on r0 = 0.46 m).
 pub fn default_inputs() -> [WheelsetKinematics; WHEELSETS] {

@@ -1,7 +1,8 @@
 //! `cargo xtask …`: packaging and reports.
 //!
 //! - `dist`: build the FMU libraries in release mode, write each `modelDescription/<id>/modelDescription.xml` and zip
-//!   `dist/<id>.fmu` (modelDescription.xml at the root, `binaries/linux64/<id>.so`).
+//!   `dist/<id>.fmu` (modelDescription.xml at the root, `binaries/linux64/<id>.so`), then the SSP systems of the
+//!   paper's runs into `dist/systems/` (`systems.rs`).
 //! - `model-descriptions [--check]`: write (or check) the committed modelDescription.xml files.
 //! - `bench-report`: collect criterion's estimates from `target/criterion` into `docs/benchmarks.md`.
 
@@ -9,6 +10,7 @@
 
 mod bench_report;
 mod package;
+mod systems;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -92,7 +92,7 @@ pub fn dist() -> Result<()> {
         write_fmu(&fmu, &(f.render)(), f.model_identifier, &binary)?;
         println!("wrote {} ({} kB)", fmu.display(), std::fs::metadata(&fmu)?.len() / 1024);
     }
-    Ok(())
+    crate::systems::write(&dist)
 }
 
 /// Zip an FMU: modelDescription.xml at the root, the library under binaries/linux64/.

@@ -23,6 +23,8 @@ pub struct RunSummary {
     pub simulated: f64,
     /// Wall-clock time [s].
     pub wall: f64,
+    /// Wall-clock time of the components' initialisation [s] (the slab track's preload runs there).
+    pub initialisation: f64,
     /// Wall-clock time in each component's `fmi2DoStep` [s], in the system's order.
     pub per_component: Vec<(String, f64)>,
     /// What was written where.
@@ -38,20 +40,26 @@ pub fn by_name(name: &str, system: &System) -> Result<Box<dyn Algorithm>, String
     }
 }
 
+/// A duration [s] as people read it: milliseconds below a second.
+fn duration(t: f64) -> String {
+    if t < 1.0 { format!("{:.1} ms", 1e3 * t) } else { format!("{t:.2} s") }
+}
+
 impl std::fmt::Display for RunSummary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "{} steps, {} s simulated in {:.3} s wall ({:.2}× real time)",
+            "{} steps, {} s simulated in {} wall ({:.3}× real time): initialisation {}",
             self.steps,
             crate::recorder::number(self.simulated),
-            self.wall,
-            self.simulated / self.wall
+            duration(self.wall),
+            self.simulated / self.wall,
+            duration(self.initialisation)
         )?;
         for (name, t) in &self.per_component {
-            write!(f, "; {name} {t:.3} s")?;
+            write!(f, ", {name} steps {}", duration(*t))?;
         }
-        let master = self.wall - self.per_component.iter().map(|(_, t)| t).sum::<f64>();
-        write!(f, "; master and data exchange {master:.3} s; {}", self.written)
+        let master = self.wall - self.initialisation - self.per_component.iter().map(|(_, t)| t).sum::<f64>();
+        write!(f, ", master and data exchange {}; {}", duration(master), self.written)
     }
 }

@@ -430,3 +430,55 @@ fn the_packaged_paper_systems_resolve_and_the_coarse_model_c_system_runs() {
         "the Model-C preload lifts the slab end over the 10 mm heave: {position_a} m"
     );
 }
+
+/// Run the packaged coarse Model-C system to `stop` at macro step `h` with `threads` track threads, recording the
+/// first wheelset's vertical force; the CSV text.
+fn model_c_coarse(stop: f64, h: f64, threads: &str, name: &str) -> String {
+    let systems = packaged_fmu("CRH3Vehicle").parent().unwrap().join("systems");
+    let s = SystemStructure::read(&systems.join("model_c_coarse.ssp")).unwrap();
+    let dir = scratch(name);
+    let settings = RunSettings {
+        step_size: h,
+        record: vec!["track.wheelset1.Fz".into(), "track.wheelset1.left.Fz_peak".into(), "track.positionA.z".into()],
+        parameters: vec![("track.threads".into(), threads.into())],
+        ..Default::default()
+    };
+    let mut system = System::load(&s, &settings, &dir.join("fmus")).unwrap();
+    let output = dir.join("run.csv");
+    let summary = run(&mut system, &mut Jacobi, stop, h, &output, quiet(&AtomicBool::new(false))).unwrap();
+    println!("{name}: {summary}");
+    std::fs::read_to_string(output).unwrap()
+}
+
+#[test]
+fn the_coupled_run_is_bit_identical_on_one_and_two_track_threads() {
+    let one = model_c_coarse(0.005, H, "1", "threads1");
+    let two = model_c_coarse(0.005, H, "2", "threads2");
+    assert_eq!(one.lines().count(), 52);
+    assert!(one == two, "the CSVs differ");
+}
+
+/// The coupling's macro step over the heave (paper timeline, coarse Model-C, 5 m / 10 mm): the largest wheel force
+/// of wheelset 1's left wheel (its substep peak) while the car crosses the heave, at 1e-4 s and at 2.5e-5 s. A
+/// paper-class check, about four minutes: `cargo test --release -p system-tests --test integration -- --ignored
+/// coupling_accuracy --nocapture` (figures in docs/coupled-runs.md).
+#[test]
+#[ignore]
+fn coupling_accuracy_the_peak_wheel_force_over_the_heave_at_1e_4_s_is_within_1_percent_of_2_5e_5_s() {
+    let peak = |csv: &str| {
+        parse(csv)
+            .iter()
+            .filter(|r| r[0] > 0.35 && r[0] < 0.75)
+            .map(|r| (r[2], r[0]))
+            .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a })
+    };
+    let (coarse, at_coarse) = peak(&model_c_coarse(0.75, 1e-4, "2", "accuracy_1e-4"));
+    let (fine, at_fine) = peak(&model_c_coarse(0.75, 2.5e-5, "2", "accuracy_2.5e-5"));
+    let error = (coarse - fine).abs() / fine;
+    println!(
+        "peak left-wheel force of wheelset 1 over the heave: {coarse:.1} N at {at_coarse} s (h = 1e-4 s), \
+{fine:.1} N at {at_fine} s (h = 2.5e-5 s), difference {:.3}%",
+        100.0 * error
+    );
+    assert!(error < 0.01, "{coarse} N vs {fine} N");
+}

@@ -60,6 +60,17 @@ pub fn system(s: &SystemStructure) -> String {
     let time =
         |t: Option<f64>| t.map(|t| format!("{} s", crate::recorder::number(t))).unwrap_or_else(|| "not given".into());
     let _ = writeln!(out, "default experiment: start {}, stop {}", time(e.start_time), time(e.stop_time));
+    if !s.subsystems.is_empty() {
+        let _ = writeln!(
+            out,
+            "subsystems, flattened (components named by path, connections traced through them): {}",
+            s.subsystems.join(", ")
+        );
+    }
+    for k in &s.connectors {
+        let unit = k.unit.as_deref().map(|u| format!(" [{u}]")).unwrap_or_default();
+        let _ = writeln!(out, "system connector: {} {}{unit}", kind(k.kind), k.name);
+    }
     for c in &s.components {
         let _ = writeln!(out, "component {} ← {}", c.name, c.source);
         for k in &c.connectors {

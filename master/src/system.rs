@@ -218,6 +218,24 @@ pub struct Member {
     /// whether they are set.
     previous: Vec<f64>,
     primed: bool,
+    /// Whether a component it feeds extrapolates its inputs (then [`Self::previous`] is kept).
+    extrapolated: bool,
+}
+
+impl Member {
+    fn new(name: String, slave: Box<dyn Slave>) -> Self {
+        Self {
+            name,
+            slave,
+            outputs: Store::default(),
+            inputs: Store::default(),
+            step_time: std::time::Duration::ZERO,
+            extrapolation: 0.0,
+            previous: Vec::new(),
+            primed: false,
+            extrapolated: false,
+        }
+    }
 }
 
 /// A resolved system, ready to step.
@@ -225,8 +243,8 @@ pub struct System {
     /// The components, in the system file's order.
     pub members: Vec<Member>,
     links: Vec<Link>,
-    /// Recorded columns: (component, slot, `component.variable`, unit).
-    columns: Vec<(usize, (Kind, usize), String, String)>,
+    /// Recorded columns.
+    columns: Vec<Column>,
     /// Start time [s].
     pub start_time: f64,
     /// FMPy's conventions ([`RunSettings::fmpy_compatible`]).
@@ -380,13 +398,39 @@ fn lookup<'a>(
         .ok_or_else(|| system_error(s, format!("component {component} ({}) has no variable {name:?}", d.model_name)))
 }
 
+/// One recorded column: a component's output, or an output of the top system (an output it feeds, through the
+/// connection's linear transformation y = factor·x + offset).
+#[derive(Debug, Clone)]
+struct Column {
+    component: usize,
+    slot: (Kind, usize),
+    /// `component.variable` or `system.connector`.
+    name: String,
+    unit: String,
+    /// (factor, offset) of a top-system output's connection, None for a component's own output.
+    transformation: Option<(f64, f64)>,
+}
+
+/// The component whose name begins `text` followed by a dot, and the rest: `train.vehicle.wheelset1.Fz` is
+/// component `train.vehicle` (of subsystem `train`), variable `wheelset1.Fz`. The longest such name wins.
+pub fn split_component<'a>(names: &[(String, Description)], text: &'a str) -> Option<(usize, &'a str)> {
+    names
+        .iter()
+        .enumerate()
+        .filter_map(|(i, (n, _))| {
+            text.strip_prefix(n.as_str()).and_then(|r| r.strip_prefix('.')).map(|r| (i, n.len(), r))
+        })
+        .max_by_key(|&(_, len, _)| len)
+        .map(|(i, _, rest)| (i, rest))
+}
+
 /// A system resolved against its components' model descriptions, before any FMU is instantiated: what
 /// [`System`] is built from and what `master check` reports.
 pub struct Plan {
     stores: Vec<(Store, Store)>,
     links: Vec<Link>,
     assignments: Vec<(usize, VariableInfo, Value)>,
-    columns: Vec<(usize, (Kind, usize), String, String)>,
+    columns: Vec<Column>,
     /// Inputs (`component.variable`) neither connected nor given a value: they keep their start values.
     pub unconnected: Vec<String>,
     /// The algebraic loops among the connections (`algebraic_loops`), from the declared output dependencies.
@@ -407,15 +451,34 @@ impl Plan {
         let variable = |c: usize, name: &str| lookup(s, descriptions, c, name);
         // Connections: both ends on components, kinds and units agreeing.
         let mut links = Vec::new();
+        // Outputs of the top system: (component, its output, connector, transformation).
+        let mut system_outputs = Vec::new();
         for conn in &s.connections {
-            let (Some(se), Some(ee)) = (&conn.start_element, &conn.end_element) else {
-                return Err(fail(format!(
-                    "connection {}.{} → {}.{}: connections to the system's own connectors are not supported",
-                    conn.start_element.as_deref().unwrap_or("<system>"),
-                    conn.start_connector,
-                    conn.end_element.as_deref().unwrap_or("<system>"),
-                    conn.end_connector
-                )));
+            let (se, ee) = match (&conn.start_element, &conn.end_element) {
+                (Some(se), Some(ee)) => (se, ee),
+                (None, _) => {
+                    // A top-system input: nothing the master drives feeds it.
+                    log::info!(
+                        "{}.{} is fed by the system input {:?}, which nothing drives: it keeps its start value",
+                        conn.end_element.as_deref().unwrap_or_default(),
+                        conn.end_connector,
+                        conn.start_connector
+                    );
+                    continue;
+                }
+                (Some(se), None) => {
+                    let source =
+                        index_of(se).ok_or_else(|| fail(format!("connection from unknown component {se:?}")))?;
+                    let from = variable(source, &conn.start_connector)?;
+                    if from.causality != "output" || kind_of(from).is_none() {
+                        return Err(fail(format!(
+                            "system output {}.{}: its source {se}.{} is a {} {}, not an output the master records",
+                            s.name, conn.end_connector, from.name, from.causality, from.base_type
+                        )));
+                    }
+                    system_outputs.push((source, from.clone(), conn.end_connector.clone(), conn.transformation));
+                    continue;
+                }
             };
             let source = index_of(se).ok_or_else(|| fail(format!("connection from unknown component {se:?}")))?;
             let target = index_of(ee).ok_or_else(|| fail(format!("connection to unknown component {ee:?}")))?;
@@ -472,6 +535,11 @@ impl Plan {
                 input: to.clone(),
             });
         }
+        let no_component = |name: &str| {
+            let guess = name.split('.').next().unwrap_or(name);
+            let known: Vec<&str> = descriptions.iter().map(|(c, _)| c.as_str()).collect();
+            format!("the system has no component {guess:?} (its components: {})", known.join(", "))
+        };
         // Parameters: the system's bindings, the components' own, then the command line's.
         let mut assignments = Vec::new();
         for (c, (name, _)) in descriptions.iter().enumerate() {
@@ -481,17 +549,21 @@ impl Plan {
             }
         }
         for (name, text) in &settings.parameters {
-            let (component, var) = name
-                .split_once('.')
-                .ok_or_else(|| fail(format!("-p {name}={text}: name the component, as component.variable")))?;
-            let c = index_of(component).ok_or_else(|| fail(format!("-p {name}={text}: no component {component:?}")))?;
+            let (c, var) = split_component(descriptions, name).ok_or_else(|| {
+                fail(format!("-p {name}={text}: {}; name a parameter as component.variable", no_component(name)))
+            })?;
+            let component = &descriptions[c].0;
             let v = variable(c, var)?;
             let value = parse_value(v, text, component).map_err(&fail)?;
             assignments.push((c, v.clone(), value));
         }
         // Recorded columns.
         let mut columns = Vec::new();
-        let mut add = |stores: &mut Vec<(Store, Store)>, c: usize, v: &VariableInfo| -> Result<(), MasterError> {
+        let add = |columns: &mut Vec<Column>,
+                   stores: &mut Vec<(Store, Store)>,
+                   c: usize,
+                   v: &VariableInfo|
+         -> Result<(), MasterError> {
             let kind = kind_of(v).ok_or_else(|| {
                 fail(format!(
                     "{}.{} is a {}; Real, Integer, Boolean and String variables are recorded",
@@ -501,24 +573,59 @@ impl Plan {
             let slot = stores[c].0.slot(v, kind);
             // A text column has no unit; its header says what it holds.
             let unit = if kind == Kind::String { "text".to_string() } else { v.unit.clone() };
-            columns.push((c, slot, format!("{}.{}", descriptions[c].0, v.name), unit));
+            columns.push(Column {
+                component: c,
+                slot,
+                name: format!("{}.{}", descriptions[c].0, v.name),
+                unit,
+                transformation: None,
+            });
             Ok(())
+        };
+        // A top-system output: recorded as `system.connector`, in the connector's declared unit (else its source's),
+        // through its connection's transformation.
+        let add_system_output = |columns: &mut Vec<Column>, stores: &mut Vec<(Store, Store)>, i: usize| {
+            let (c, v, connector, t): &(usize, VariableInfo, String, Option<crate::ssp::LinearTransformation>) =
+                &system_outputs[i];
+            let kind = kind_of(v).unwrap_or(Kind::Real);
+            let slot = stores[*c].0.slot(v, kind);
+            let declared = s.connectors.iter().find(|k| &k.name == connector).and_then(|k| k.unit.clone());
+            let unit =
+                if kind == Kind::String { "text".to_string() } else { declared.unwrap_or_else(|| v.unit.clone()) };
+            columns.push(Column {
+                component: *c,
+                slot,
+                name: format!("{}.{connector}", s.name),
+                unit,
+                transformation: t.filter(|_| kind == Kind::Real).map(|t| (t.factor, t.offset)),
+            });
         };
         if settings.record.is_empty() {
             for (c, (_, d)) in descriptions.iter().enumerate() {
                 for v in d.variables.iter().filter(|v| v.causality == "output" && kind_of(v).is_some()) {
-                    add(&mut stores, c, v)?;
+                    add(&mut columns, &mut stores, c, v)?;
                 }
+            }
+            for i in 0..system_outputs.len() {
+                add_system_output(&mut columns, &mut stores, i);
             }
         } else {
             for name in &settings.record {
-                let (component, var) = name
-                    .split_once('.')
-                    .ok_or_else(|| fail(format!("record {name:?}: name the component, as component.variable")))?;
-                let c =
-                    index_of(component).ok_or_else(|| fail(format!("record {name:?}: no component {component:?}")))?;
+                let output = system_outputs.iter().position(|(_, _, k, _)| format!("{}.{k}", s.name) == *name);
+                if let Some(i) = output {
+                    add_system_output(&mut columns, &mut stores, i);
+                    continue;
+                }
+                let (c, var) = split_component(descriptions, name).ok_or_else(|| {
+                    fail(format!(
+                        "record {name:?}: {}; name a component's variable (component.variable) or an output of the \
+                         system ({}.connector)",
+                        no_component(name),
+                        s.name
+                    ))
+                })?;
                 let v = variable(c, var)?;
-                add(&mut stores, c, v)?;
+                add(&mut columns, &mut stores, c, v)?;
             }
         }
         // Inputs neither connected nor given a value.
@@ -564,16 +671,7 @@ impl System {
         for c in &s.components {
             let path = fmu_path(s, c, scratch)?;
             let slave = FmiSlave::load(&path, &c.name)?;
-            members.push(Member {
-                name: c.name.clone(),
-                slave: Box::new(slave),
-                outputs: Store::default(),
-                inputs: Store::default(),
-                step_time: std::time::Duration::ZERO,
-                extrapolation: 0.0,
-                previous: Vec::new(),
-                primed: false,
-            });
+            members.push(Member::new(c.name.clone(), Box::new(slave)));
         }
         let boxed: Vec<(String, Description)> =
             members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
@@ -586,19 +684,7 @@ impl System {
         settings: &RunSettings,
         members: Vec<(String, Box<dyn Slave>)>,
     ) -> Result<Self, MasterError> {
-        let members: Vec<Member> = members
-            .into_iter()
-            .map(|(name, slave)| Member {
-                name,
-                slave,
-                outputs: Store::default(),
-                inputs: Store::default(),
-                step_time: std::time::Duration::ZERO,
-                extrapolation: 0.0,
-                previous: Vec::new(),
-                primed: false,
-            })
-            .collect();
+        let members: Vec<Member> = members.into_iter().map(|(name, slave)| Member::new(name, slave)).collect();
         let descriptions: Vec<(String, Description)> =
             members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();
         Self::assemble(s, settings, members, &descriptions)
@@ -637,6 +723,11 @@ impl System {
             }
             m.extrapolation = *alpha;
         }
+        for l in &plan.links {
+            if members[l.target].extrapolation != 0.0 {
+                members[l.source].extrapolated = true;
+            }
+        }
         Ok(Self {
             members,
             links: plan.links,
@@ -648,20 +739,20 @@ impl System {
 
     /// The recorded columns' (name, unit) pairs.
     pub fn header(&self) -> Vec<(String, String)> {
-        self.columns.iter().map(|(_, _, n, u)| (n.clone(), u.clone())).collect()
-    }
-
-    /// The recorded values, from the stores.
-    pub fn row(&self, values: &mut Vec<f64>) {
-        values.clear();
-        values.extend(self.columns.iter().map(|(c, slot, _, _)| self.members[*c].outputs.value(*slot)));
+        self.columns.iter().map(|c| (c.name.clone(), c.unit.clone())).collect()
     }
 
     /// The recorded values as the CSV writes them (numbers as [`crate::recorder::number`], String values as they
     /// are).
     pub fn row_text(&self, fields: &mut Vec<String>) {
         fields.clear();
-        fields.extend(self.columns.iter().map(|(c, slot, _, _)| self.members[*c].outputs.text(*slot)));
+        fields.extend(self.columns.iter().map(|c| {
+            let outputs = &self.members[c.component].outputs;
+            match c.transformation {
+                Some((factor, offset)) => crate::recorder::number(factor * outputs.value(c.slot) + offset),
+                None => outputs.text(c.slot),
+            }
+        }));
     }
 
     /// Fill component `c`'s linked inputs from the stores and set them.
@@ -750,8 +841,8 @@ impl System {
 
     /// Read component `c`'s linked and recorded outputs into its store.
     pub fn read_outputs(&mut self, c: usize) -> Result<(), CallFailure> {
-        let extrapolated = self.links.iter().any(|l| l.source == c && self.members[l.target].extrapolation != 0.0);
         let m = &mut self.members[c];
+        let extrapolated = m.extrapolated;
         if extrapolated && m.primed {
             m.previous.clone_from(&m.outputs.real.1);
         }

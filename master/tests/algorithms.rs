@@ -428,3 +428,78 @@ fn input_extrapolation_predicts_the_held_input_from_the_last_two_points() {
     let e = System::from_members(&structure(), &settings(0.5, "nobody"), members()).err().unwrap().to_string();
     assert!(e.contains("no component \"nobody\""), "{e}");
 }
+
+/// The clock inside subsystem `source`, its value doubled on the way out of it; the top system's output `x` is the
+/// integrator's state × 0.5 + 1. The run is the flat one with u = 2·t: x = 2·h²·N(N−1)/2 under Jacobi.
+#[test]
+fn a_nested_system_runs_with_its_transformations_and_records_the_top_systems_outputs() {
+    let structure = common::system(
+        "nested",
+        r#"<ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" version="1.0" name="t">
+  <ssd:System name="top">
+    <ssd:Connectors><ssd:Connector name="x" kind="output"><ssc:Real unit="1"/></ssd:Connector></ssd:Connectors>
+    <ssd:Elements>
+      <ssd:Component name="integrator" source="resources/Integrator.fmu"/>
+      <ssd:System name="source">
+        <ssd:Connectors><ssd:Connector name="y" kind="output"/></ssd:Connectors>
+        <ssd:Elements><ssd:Component name="clock" source="resources/Clock.fmu"/></ssd:Elements>
+        <ssd:Connections>
+          <ssd:Connection startElement="clock" startConnector="y" endConnector="y">
+            <ssc:LinearTransformation factor="2"/>
+          </ssd:Connection>
+        </ssd:Connections>
+      </ssd:System>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="source" startConnector="y" endElement="integrator" endConnector="u"/>
+      <ssd:Connection startElement="integrator" startConnector="y" endConnector="x">
+        <ssc:LinearTransformation factor="0.5" offset="1"/>
+      </ssd:Connection>
+    </ssd:Connections>
+  </ssd:System>
+</ssd:SystemStructureDescription>"#,
+    );
+    let members = || {
+        vec![
+            ("integrator".to_string(), Mock::boxed(true, Failure::None, 0.0)),
+            ("source.clock".to_string(), Mock::boxed(false, Failure::None, 0.0)),
+        ]
+    };
+    let settings = RunSettings {
+        record: vec!["source.clock.y".into(), "integrator.y".into(), "top.x".into()],
+        ..Default::default()
+    };
+    let mut s = System::from_members(&structure, &settings, members()).unwrap();
+    assert_eq!(
+        s.header(),
+        [
+            ("source.clock.y".to_string(), "1".to_string()),
+            ("integrator.y".into(), "1".into()),
+            ("top.x".into(), "1".into())
+        ]
+    );
+    let rows = go(&mut s, &mut Jacobi, 0.1, "nested").unwrap();
+    let n = 100.0;
+    let last = rows.last().unwrap();
+    let x = 2.0 * H * H * n * (n - 1.0) / 2.0;
+    assert!((last[2] - x).abs() < 1e-15, "integrator {} vs {x}", last[2]);
+    assert_eq!(last[3], 0.5 * last[2] + 1.0, "the top system's output through its transformation");
+    // Recorded by default: every component output, then the top system's outputs.
+    let mut s = System::from_members(&structure, &RunSettings::default(), members()).unwrap();
+    let names: Vec<String> = s.header().into_iter().map(|(n, _)| n).collect();
+    assert_eq!(names, ["integrator.y", "source.clock.y", "top.x"]);
+    let gs = GaussSeidel::new(&s);
+    assert_eq!(gs.order(), [1, 0], "the clock feeds the integrator through the subsystem's connector");
+    let rows = go(&mut s, &mut Jacobi, 0.1, "nested-default").unwrap();
+    assert_eq!(rows.last().unwrap()[1], last[2]);
+    let e = System::from_members(
+        &structure,
+        &RunSettings { record: vec!["source.y".into()], ..Default::default() },
+        members(),
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(e.contains("record \"source.y\"") && e.contains("top.connector"), "{e}");
+}

@@ -1,6 +1,7 @@
 //! Reading SSP 1.0 system structures: an unpacked directory and the same files as a `.ssp` archive give the same
 //! system; connections with and without transformations, inline and `.ssv` parameter bindings with prefixes, the
-//! default experiment, annotations skipped; what cannot be run is refused by name.
+//! default experiment, annotations skipped; nested systems flattened (components by path, connections traced through
+//! the subsystems' connectors with their transformations composed); what cannot be run is refused by name.
 
 use master::ssp::{ConnectorKind, LinearTransformation, SystemStructure, Value, ValueType};
 use std::io::Write;
@@ -171,7 +172,7 @@ fn what_cannot_be_run_is_refused_by_name() {
     let cases = [
         (
             SSD.replace(r#"<ssd:Component name="track" source="resources/SlabTrack.fmu">"#, r#"<ssd:Component name="track" source="resources/SlabTrack.fmu"><ssd:Elements><ssd:System name="inner"/></ssd:Elements>"#),
-            "nested system \"inner\"",
+            "system \"inner\" inside component \"track\"",
         ),
         (SSD.replace(r#"factor="-1.0""#, r#"factor="minus one""#), "factor = \"minus one\" is not a number"),
         (SSD.replace(r#"kind="parameter"><ssc:Boolean/>"#, r#"kind="sideways"><ssc:Boolean/>"#), "connector kind \"sideways\""),
@@ -218,5 +219,157 @@ fn inspect_lists_components_parameters_and_connections() {
         "  <system>.speed_in → vehicle.speed",
     ] {
         assert!(text.contains(expected), "{expected:?} missing from:\n{text}");
+    }
+}
+
+/// A vehicle inside subsystem `train`, the track beside it: the wheelset's height leaves the train through its
+/// connector `z` (× 2 + 1) and reaches the track × 3 − 4; the wheel force goes back in through `Fz` and out of the
+/// top system through `F_out`.
+const NESTED: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon"
+    xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
+    xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="nested">
+  <ssd:System name="top">
+    <ssd:Connectors>
+      <ssd:Connector name="F_out" kind="output"><ssc:Real unit="kN"/></ssd:Connector>
+    </ssd:Connectors>
+    <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+      <ssv:ParameterSet version="1.0" name="top"><ssv:Parameters>
+        <ssv:Parameter name="train.vehicle.speed"><ssv:Real value="83.33" unit="m/s"/></ssv:Parameter>
+      </ssv:Parameters></ssv:ParameterSet>
+    </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+    <ssd:Elements>
+      <ssd:System name="train">
+        <ssd:Connectors>
+          <ssd:Connector name="z" kind="output"><ssc:Real unit="m"/></ssd:Connector>
+          <ssd:Connector name="Fz" kind="input"><ssc:Real unit="N"/></ssd:Connector>
+        </ssd:Connectors>
+        <ssd:ParameterBindings><ssd:ParameterBinding><ssd:ParameterValues>
+          <ssv:ParameterSet version="1.0" name="train"><ssv:Parameters>
+            <ssv:Parameter name="vehicle.levelling"><ssv:Boolean value="false"/></ssv:Parameter>
+          </ssv:Parameters></ssv:ParameterSet>
+        </ssd:ParameterValues></ssd:ParameterBinding></ssd:ParameterBindings>
+        <ssd:Elements>
+          <ssd:Component name="vehicle" source="resources/CRH3Vehicle.fmu"/>
+        </ssd:Elements>
+        <ssd:Connections>
+          <ssd:Connection startElement="vehicle" startConnector="wheelset1.z" endConnector="z">
+            <ssc:LinearTransformation factor="2" offset="1"/>
+          </ssd:Connection>
+          <ssd:Connection startConnector="Fz" endElement="vehicle" endConnector="wheelset1.Fz"/>
+        </ssd:Connections>
+      </ssd:System>
+      <ssd:Component name="track" source="resources/SlabTrack.fmu"/>
+    </ssd:Elements>
+    <ssd:Connections>
+      <ssd:Connection startElement="train" startConnector="z" endElement="track" endConnector="wheelset1.z">
+        <ssc:LinearTransformation factor="3" offset="-4"/>
+      </ssd:Connection>
+      <ssd:Connection startElement="track" startConnector="wheelset1.Fz" endElement="train" endConnector="Fz"/>
+      <ssd:Connection startElement="track" startConnector="wheelset1.Fz" endConnector="F_out">
+        <ssc:LinearTransformation factor="0.001"/>
+      </ssd:Connection>
+    </ssd:Connections>
+  </ssd:System>
+</ssd:SystemStructureDescription>
+"#;
+
+#[test]
+fn a_nested_system_is_flattened_with_its_connections_traced_and_transformations_composed() {
+    let dir = scratch("nested");
+    write_package(&dir, NESTED);
+    let s = SystemStructure::read(&dir).unwrap();
+    let names: Vec<&str> = s.components.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(names, ["train.vehicle", "track"]);
+    assert_eq!(s.subsystems, ["train"]);
+    let route = |c: &master::ssp::Connection| {
+        format!(
+            "{}.{} → {}.{}",
+            c.start_element.as_deref().unwrap_or("<top>"),
+            c.start_connector,
+            c.end_element.as_deref().unwrap_or("<top>"),
+            c.end_connector
+        )
+    };
+    let routes: Vec<String> = s.connections.iter().map(route).collect();
+    assert_eq!(
+        routes,
+        [
+            "train.vehicle.wheelset1.z → track.wheelset1.z",
+            "track.wheelset1.Fz → <top>.F_out",
+            "track.wheelset1.Fz → train.vehicle.wheelset1.Fz"
+        ],
+        "in the order of their last connections, the top system's first"
+    );
+    // 3·(2x + 1) − 4 = 6x − 1.
+    assert_eq!(s.connections[0].transformation, Some(LinearTransformation { factor: 6.0, offset: -1.0 }));
+    assert_eq!(s.connections[1].transformation, Some(LinearTransformation { factor: 0.001, offset: 0.0 }));
+    assert_eq!(s.connections[2].transformation, None);
+    let outputs: Vec<&str> = s.system_outputs().map(|(k, _)| k.name.as_str()).collect();
+    assert_eq!(outputs, ["F_out"]);
+    let vehicle: Vec<(String, Value)> =
+        s.parameters_of("train.vehicle").into_iter().map(|p| (p.name, p.value)).collect();
+    assert_eq!(
+        vehicle,
+        [
+            ("speed".to_string(), Value::Real(83.33, Some("m/s".into()))),
+            ("levelling".to_string(), Value::Boolean(false))
+        ]
+    );
+    let text = master::inspect::system(&s);
+    assert!(text.contains("subsystems, flattened") && text.contains("system connector: output F_out [kN]"), "{text}");
+}
+
+#[test]
+fn a_subsystem_connector_fed_by_nothing_leaves_its_inputs_unconnected() {
+    let dir = scratch("dangling");
+    let ssd = NESTED.replace(
+        r#"<ssd:Connection startElement="track" startConnector="wheelset1.Fz" endElement="train" endConnector="Fz"/>"#,
+        "",
+    );
+    write_package(&dir, &ssd);
+    let s = SystemStructure::read(&dir).unwrap();
+    assert_eq!(s.connections.len(), 2);
+    assert!(s.connections.iter().all(|c| c.end_connector != "wheelset1.Fz"), "{:?}", s.connections);
+}
+
+#[test]
+fn broken_nested_wiring_is_refused_by_name() {
+    let outer_fz =
+        r#"<ssd:Connection startElement="track" startConnector="wheelset1.Fz" endElement="train" endConnector="Fz"/>"#;
+    let inner_z = r#"<ssd:Connection startElement="vehicle" startConnector="wheelset1.z" endConnector="z">"#;
+    let cases = [
+        (
+            NESTED.replace(outer_fz, &format!("{outer_fz}{}", outer_fz.replace("wheelset1.Fz", "wheelset2.Fz"))),
+            "connector \"Fz\" of subsystem \"train\" is fed by 2 connections (from track.wheelset1.Fz, track.wheelset2.Fz)",
+        ),
+        (
+            NESTED.replace(r#"endElement="train" endConnector="Fz""#, r#"endElement="bogie" endConnector="Fz""#),
+            "no element \"bogie\"",
+        ),
+        (
+            NESTED.replace(r#"endElement="train" endConnector="Fz""#, r#"endElement="train" endConnector="Fy""#),
+            "system \"train\" declares no connector \"Fy\"",
+        ),
+        (
+            // train.Fz ← train.z (outside) and train.z ← train.Fz (inside): a loop with no component in it.
+            NESTED
+                .replace(
+                    outer_fz,
+                    r#"<ssd:Connection startElement="train" startConnector="z" endElement="train" endConnector="Fz"/>"#,
+                )
+                .replace(inner_z, r#"<ssd:Connection startConnector="Fz" endConnector="z">"#),
+            "run in a loop",
+        ),
+        (
+            NESTED.replace(r#"<ssd:Component name="track""#, r#"<ssd:Component name="train""#),
+            "two elements named \"train\"",
+        ),
+    ];
+    for (i, (ssd, expected)) in cases.iter().enumerate() {
+        let dir = scratch(&format!("nested-bad{i}"));
+        write_package(&dir, ssd);
+        let e = SystemStructure::read(&dir).unwrap_err().to_string();
+        assert!(e.contains(expected), "case {i}: {e}");
     }
 }

@@ -10,14 +10,26 @@
 //!   `source` `.ssv` file in the package, with `prefix`), in document order, a later value overriding an earlier;
 //! - `ssd:DefaultExperiment` (startTime, stopTime).
 //!
+//! Nested systems (`ssd:System` among a system's elements) are flattened once, after parsing, as FMPy's
+//! `simulate_ssp` does: every component of a subsystem becomes a component of the run named by its path
+//! (`train.vehicle` for component `vehicle` of subsystem `train`), its parameter bindings keep their place in the
+//! order, and every connection that ends at a component input is traced back through the subsystems' connectors to
+//! the output that feeds it, the linear transformations along the way composed (y = f₂·(f₁·x + o₁) + o₂ =
+//! f₂f₁·x + (f₂o₁ + o₂)). The top system's own connectors stay: an input there is fed by nothing the master drives
+//! (the inputs behind it keep their start values), an output is recorded under `system.connector`. A subsystem
+//! connector fed by nothing leaves the inputs behind it unconnected; one fed twice, a loop of connectors, or a
+//! connection naming an element or system connector that does not exist is refused by name.
+//!
 //! Namespace prefixes are matched by local name, so any prefix bound to the SSP namespaces works; annotations and
-//! graphical elements are skipped wherever the schema allows them. Nested systems are refused with a clear message
-//! (every system this product writes is flat).
+//! graphical elements are skipped wherever the schema allows them.
 
 use crate::error::MasterError;
 use quick_xml::events::{BytesStart, Event};
 use std::io::Read;
 use std::path::{Path, PathBuf};
+
+mod flatten;
+use flatten::{Element, Nested};
 
 /// The kind of a connector (SSP 1.0 §5.3.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -142,12 +154,15 @@ pub struct SystemStructure {
     pub name: String,
     /// The system's own connectors.
     pub connectors: Vec<Connector>,
-    /// Components.
+    /// Components, those of subsystems named by their path (module documentation), in document order.
     pub components: Vec<Component>,
-    /// Connections.
+    /// Connections, traced through the subsystems' connectors: each ends at a component input or at one of the top
+    /// system's outputs, and starts at a component output or at one of the top system's inputs.
     pub connections: Vec<Connection>,
-    /// Parameter values bound on the system (names `component.variable`).
+    /// Parameter values bound on the system and its subsystems (names `component.variable`, components by path).
     pub parameters: Vec<Parameter>,
+    /// The paths of the subsystems that were flattened (`train`, `train.bogies`), in document order.
+    pub subsystems: Vec<String>,
     /// The default experiment.
     pub default_experiment: DefaultExperiment,
 }
@@ -265,7 +280,7 @@ fn parameter_set(xml: &str, prefix: &str) -> Result<Vec<Parameter>, String> {
     Ok(out)
 }
 
-/// What the parser is inside of.
+/// What the parser is inside of, in the innermost open system.
 #[derive(Debug, PartialEq)]
 enum Scope {
     System,
@@ -282,22 +297,7 @@ impl SystemStructure {
             .map_err(|why| MasterError::System { file, why })?
     }
 
-    fn push_connector(&mut self, scope: &Scope, c: Option<Connector>) {
-        let Some(c) = c else { return };
-        match scope {
-            Scope::System => self.connectors.push(c),
-            Scope::Component(i) => self.components[*i].connectors.push(c),
-        }
-    }
-
-    fn push_parameters(&mut self, scope: &Scope, params: Vec<Parameter>) {
-        match scope {
-            Scope::System => self.parameters.extend(params),
-            Scope::Component(i) => self.components[*i].parameters.extend(params),
-        }
-    }
-
-    /// The component called `name`.
+    /// The component called `name` (a subsystem's component by its path).
     pub fn component(&self, name: &str) -> Option<&Component> {
         self.components.iter().find(|c| c.name == name)
     }
@@ -319,6 +319,16 @@ impl SystemStructure {
         out
     }
 
+    /// The top system's output connectors and the connections that feed them: (connector, connection).
+    pub fn system_outputs(&self) -> impl Iterator<Item = (&Connector, &Connection)> {
+        self.connections.iter().filter(|c| c.end_element.is_none()).filter_map(|c| {
+            self.connectors
+                .iter()
+                .find(|k| k.name == c.end_connector && k.kind == ConnectorKind::Output)
+                .map(|k| (k, c))
+        })
+    }
+
     /// Parse the text of a `SystemStructure.ssd`; `resource` reads a member of the package (for `.ssv` files).
     fn parse(
         xml: &str,
@@ -326,16 +336,10 @@ impl SystemStructure {
         resource: &mut dyn FnMut(&str) -> Result<String, MasterError>,
     ) -> Result<Result<Self, MasterError>, String> {
         let mut reader = quick_xml::Reader::from_str(xml);
-        let mut s = SystemStructure {
-            package: package.to_path_buf(),
-            name: String::new(),
-            connectors: Vec::new(),
-            components: Vec::new(),
-            connections: Vec::new(),
-            parameters: Vec::new(),
-            default_experiment: DefaultExperiment::default(),
-        };
-        let mut depth_of_system: Option<usize> = None;
+        // The systems open at this point, innermost last, and the top one once it is closed.
+        let mut open: Vec<Nested> = Vec::new();
+        let mut top: Option<Nested> = None;
+        let mut default_experiment = DefaultExperiment::default();
         let mut scope = Scope::System;
         let mut connector: Option<Connector> = None;
         let mut connection: Option<Connection> = None;
@@ -346,6 +350,15 @@ impl SystemStructure {
         // The depth of an `Annotations` element being skipped.
         let mut annotation: Option<usize> = None;
         let mut depth = 0usize;
+        // A closed system goes into its parent's elements, or becomes the top system.
+        let close = |open: &mut Vec<Nested>, top: &mut Option<Nested>| {
+            if let Some(done) = open.pop() {
+                match open.last_mut() {
+                    Some(parent) => parent.elements.push(Element::System(done)),
+                    None => *top = Some(done),
+                }
+            }
+        };
         loop {
             let before = reader.buffer_position() as usize;
             let event =
@@ -362,16 +375,21 @@ impl SystemStructure {
                         continue;
                     }
                     match e.local_name().as_ref() {
+                        b"System" => close(&mut open, &mut top),
                         b"Component" => scope = Scope::System,
-                        b"Connector" => s.push_connector(&scope, connector.take()),
-                        b"Connection" => s.connections.extend(connection.take()),
+                        b"Connector" => push_connector(&mut open, &scope, connector.take()),
+                        b"Connection" => {
+                            if let (Some(s), Some(c)) = (open.last_mut(), connection.take()) {
+                                s.connections.push(c);
+                            }
+                        }
                         b"ParameterBinding" => binding_prefix = None,
                         b"ParameterSet" => {
                             if let Some((start, prefix, at_depth)) = inline.take() {
                                 if at_depth == depth {
                                     let end = reader.buffer_position() as usize;
                                     let params = parameter_set(&xml[start..end], &prefix)?;
-                                    s.push_parameters(&scope, params);
+                                    push_parameters(&mut open, &scope, params);
                                 } else {
                                     inline = Some((start, prefix, at_depth));
                                 }
@@ -399,14 +417,20 @@ impl SystemStructure {
             }
             match name.as_ref() {
                 b"System" => {
-                    if depth_of_system.is_some() {
+                    let name = attribute(&e, "name")?.unwrap_or_default();
+                    if let (Scope::Component(i), Some(s)) = (&scope, open.last()) {
                         return Err(format!(
-                            "nested system {:?}: only flat systems (components directly in the top system) are supported",
-                            attribute(&e, "name")?.unwrap_or_default()
+                            "system {name:?} inside component {:?}: a system can only be an element of a system",
+                            s.component(*i).name
                         ));
                     }
-                    depth_of_system = Some(depth);
-                    s.name = attribute(&e, "name")?.unwrap_or_default();
+                    if top.is_some() {
+                        return Err(format!("a second top-level system {name:?}: a description holds one"));
+                    }
+                    open.push(Nested { name, ..Nested::default() });
+                    if empty {
+                        close(&mut open, &mut top);
+                    }
                 }
                 b"Component" => {
                     let kind = attribute(&e, "type")?.unwrap_or_else(|| "application/x-fmu-sharedlibrary".into());
@@ -416,14 +440,17 @@ impl SystemStructure {
                             attribute(&e, "name")?.unwrap_or_default()
                         ));
                     }
-                    s.components.push(Component {
+                    let Some(s) = open.last_mut() else {
+                        return Err("<Component> outside a <System>".into());
+                    };
+                    s.elements.push(Element::Component(Component {
                         name: required(&e, "name")?,
                         source: required(&e, "source")?,
                         connectors: Vec::new(),
                         parameters: Vec::new(),
-                    });
+                    }));
                     if !empty {
-                        scope = Scope::Component(s.components.len() - 1);
+                        scope = Scope::Component(s.component_count() - 1);
                     }
                 }
                 b"Connector" => {
@@ -437,7 +464,7 @@ impl SystemStructure {
                     };
                     let c = Connector { name: required(&e, "name")?, kind, value_type: None, unit: None };
                     if empty {
-                        s.push_connector(&scope, Some(c));
+                        push_connector(&mut open, &scope, Some(c));
                     } else {
                         connector = Some(c);
                     }
@@ -456,10 +483,10 @@ impl SystemStructure {
                         end_connector: required(&e, "endConnector")?,
                         transformation: None,
                     };
-                    if empty {
-                        s.connections.push(c);
-                    } else {
-                        connection = Some(c);
+                    match (empty, open.last_mut()) {
+                        (true, Some(s)) => s.connections.push(c),
+                        (true, None) => return Err("<Connection> outside a <System>".into()),
+                        (false, _) => connection = Some(c),
                     }
                 }
                 b"LinearTransformation" => {
@@ -493,7 +520,7 @@ impl SystemStructure {
                             Err(err) => return Ok(Err(err)),
                         };
                         match parameter_set(&text, &prefix) {
-                            Ok(params) => s.push_parameters(&scope, params),
+                            Ok(params) => push_parameters(&mut open, &scope, params),
                             Err(why) => {
                                 return Ok(Err(MasterError::System {
                                     file: format!("{}!{source}", package.display()),
@@ -513,15 +540,41 @@ impl SystemStructure {
                     }
                 }
                 b"DefaultExperiment" => {
-                    s.default_experiment =
+                    default_experiment =
                         DefaultExperiment { start_time: number(&e, "startTime")?, stop_time: number(&e, "stopTime")? };
                 }
                 _ => {}
             }
         }
-        if depth_of_system.is_none() {
-            return Err("no <ssd:System> in the system structure description".into());
-        }
-        Ok(Ok(s))
+        let top = top.ok_or("no <ssd:System> in the system structure description")?;
+        let flat = flatten::flatten(top)?;
+        Ok(Ok(SystemStructure {
+            package: package.to_path_buf(),
+            name: flat.name,
+            connectors: flat.connectors,
+            components: flat.components,
+            connections: flat.connections,
+            parameters: flat.parameters,
+            subsystems: flat.subsystems,
+            default_experiment,
+        }))
+    }
+}
+
+/// A connector read in `scope` of the innermost open system.
+fn push_connector(open: &mut [Nested], scope: &Scope, c: Option<Connector>) {
+    let (Some(c), Some(s)) = (c, open.last_mut()) else { return };
+    match scope {
+        Scope::System => s.connectors.push(c),
+        Scope::Component(i) => s.component_mut(*i).connectors.push(c),
+    }
+}
+
+/// Parameter values bound in `scope` of the innermost open system.
+fn push_parameters(open: &mut [Nested], scope: &Scope, params: Vec<Parameter>) {
+    let Some(s) = open.last_mut() else { return };
+    match scope {
+        Scope::System => s.parameters.extend(params),
+        Scope::Component(i) => s.component_mut(*i).parameters.extend(params),
     }
 }

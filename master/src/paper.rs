@@ -35,7 +35,8 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         stem: "wheel_force",
         title: "Vertical wheel-rail force, first wheelset (paper Fig. 10)",
-        y_label: "vertical force [kN]",
+        quantity: "vertical force",
+        display_unit: "kN",
         unit: "N",
         scale: 1e-3,
         series: &[
@@ -46,7 +47,8 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         stem: "slab_acceleration",
         title: "Vertical acceleration of the track slab at Position A (paper Fig. 12)",
-        y_label: "acceleration [m/s²]",
+        quantity: "acceleration",
+        display_unit: "m/s²",
         unit: "m/s2",
         scale: 1.0,
         series: &[Series {
@@ -58,7 +60,8 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         stem: "plate_pressure",
         title: "Plate-subgrade contact pressure at Position B (paper Fig. 13)",
-        y_label: "pressure [kPa]",
+        quantity: "pressure",
+        display_unit: "kPa",
         unit: "Pa",
         scale: 1e-3,
         series: &[
@@ -73,7 +76,8 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         stem: "slab_displacement",
         title: "Vertical displacement of the track slab at Position A (paper Fig. 14)",
-        y_label: "displacement [mm]",
+        quantity: "displacement",
+        display_unit: "mm",
         unit: "m",
         scale: 1e3,
         series: &[
@@ -84,7 +88,8 @@ pub const FIGURES: [Figure; 5] = [
     Figure {
         stem: "carbody_acceleration",
         title: "Vertical acceleration of the car body (paper Fig. 15)",
-        y_label: "acceleration [m/s²]",
+        quantity: "acceleration",
+        display_unit: "m/s²",
         unit: "m/s2",
         scale: 1.0,
         series: &[
@@ -129,9 +134,8 @@ fn extra_columns() -> Vec<String> {
 pub fn record_list(structure: &SystemStructure) -> Result<Vec<String>, MasterError> {
     let descriptions = crate::system::descriptions(structure)?;
     let exists = |name: &str| {
-        name.split_once('.').is_some_and(|(component, variable)| {
-            descriptions.iter().any(|(c, d)| c == component && d.variable(variable).is_some())
-        })
+        crate::system::split_component(&descriptions, name)
+            .is_some_and(|(c, variable)| descriptions[c].1.variable(variable).is_some())
     };
     let mut names: Vec<String> = Vec::new();
     let wanted = FIGURES.iter().flat_map(|f| f.series.iter().map(|s| s.column.to_string())).chain(extra_columns());
@@ -160,7 +164,7 @@ pub fn draw_figures(csv: &Path, dir: &Path) -> Result<Vec<(&'static Figure, Draw
 pub fn describe(drawn: &[(&'static Figure, Drawn)]) -> String {
     let mut out = String::new();
     for (f, d) in drawn {
-        let unit = f.y_label.rsplit_once('[').map_or("", |(_, u)| u.trim_end_matches(']'));
+        let unit = f.display_unit;
         out += &format!("{}\n  {}\n  {}\n", f.title, d.files[0].display(), d.files[1].display());
         for e in &d.extremes {
             out += &format!(

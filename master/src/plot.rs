@@ -94,8 +94,10 @@ pub struct Figure {
     pub stem: &'static str,
     /// Caption.
     pub title: &'static str,
-    /// Y-axis text including the display unit.
-    pub y_label: &'static str,
+    /// What the y axis shows, e.g. `vertical force`.
+    pub quantity: &'static str,
+    /// The unit the y axis shows values in (after [`Self::scale`]), e.g. `kN`.
+    pub display_unit: &'static str,
     /// The unit the columns must have in the CSV.
     pub unit: &'static str,
     /// Display value = recorded value × scale.
@@ -251,7 +253,7 @@ fn render<DB: DrawingBackend>(
     chart
         .configure_mesh()
         .x_desc("time [s]")
-        .y_desc(figure.y_label)
+        .y_desc(format!("{} [{}]", figure.quantity, figure.display_unit))
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .draw()
@@ -284,7 +286,8 @@ mod tests {
     const FIGURE: Figure = Figure {
         stem: "force",
         title: "A force",
-        y_label: "force [kN]",
+        quantity: "force",
+        display_unit: "kN",
         unit: "N",
         scale: 1e-3,
         series: &[

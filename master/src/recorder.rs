@@ -30,12 +30,8 @@ impl Recorder {
     /// Append one row and hand it to the operating system: an FMU that crashes the process in its next step (a
     /// segmentation fault in foreign code cannot be caught) leaves every row before it in the file.
     pub fn record(&mut self, time: f64, values: &[f64]) -> Result<(), MasterError> {
-        let row: Vec<String> = std::iter::once(time).chain(values.iter().copied()).map(number).collect();
-        let fail = |e: &dyn std::fmt::Display| MasterError::Output { path: self.path.clone(), why: e.to_string() };
-        self.writer.write_record(&row).map_err(|e| fail(&e))?;
-        self.writer.flush().map_err(|e| fail(&e))?;
-        self.rows += 1;
-        Ok(())
+        let fields: Vec<String> = values.iter().copied().map(number).collect();
+        self.record_fields(time, &fields)
     }
 
     /// [`Self::record`] with the values already written as text (String variables among them).

@@ -114,7 +114,7 @@ impl FmiSlave {
         let fail = |why: String| MasterError::Fmu { path: path.to_path_buf(), why };
         let description = Description::from_fmu(path)?;
         let import: Fmi2Import = crate::import::import(path).map_err(fail)?;
-        let instance = import.instantiate_cs(instance_name, false, true).map_err(|e| {
+        let mut instance = import.instantiate_cs(instance_name, false, true).map_err(|e| {
             let e = e.to_string();
             // A pythonfmu FMU leaves the Python C API to its host (fmi-notes.md).
             let hint = if e.contains("undefined symbol: Py") || e.contains("undefined symbol: _Py") {
@@ -126,7 +126,31 @@ impl FmiSlave {
             };
             fail(format!("fmi2Instantiate failed: {e}{hint}"))
         })?;
+        quiet_ok_messages(&import, &mut instance, instance_name);
         Ok(Self { instance, saved: None, _import: import, description })
+    }
+}
+
+/// The master logs an FMU's messages by status, those with `fmi2OK` at Info. When Info is off (the binary's default
+/// filter is Warn), the FMU's declared categories are switched off except the status ones (`logStatusWarning`,
+/// `logStatusError`, … as FMI 2.0 §2.2.4 recommends) and `logAll` (which some FMUs, pythonfmu's among them, read as
+/// the switch of every category), so that it does not format a message per call — an FMU that logs its calls would
+/// otherwise spend microseconds per call on messages the master drops. Warnings and errors still arrive.
+fn quiet_ok_messages(import: &Fmi2Import, instance: &mut InstanceCS, instance_name: &str) {
+    use fmi::traits::FmiImport;
+    if log::log_enabled!(log::Level::Info) {
+        return;
+    }
+    let declared = import.model_description().log_categories.iter().flat_map(|c| &c.categories);
+    let chatty: Vec<&str> =
+        declared.map(|c| c.name.as_str()).filter(|name| !name.starts_with("logStatus") && *name != "logAll").collect();
+    if chatty.is_empty() {
+        return;
+    }
+    if let Err(e) = instance.set_debug_logging(false, &chatty) {
+        log::warn!(
+            "{instance_name}: fmi2SetDebugLogging(off) for the categories {chatty:?} failed ({e:?}); they stay on"
+        );
     }
 }
 

@@ -243,6 +243,8 @@ pub struct System {
     /// The components, in the system file's order.
     pub members: Vec<Member>,
     links: Vec<Link>,
+    /// For each component, the indices of the links into it (resolved once; a step visits only its own).
+    links_into: Vec<Vec<usize>>,
     /// Recorded columns.
     columns: Vec<Column>,
     /// Start time [s].
@@ -728,8 +730,12 @@ impl System {
                 members[l.source].extrapolated = true;
             }
         }
+        let links_into = (0..members.len())
+            .map(|c| (0..plan.links.len()).filter(|&i| plan.links[i].target == c).collect())
+            .collect();
         Ok(Self {
             members,
+            links_into,
             links: plan.links,
             columns: plan.columns,
             start_time: s.default_experiment.start_time.unwrap_or(0.0),
@@ -758,7 +764,8 @@ impl System {
     /// Fill component `c`'s linked inputs from the stores and set them.
     pub fn set_inputs(&mut self, c: usize) -> Result<(), CallFailure> {
         let alpha = self.members[c].extrapolation;
-        for l in self.links.iter().filter(|l| l.target == c) {
+        for &i in &self.links_into[c] {
+            let l = &self.links[i];
             let source = &self.members[l.source];
             let mut x = source.outputs.value(l.from);
             if let (Kind::Real, i) = l.from

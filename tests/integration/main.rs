@@ -3,5 +3,6 @@
 #![forbid(unsafe_code)]
 
 mod fmi_import;
+mod integrator_ring;
 mod modal;
 mod system_run;

@@ -404,7 +404,10 @@ rate ≈ {minutes:.1} min (target ≤ 10 min on 2 cores; extrapolated from the m
     out.push_str(
         "\nReproduce: `cargo xtask dist && cargo bench -p vehicle-fmu --bench do_step && cargo bench -p track-fmu --bench do_step && \
 cargo bench -p light-track-fmu --bench do_step && cargo bench -p master --bench coupled_light && \
-cargo bench -p wheel-rail --bench contact && cargo bench -p track-solver --bench explicit && cargo xtask bench-report`.\n",
+cargo bench -p wheel-rail --bench contact && cargo bench -p track-solver --bench explicit && cargo xtask bench-report`.\n\n\
+The master's own cost per macro step and FMU, on rings of trivial FMUs: `docs/master-overhead.md` \
+(`scripts/bench_master_overhead.py`); the master against FMPy on the same system: `docs/master-vs-fmpy.md` \
+(`scripts/bench_fmpy_ratio.py`).\n",
     );
     let path = root.join("docs").join("benchmarks.md");
     std::fs::write(&path, out)?;

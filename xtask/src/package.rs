@@ -38,6 +38,12 @@ pub fn fmus() -> Vec<FmuCrate> {
             model_identifier: "LightTrack",
             render: fmi2_export::model_description::render::<light_track::fmu::LightTrackFmu>,
         },
+        FmuCrate {
+            package: "integrator-fmu",
+            lib_stem: "integrator",
+            model_identifier: "Integrator",
+            render: fmi2_export::model_description::render::<integrator::fmu::IntegratorFmu>,
+        },
     ]
 }
 

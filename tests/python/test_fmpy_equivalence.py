@@ -8,7 +8,6 @@ result of the whole coupled step — and the vehicle's kinematics must agree to 
 bit: the same FMUs see the same inputs in the same order).
 """
 
-import csv
 import pathlib
 import subprocess
 import xml.etree.ElementTree as ET
@@ -18,6 +17,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
+from master_runs import run_fmpy_compatible
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SYSTEM = ROOT / "dist" / "systems" / "model_c_coarse.ssp"
@@ -53,25 +53,15 @@ def bound_parameters():
 
 def test_fmpy_and_the_master_in_fmpy_mode_agree_on_the_wheel_forces(master, tmp_path):
     fmpy = simulate_ssp(str(SYSTEM), stop_time=STOP, step_size=STEP, parameter_set=bound_parameters())
-    output = tmp_path / "master.csv"
-    command = [str(master), "run", str(SYSTEM), "--fmpy-compatible", "--algorithm", "jacobi", "--step", str(STEP),
-               "--stop-time", str(STOP), "--output", str(output)]
-    for c in COLUMNS:
-        command += ["--record", c]
-    run = subprocess.run(command, capture_output=True, text=True)
-    assert run.returncode == 0, run.stdout + run.stderr
-    with open(output) as f:
-        rows = list(csv.reader(f))
-    header = [h.rsplit(" [", 1)[0] for h in rows[0]]
-    values = np.array([[float(x) for x in r] for r in rows[1:]])
-    assert len(values) == len(fmpy) == round(STOP / STEP), (len(values), len(fmpy))
-    assert np.array_equal(values[:, 0], fmpy["time"]), "rows stamped with the same (accumulated) step starts"
+    ours = run_fmpy_compatible(master, SYSTEM, STEP, STOP, COLUMNS, tmp_path / "master.csv")
+    assert len(ours["time"]) == len(fmpy) == round(STOP / STEP), (len(ours["time"]), len(fmpy))
+    assert np.array_equal(ours["time"], fmpy["time"]), "rows stamped with the same (accumulated) step starts"
     for name in COLUMNS:
-        ours, theirs = values[:, header.index(name)], fmpy[name]
-        scale = np.maximum(np.maximum(np.abs(ours), np.abs(theirs)), 1e-300)
-        worst = np.max(np.abs(ours - theirs) / scale)
+        mine, theirs = ours[name], fmpy[name]
+        scale = np.maximum(np.maximum(np.abs(mine), np.abs(theirs)), 1e-300)
+        worst = np.max(np.abs(mine - theirs) / scale)
         assert worst <= 1e-9, f"{name}: largest relative difference {worst:.3e}"
-        assert np.array_equal(ours, theirs), f"{name}: equal to 1e-9 ({worst:.3e}) but not bit for bit"
+        assert np.array_equal(mine, theirs), f"{name}: equal to 1e-9 ({worst:.3e}) but not bit for bit"
     # The coupling acted: the first wheelset's vertical force rose from FMPy's zero start to carry the car.
     fz = fmpy["track.wheelset1.Fz"]
     assert fz[0] == 0.0 and fz[-1] > 1e4, fz

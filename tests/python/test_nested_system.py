@@ -11,7 +11,6 @@ system must give what the flat one gives.
 """
 
 import copy
-import csv
 import pathlib
 import subprocess
 import xml.etree.ElementTree as ET
@@ -21,6 +20,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 from fmpy.ssp.simulation import simulate_ssp
+from master_runs import run_fmpy_compatible
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FLAT = ROOT / "dist" / "systems" / "light_track.ssp"
@@ -105,19 +105,7 @@ def bound_parameters(system):
 
 
 def run_master(master, system, columns, output, *parameters):
-    command = [str(master), "run", str(system), "--fmpy-compatible", "--algorithm", "jacobi", "--step", str(STEP),
-               "--stop-time", str(STOP), "--output", str(output), "-p", "track.rails=0"]
-    for p in parameters:
-        command += ["-p", p]
-    for c in columns:
-        command += ["--record", c]
-    run = subprocess.run(command, capture_output=True, text=True)
-    assert run.returncode == 0, run.stdout + run.stderr
-    with open(output) as f:
-        rows = list(csv.reader(f))
-    header = [h.rsplit(" [", 1)[0] for h in rows[0]]
-    values = np.array([[float(x) for x in r] for r in rows[1:]])
-    return {name: values[:, i] for i, name in enumerate(header)}
+    return run_fmpy_compatible(master, system, STEP, STOP, columns, output, ("track.rails=0",) + parameters)
 
 
 def in_train(name):

@@ -11,8 +11,9 @@ cargo clippy --workspace --all-targets -- -D warnings
 cargo xtask dist
 cargo xtask model-descriptions --check
 cargo test --workspace
-# xtask links both FMU crates, whose exported fmi2* symbols clash under the bench profile's LTO; it has no benches.
-cargo bench --workspace --exclude xtask --no-run
+# The benchmarks compile (in the dev profile the tests already built: the bench profile's LTO build of every crate
+# took more than ten minutes on 2 cores; `cargo bench` builds them optimised). xtask has no benchmarks.
+cargo build --benches --workspace --exclude xtask
 
 venv="${VENV:-.venv}"
 if [ ! -x "$venv/bin/python" ]; then

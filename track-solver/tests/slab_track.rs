@@ -435,6 +435,25 @@ fn bad_track_input_is_refused_with_clear_messages() {
     assert!(e.contains("heave") && e.contains("inside the model"), "{e}");
 }
 
+/// The static solve's factor stage of the memory guard: a limit the model and the assembly fit but the factor does
+/// not is refused by name when the solver is built, before any factorisation; a limit equal to the factor's estimate
+/// is accepted.
+#[test]
+fn a_limit_below_the_factor_memory_is_refused_by_the_solver() {
+    use track_solver::track::statics::StaticSolver;
+    let parameters = TrackParameters { length: 2.0 * 11.34, ..Default::default() };
+    let needed = StaticSolver::new(&SlabTrack::new(&parameters).unwrap()).unwrap().factor_memory();
+    let limited = |limit: f64| {
+        // The model's own estimate (mesh, element data, assembly) is below the factor's: the model is built.
+        SlabTrack::new(&TrackParameters { memory_limit: Some(limit), ..parameters.clone() })
+            .expect("the model stage fits the limit")
+    };
+    let refused = StaticSolver::new(&limited(needed - 1.0)).err().expect("refused").to_string();
+    assert!(refused.contains("static-solve factor memory") && refused.contains("mesh too fine"), "{refused}");
+    assert!(refused.contains(&format!("{}", needed)), "the estimate named: {refused}");
+    assert!(StaticSolver::new(&limited(needed)).is_ok());
+}
+
 /// Gravity as the integrator's steady load gives bitwise the same run as gravity copied into the load vector by the
 /// closure every step (rail-end dashpots, contacts and friction acting, the update in several parallel chunks); a
 /// steady load of the wrong length is refused with its length named.

@@ -89,6 +89,8 @@ pub struct StaticSolver {
     last: std::sync::Mutex<Option<Factored>>,
     /// The plate unit of each contact (isolation pairs, then support nodes).
     unit_of_contact: Vec<usize>,
+    /// The factor's estimated memory [B], checked against the memory limit before any factorisation.
+    factor_memory: f64,
 }
 
 /// A factorisation with the contact status and the stick-spring scales it was made for.
@@ -213,11 +215,8 @@ impl StaticSolver {
         let node_of = |d: usize| if d < ns { d / 3 } else { ns / 3 + (d - ns) / RAIL_DOFS };
         let units = super::units::plate_units(track)?;
         let pattern = SubstructuredPattern::new(n, &indices, &units, node_of, nested_dissection)?;
-        check_memory(
-            "static-solve factor memory [B] (mesh too fine)",
-            (pattern.factor_len() + values.len()) as f64 * 8.0,
-            limit,
-        )?;
+        let factor_memory = (pattern.factor_len() + values.len()) as f64 * 8.0;
+        check_memory("static-solve factor memory [B] (mesh too fine)", factor_memory, limit)?;
         values.truncate(base_len);
         let unit_of = |node: usize| units[3 * node].unwrap_or(0);
         let unit_of_contact = track
@@ -226,7 +225,13 @@ impl StaticSolver {
             .map(|q| unit_of(q.upper))
             .chain(track.support.iter().map(|s| unit_of(s.node)))
             .collect();
-        Ok(Self { dofs: n, pattern, base: values, last: Default::default(), unit_of_contact })
+        Ok(Self { dofs: n, pattern, base: values, last: Default::default(), unit_of_contact, factor_memory })
+    }
+
+    /// The factor's estimated memory [B] (its stored values and the assembled entries), the figure
+    /// [`Self::new`] checks against the memory limit (`TrackParameters::memory_limit`, else the available memory).
+    pub fn factor_memory(&self) -> f64 {
+        self.factor_memory
     }
 
     fn check(&self, t: &SlabTrack, f: &[f64], from: &Equilibrium) -> Result<(), TrackError> {

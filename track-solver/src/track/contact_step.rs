@@ -2,7 +2,7 @@
 //! [`super::contacts`] and by the explicit step's single pass over a plate's contacts ([`SlabTrack::group_step`]):
 //!
 //! - normal penalty of a closed contact (gap g < 0) of stiffness k = k_n·A: force k·g on the upper side's z (−k·g
-//!   on the lower side), normal force −k·g, stored energy ½k·g² ([`penalty`]);
+//!   on the lower side), normal force −k·g, stored energy ½k·g² ([`super::contact_law::penalty`]);
 //! - Coulomb friction by return mapping with the interface's k_t·A and μ ([`SlabTrack::isolation_friction`],
 //!   [`SlabTrack::support_friction`]);
 //! - dashpots of a closed contact: on the isolation layer the relaxation dashpot 2ζ·√(k·m_r); on the subgrade
@@ -16,9 +16,9 @@
 //! forces in the same order as from the three passes (normal, then dashpot; friction); only the energy sums are
 //! grouped differently (compared in `tests/fused_update.rs`).
 
-use super::contacts::ContactGroup;
-use super::forces::{HISTORY, friction};
+use super::contact_law::{HISTORY, friction, penalty};
 use super::model::SlabTrack;
+use super::step_plan::ContactGroup;
 use crate::integrator::HistoryEnergy;
 
 /// What a pass returns: the stored energy of the normal penalty springs [J], the friction springs' stored and
@@ -42,25 +42,6 @@ impl std::ops::Add for ContactStep {
             power: self.power + o.power,
         }
     }
-}
-
-/// A closed contact's normal penalty.
-#[derive(Debug, Clone, Copy)]
-pub(super) struct Penalty {
-    /// Force on the upper side's z, k·g [N] (the lower side gets its opposite).
-    pub(super) force: f64,
-    /// The normal (compressive) force −k·g ≥ 0 [N] that caps the friction.
-    pub(super) normal: f64,
-    /// Stored energy ½k·g² [J].
-    pub(super) energy: f64,
-}
-
-/// The normal penalty of a closed contact of stiffness `k` [N/m] at gap `g` [m] (g < 0 with the actual status; the
-/// static solver's contact modes may hold a contact closed at any gap, and a normal force ≤ 0 then carries no
-/// friction).
-#[inline]
-pub(super) fn penalty(k: f64, g: f64) -> Penalty {
-    Penalty { force: k * g, normal: -k * g, energy: 0.5 * k * g * g }
 }
 
 impl SlabTrack {

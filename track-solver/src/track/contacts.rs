@@ -8,85 +8,10 @@
 //! vector (no atomics, no locks), and the energy sums are added group by group in order: the result does not depend
 //! on the number of threads.
 
-use std::ops::Range;
-
-use super::contact_step::penalty;
-use super::forces::{ContactMode, HISTORY};
-use super::model::{Component, NodePair, SlabTrack, SupportNode};
-use crate::error::TrackError;
+use super::contact_law::{ContactMode, HISTORY, penalty};
+use super::model::SlabTrack;
+use super::step_plan::ContactGroup;
 use crate::integrator::HistoryEnergy;
-
-/// The contacts of one foundation plate.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ContactGroup {
-    /// Its isolation pairs (indices).
-    pub isolation: Range<usize>,
-    /// Its support nodes (indices).
-    pub support: Range<usize>,
-    /// Concrete nodes the pairs' upper sides lie in.
-    pub upper: Range<usize>,
-    /// Concrete nodes the pairs' lower sides and the support nodes lie in.
-    pub lower: Range<usize>,
-}
-
-/// Group the contacts by plate; fails if the mesh order does not give each plate contiguous, disjoint contact and
-/// node ranges with every upper range below every lower range (the mesh builder's order always does).
-pub(crate) fn groups_of(
-    isolation: &[NodePair],
-    support: &[SupportNode],
-    component: &[Component],
-) -> Result<Vec<ContactGroup>, TrackError> {
-    let plate_of = |node: usize| match component.get(node) {
-        Some(Component::Plate(p)) => Some(*p),
-        _ => None,
-    };
-    let bad = |why: String| TrackError::Solver { what: "grouping the interface contacts by plate", why };
-    let mut groups: Vec<ContactGroup> = Vec::new();
-    let span = |r: &mut Option<Range<usize>>, n: usize| {
-        *r = Some(match r.take() {
-            Some(r) => r.start.min(n)..r.end.max(n + 1),
-            None => n..n + 1,
-        })
-    };
-    let mut i = 0;
-    let mut s = 0;
-    while i < isolation.len() || s < support.len() {
-        let plate = isolation
-            .get(i)
-            .map(|q| q.lower)
-            .or(support.get(s).map(|n| n.node))
-            .and_then(plate_of)
-            .ok_or_else(|| bad("a contact whose lower node is not in a plate".into()))?;
-        let (mut upper, mut lower) = (None, None);
-        let (i0, s0) = (i, s);
-        while i < isolation.len() && plate_of(isolation[i].lower) == Some(plate) {
-            span(&mut upper, isolation[i].upper);
-            span(&mut lower, isolation[i].lower);
-            i += 1;
-        }
-        while s < support.len() && plate_of(support[s].node) == Some(plate) {
-            span(&mut lower, support[s].node);
-            s += 1;
-        }
-        let lower = lower.ok_or_else(|| bad(format!("plate {plate} has no contacts")))?;
-        let upper = upper.unwrap_or(lower.start..lower.start);
-        if i == i0 && s == s0 {
-            return Err(bad(format!("plate {plate}'s contacts are not contiguous")));
-        }
-        groups.push(ContactGroup { isolation: i0..i, support: s0..s, upper, lower });
-    }
-    let upper_end = groups.iter().map(|g| g.upper.end).max().unwrap_or(0);
-    for (k, g) in groups.iter().enumerate() {
-        let ordered = |a: &Range<usize>, b: &Range<usize>| a.end <= b.start;
-        if k > 0 && (!ordered(&groups[k - 1].upper, &g.upper) || !ordered(&groups[k - 1].lower, &g.lower)) {
-            return Err(bad(format!("plate group {k}'s nodes overlap or precede the previous group's")));
-        }
-        if g.lower.start < upper_end {
-            return Err(bad(format!("plate group {k}'s lower nodes lie among the slab units' nodes")));
-        }
-    }
-    Ok(groups)
-}
 
 /// A group with its slices of the concrete forces (upper and lower node ranges).
 pub(super) struct GroupForces<'a> {
@@ -192,7 +117,7 @@ impl SlabTrack {
     /// Normal penalty forces of the closed contacts into the concrete forces `f`; returns their stored energy [J].
     pub(crate) fn normal_pass(&self, u: &[f64], f: &mut [[f64; 3]], mode: ContactMode) -> f64 {
         let ni = self.isolation.len();
-        self.each_group(split(&self.contact_groups, f), |mut view| {
+        self.each_group(split(&self.plan.contact_groups, f), |mut view| {
             let mut energy = 0.0;
             for i in view.group.isolation.clone() {
                 let g = self.isolation_gap_of(u, i);
@@ -225,7 +150,7 @@ impl SlabTrack {
         mode: ContactMode,
     ) -> HistoryEnergy {
         let ni = self.isolation.len();
-        let items = group_views(&self.contact_groups, ni, history, f);
+        let items = group_views(&self.plan.contact_groups, ni, history, f);
         let energy = self.each_group(items, |(mut view, iso_h, sub_h)| {
             let (mut stored, mut dissipated) = (0.0, 0.0);
             for (i, h) in view.group.isolation.clone().zip(iso_h.chunks_exact_mut(HISTORY)) {
@@ -259,7 +184,7 @@ impl SlabTrack {
     /// Subgrade dashpots (relative to the ground's rate) and, with relaxation damping, the closed contacts'
     /// dashpots, of velocities `v`, into the concrete forces `f`; returns their power [W].
     pub(crate) fn contact_damping_pass(&self, u: &[f64], v: &[f64], f: &mut [[f64; 3]]) -> f64 {
-        self.each_group(split(&self.contact_groups, f), |mut view| {
+        self.each_group(split(&self.plan.contact_groups, f), |mut view| {
             let mut power = 0.0;
             for i in view.group.support.clone() {
                 if self.support_gap_of(u, i) < 0.0 {
@@ -294,36 +219,5 @@ impl std::ops::Add for Energy {
     type Output = Energy;
     fn add(self, o: Energy) -> Energy {
         Energy(self.0 + o.0, self.1 + o.1)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::track::TrackParameters;
-
-    /// The coarse track's groups cover every contact once, in order, with disjoint node ranges that hold their
-    /// contacts' nodes; a contact list out of plate order is refused.
-    #[test]
-    fn groups_cover_every_contact_with_disjoint_nodes() {
-        let track = SlabTrack::new(&TrackParameters::default()).unwrap();
-        let groups = &track.contact_groups;
-        assert_eq!(groups.len(), track.layout.plates.len(), "one group per plate");
-        assert_eq!(groups.first().unwrap().isolation.start, 0);
-        assert_eq!(groups.last().unwrap().isolation.end, track.isolation.len());
-        assert_eq!(groups.last().unwrap().support.end, track.support.len());
-        for w in groups.windows(2) {
-            assert_eq!(w[0].isolation.end, w[1].isolation.start);
-            assert_eq!(w[0].support.end, w[1].support.start);
-            assert!(w[0].upper.end <= w[1].upper.start && w[0].lower.end <= w[1].lower.start);
-        }
-        for g in groups {
-            assert!(g.isolation.clone().all(|i| g.upper.contains(&track.isolation[i].upper) && g.lower.contains(&track.isolation[i].lower)));
-            assert!(g.support.clone().all(|i| g.lower.contains(&track.support[i].node)));
-        }
-        let mut shuffled = track.support.clone();
-        shuffled.swap(0, track.support.len() - 1);
-        let refused = groups_of(&track.isolation, &shuffled, &track.component);
-        assert!(matches!(refused, Err(TrackError::Solver { .. })), "{refused:?}");
     }
 }

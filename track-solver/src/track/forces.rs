@@ -20,34 +20,10 @@
 //! - Optional relaxation damping: mass-proportional α·m·u̇ and, on closed interface springs, dashpots 2ζ·√(k·m_r)
 //!   (m_r the pair's reduced mass; on the subgrade relative to the ground's rate).
 
+use super::contact_law::{ContactMode, HISTORY};
 use super::model::SlabTrack;
 use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices};
 use crate::rail::RAIL_DOFS;
-
-/// History variables per contact.
-pub(crate) const HISTORY: usize = 4;
-
-/// Which contacts act.
-#[derive(Debug, Clone, Copy)]
-pub(crate) enum ContactMode<'a> {
-    /// By their gaps (compression only).
-    Actual,
-    /// Every contact closed (the linearised operator).
-    AllClosed,
-    /// As given (isolation pairs, then support nodes), bilateral where closed — the static solver's inner problem.
-    Frozen(&'a [bool]),
-}
-
-impl ContactMode<'_> {
-    #[inline]
-    pub(crate) fn acts(&self, contact: usize, gap: f64) -> bool {
-        match self {
-            ContactMode::Actual => gap < 0.0,
-            ContactMode::AllClosed => true,
-            ContactMode::Frozen(closed) => closed[contact],
-        }
-    }
-}
 
 impl SlabTrack {
     fn fastener_stiffness(&self) -> [f64; 4] {
@@ -171,37 +147,6 @@ impl SlabTrack {
             None => ma,
         }
     }
-}
-
-/// Return mapping of one contact: `normal` the normal force (≤ 0: open), `s` the tangential relative displacement,
-/// `k` the tangential stiffness, `mu` the friction coefficient; updates `h` and returns (force, stored, dissipated).
-#[inline]
-pub(crate) fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64) -> ([f64; 2], f64, f64) {
-    let old = [h[0], h[1]];
-    let step = [s[0] - h[2], s[1] - h[3]];
-    let trial = [old[0] + k * step[0], old[1] + k * step[1]];
-    h[2] = s[0];
-    h[3] = s[1];
-    let force = if normal <= 0.0 {
-        [0.0; 2]
-    } else {
-        let size = (trial[0] * trial[0] + trial[1] * trial[1]).sqrt();
-        let cap = mu * normal;
-        if size > cap {
-            let scale = cap / size;
-            [trial[0] * scale, trial[1] * scale]
-        } else {
-            trial
-        }
-    };
-    h[0] = force[0];
-    h[1] = force[1];
-    let compliance = 0.5 / k;
-    let energy = |f: [f64; 2]| (f[0] * f[0] + f[1] * f[1]) * compliance;
-    // Work of the mean force over the step less the change of the stored energy: the slip work, and the stored
-    // energy released when a falling normal force shrinks the cone or the contact opens.
-    let work = 0.5 * ((old[0] + force[0]) * step[0] + (old[1] + force[1]) * step[1]);
-    (force, energy(force), work - (energy(force) - energy(old)))
 }
 
 impl Structure for SlabTrack {
@@ -343,28 +288,5 @@ impl SlabTrack {
             power += roll * v[rn + 3];
         }
         power
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The return mapping sticks inside the cone (no dissipation), slides on it with the dissipation of the slip, and
-    /// releases an open contact, dissipating what its spring stored.
-    #[test]
-    fn friction_sticks_slides_and_releases() {
-        let mut h = [0.0; 4];
-        let (f, stored, d) = friction(&mut h, 100.0, [1e-3, 0.0], 1e4, 0.5);
-        assert_eq!((f, d), ([10.0, 0.0], 0.0));
-        assert!((stored - 10.0 * 10.0 / 2e4).abs() < 1e-15);
-        let (f, _, d) = friction(&mut h, 100.0, [1e-2, 0.0], 1e4, 0.5);
-        assert!((f[0] - 50.0).abs() < 1e-12 && f[1] == 0.0, "{f:?}");
-        // mean force (10 + 50)/2 over 9e-3 less the stored change (50² − 10²)/2e4
-        assert!((d - (30.0 * 9e-3 - (2500.0 - 100.0) / 2e4)).abs() < 1e-12, "{d}");
-        let (f, stored, d) = friction(&mut h, -1.0, [1e-2, 0.0], 1e4, 0.5);
-        assert_eq!((f, stored), ([0.0; 2], 0.0));
-        assert!((d - 2500.0 / 2e4).abs() < 1e-12, "opening releases the stored energy: {d}");
-        assert_eq!(h[..2], [0.0, 0.0]);
     }
 }

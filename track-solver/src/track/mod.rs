@@ -4,7 +4,9 @@
 //!
 //! - [`params`]: the parameters, defaults with sources, validation;
 //! - [`layout`]: where the components sit and the grids;
-//! - [`model`]: the assembled model and its links;
+//! - [`model`]: the assembled model; [`links`]: its links between nodes;
+//! - [`contact_law`]: the interfaces' per-contact laws (penalty, friction and its history), apart from any track;
+//! - [`step_plan`]: how the explicit step shares out its work (contact groups, plate units, block order);
 //! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping);
 //! - [`contacts`]: the interface passes, plate by plate in parallel (`contact_step`: the per-contact laws, and all
 //!   three in one pass for the explicit step; `unit_step`: that pass and the concrete in one parallel region);
@@ -14,10 +16,12 @@
 //! - [`run`]: the one public way to run a track — an immutable model, a saved state and a workspace apart, advanced
 //!   over communication intervals.
 
+pub mod contact_law;
 mod contact_step;
 pub mod contacts;
 pub mod forces;
 pub mod layout;
+pub mod links;
 mod low_rank;
 pub mod model;
 pub mod paper_probes;
@@ -27,6 +31,7 @@ pub mod preload;
 pub mod probes;
 pub mod run;
 pub mod statics;
+pub mod step_plan;
 mod unit_step;
 mod unit_team;
 mod units;

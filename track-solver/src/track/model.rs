@@ -7,63 +7,14 @@
 //! surface elevation under it).
 
 use super::layout::Layout;
+pub use super::links::{Component, CushionLink, FastenerLink, NodePair, SupportNode};
 use super::params::TrackParameters;
+use super::step_plan::StepPlan;
 use crate::element::hex8::Stabilisation;
 use crate::error::TrackError;
 use crate::mesh::Mesh;
 use crate::rail::{RAIL_DOFS, Rail};
 use crate::solid::Solid;
-
-/// A fastener link.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FastenerLink {
-    /// Rail (0: y = +b, 1: y = −b).
-    pub rail: usize,
-    /// Rail node.
-    pub rail_node: usize,
-    /// Slab-top node.
-    pub slab_node: usize,
-}
-
-/// Two concrete nodes facing each other across an interface (upper above lower), with the tributary area.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct NodePair {
-    /// Upper node (SCC bottom).
-    pub upper: usize,
-    /// Lower node (plate top).
-    pub lower: usize,
-    /// Tributary area [m²].
-    pub area: f64,
-}
-
-/// A groove cushion spring between an SCC-bottom and a plate-top node.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CushionLink {
-    /// Upper node (SCC bottom).
-    pub upper: usize,
-    /// Lower node (plate top).
-    pub lower: usize,
-    /// Stiffness, longitudinal and lateral each [N/m].
-    pub stiffness: f64,
-}
-
-/// A plate-bottom node on the subgrade.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SupportNode {
-    /// Node.
-    pub node: usize,
-    /// Tributary area [m²].
-    pub area: f64,
-}
-
-/// Which component a concrete node belongs to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Component {
-    /// Slab unit `k` (slab and its SCC layer).
-    Slab(usize),
-    /// Foundation plate `j`.
-    Plate(usize),
-}
 
 /// The slab track.
 #[derive(Debug, Clone)]
@@ -98,12 +49,8 @@ pub struct SlabTrack {
     /// Rate of the subgrade surface per support node [m/s] (empty: at rest), while a heave is ramped.
     pub surface_rate: Vec<f64>,
     pub(crate) masses: Vec<f64>,
-    /// The contacts grouped by plate for the parallel interface passes ([`super::contacts`]).
-    pub(crate) contact_groups: Vec<super::contacts::ContactGroup>,
-    /// The plate units of the explicit step's parallel region ([`super::unit_step`]).
-    pub(crate) plate_units: Vec<super::unit_step::PlateUnit>,
-    /// The order in which the region's threads claim the units' blocks ([`super::unit_team::block_order`]).
-    pub(crate) block_order: Vec<(usize, usize)>,
+    /// How the explicit step and the interface passes share the work out ([`StepPlan`]), formed once from the links.
+    pub(crate) plan: StepPlan,
 }
 
 /// Bytes the model needs per element and per node (measured layout: connectivity and shape index per element;
@@ -297,9 +244,7 @@ impl SlabTrack {
             masses.extend(rail.masses());
         }
         let (nisolation, nsupport) = (isolation.len(), support.len());
-        let contact_groups = super::contacts::groups_of(&isolation, &support, &component)?;
-        let plate_units = super::unit_step::units_of(&solid.blocks, &contact_groups)?;
-        let block_order = super::unit_team::block_order(&plate_units, &solid.blocks);
+        let plan = StepPlan::new(&isolation, &support, &component, &solid.blocks)?;
         Ok(Self {
             parameters: p.clone(),
             layout,
@@ -316,9 +261,7 @@ impl SlabTrack {
             contact_damping: 0.0,
             surface_rate: Vec::new(),
             masses,
-            contact_groups,
-            plate_units,
-            block_order,
+            plan,
         })
     }
 

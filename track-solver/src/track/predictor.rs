@@ -18,8 +18,9 @@
 //! equilibrium iterations instead of 160, 9 factorisations instead of 33; the implicit profiles moved by at most
 //! 3.4e-11 m (rail), 0.19 Pa (plate stress) and 6.4e-11 m (gap). The prediction took 3.9 s, run beside the fine
 //! solver's symbolic analysis ([`super::preload::implicit_with`]).
-
-use wheel_rail::heave::HeaveShape;
+//!
+//! This module forms the coarse track and maps its status to the fine contacts; the preload's load path itself is
+//! the caller's (it is [`super::preload`]'s own), handed in as a function.
 
 use super::model::SlabTrack;
 use super::params::MeshDensity;
@@ -57,29 +58,29 @@ pub(super) struct CoarseTrack {
 }
 
 impl CoarseTrack {
-    /// `track`'s parameters meshed with `mesh`, under `heave`.
-    pub(super) fn new(track: &SlabTrack, heave: &dyn HeaveShape, mesh: &MeshDensity) -> Result<Self, TrackError> {
+    /// `track`'s parameters meshed with `mesh`; `target_of` gives the heave's elevations at a track's support nodes.
+    pub(super) fn new(
+        track: &SlabTrack,
+        mesh: &MeshDensity,
+        target_of: impl FnOnce(&SlabTrack) -> Vec<f64>,
+    ) -> Result<Self, TrackError> {
         let mut parameters = track.parameters.clone();
         parameters.mesh = *mesh;
         let coarse = SlabTrack::new(&parameters).map_err(why)?;
-        let target = super::preload::heave_elevations(&coarse, heave);
+        let target = target_of(&coarse);
         Ok(Self { track: coarse, target })
     }
 
-    /// The contact status of this track at the end of each load step of the implicit preload (gravity, then
-    /// `increments` heave increments, as [`super::preload::implicit_with`] loads), each mapped to the contacts of
-    /// `fine` (nearest of the same kind).
+    /// The contact status of this track at the end of each load step of `load_path` (the implicit preload's path
+    /// run on it to the heave's elevations: gravity, then the heave increments, as [`super::preload::implicit_with`] loads), each mapped to
+    /// the contacts of `fine` (nearest of the same kind).
     pub(super) fn predicted_status(
         mut self,
         fine: &SlabTrack,
-        increments: usize,
-        tolerance: f64,
+        load_path: impl FnOnce(&mut SlabTrack, &[f64]) -> Result<Vec<Vec<bool>>, TrackError>,
     ) -> Result<Vec<Vec<bool>>, TrackError> {
         let started = std::time::Instant::now();
-        let solver = super::statics::StaticSolver::new(&self.track).map_err(why)?;
-        let (_, _, status) =
-            super::preload::heave_path(&mut self.track, &solver, &self.target, increments, tolerance, &[])
-                .map_err(why)?;
+        let status = load_path(&mut self.track, &self.target).map_err(why)?;
         let nearest = nearest_contacts(&self.track, fine);
         if log::log_enabled!(log::Level::Debug) {
             let contacts = self.track.isolation.len() + self.track.support.len();

@@ -19,7 +19,7 @@
 use wheel_rail::heave::HeaveShape;
 
 use super::model::{Component, SlabTrack};
-use super::predictor::StatusPredictor;
+use super::predictor::{CoarseTrack, StatusPredictor};
 use super::statics::{Equilibrium, StaticSolver};
 use crate::error::TrackError;
 use crate::integrator::{Checks, ExplicitState, Structure};
@@ -125,10 +125,17 @@ pub fn implicit_with(
     // The prediction (a coarse track's whole preload) and the fine solver's analysis are independent: run together.
     let coarse = match predictor {
         StatusPredictor::Previous => None,
-        StatusPredictor::Coarse(mesh) => Some(super::predictor::CoarseTrack::new(track, heave, &mesh)?),
+        StatusPredictor::Coarse(mesh) => {
+            Some(CoarseTrack::new(track, &mesh, |coarse| heave_elevations(coarse, heave))?)
+        }
+    };
+    // The same path on the coarse track, its status at the end of every load step.
+    let coarse_path = |coarse: &mut SlabTrack, target: &[f64]| {
+        let solver = StaticSolver::new(coarse)?;
+        heave_path(coarse, &solver, target, increments, tolerance, &[]).map(|(_, _, status)| status)
     };
     let (predicted, solver) = rayon::join(
-        || coarse.map_or(Ok(Vec::new()), |c| c.predicted_status(track, increments, tolerance)),
+        || coarse.map_or(Ok(Vec::new()), |c| c.predicted_status(track, coarse_path)),
         || StaticSolver::new(track),
     );
     let target = heave_elevations(track, heave);

@@ -42,8 +42,7 @@
 
 use faer::sparse::Pair;
 
-use super::forces::ContactMode;
-use super::forces::HISTORY;
+use super::contact_law::{ContactMode, HISTORY};
 use super::low_rank::{LowRankUpdate, SpringChange};
 use super::model::SlabTrack;
 use crate::error::TrackError;

@@ -25,23 +25,18 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use super::contact_step::ContactStep;
 use super::model::SlabTrack;
-use super::unit_step::{BlockResult, BlockWork, PlateUnit, UnitWork};
-use crate::integrator::NodeUpdate;
-use crate::solid::Block;
+use super::step_plan::PlateUnit;
+use crate::element::hex8::InternalEnergy;
+use crate::integrator::{NodeUpdate, UpdateSlices, UpdateSums};
 
-/// The block tasks of the region in the order they are claimed: (unit, position among the unit's blocks — its slab
-/// units' blocks, then its plate's), largest block first, ties in unit and block order so the order is fixed.
-/// Formed once with the track ([`SlabTrack::block_order`]).
-pub(crate) fn block_order(units: &[PlateUnit], blocks: &[Block]) -> Vec<(usize, usize)> {
-    let mut order: Vec<(usize, usize, usize)> = Vec::new();
-    for (k, unit) in units.iter().enumerate() {
-        for (j, b) in unit.upper_blocks.clone().chain([unit.lower_block]).enumerate() {
-            order.push((k, j, blocks[b].elements.len()));
-        }
-    }
-    order.sort_by_key(|&(k, j, elements)| (std::cmp::Reverse(elements), k, j));
-    order.into_iter().map(|(k, j, _)| (k, j)).collect()
-}
+/// A unit's work: the unit, its slab nodes' and plate nodes' update slices, its contacts' friction histories.
+pub(super) type UnitWork<'s, 'a> = (&'s PlateUnit, UpdateSlices<'a>, UpdateSlices<'a>, (&'a mut [f64], &'a mut [f64]));
+
+/// A block's result: its stored energies and its update's sums.
+pub(super) type BlockResult = (InternalEnergy, UpdateSums);
+
+/// A block's update slices, with its index.
+pub(super) type BlockWork<'a> = (usize, UpdateSlices<'a>);
 
 /// What a unit's slot holds as the region goes on.
 #[allow(clippy::large_enum_variant)] // one slot per unit and step; boxing the work would allocate each
@@ -96,7 +91,7 @@ impl<'t, 's, 'a> UnitTeam<'t, 's, 'a> {
             contacts: work.iter().map(|_| Mutex::new(ContactStep::default())).collect(),
             slots: work.into_iter().map(|w| Mutex::new(Slot::Unit(w))).collect(),
             blocks: (0..track.solid.blocks.len()).map(|_| Mutex::new(BlockResult::default())).collect(),
-            order: &track.block_order,
+            order: &track.plan.block_order,
             next: AtomicUsize::new(0),
             contacts_done: AtomicUsize::new(0),
             finished: AtomicUsize::new(0),

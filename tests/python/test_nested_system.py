@@ -3,8 +3,9 @@
 The test writes a nested version of the packaged light-track system (`dist/systems/light_track.ssp`): the vehicle
 moves into a subsystem `train` whose connectors mirror the vehicle's, so every signal between the vehicle and the
 track passes through a system connector on its way, and the parameter bindings name the vehicle by its path
-(`train.vehicle.x0`, here 40 m instead of the flat system's 25 m, which the flat run is given by `-p`). The rails are rigid (`track.rails = 0`): under FMPy's first step every wheelset stands at
-x = 0, which Winkler rails refuse (docs/fmpy-conventions.md). FMPy validates the file against the SSP 1.0 schema, traces each connection back through the
+(`train.vehicle.x0`, here 40 m instead of the flat system's 25 m, which the flat run is given by `-p`). The rails are
+the system's Winkler rails: under FMPy's first step every wheelset stands at x = 0, where the four wheelsets ride on
+one rail point (docs/fmpy-conventions.md). FMPy validates the file against the SSP 1.0 schema, traces each connection back through the
 subsystem's connectors and names results by connector path; the master flattens the tree the same way
 (`master/src/ssp/flatten.rs`). With `--fmpy-compatible` both must give FMPy's numbers bit for bit, and the nested
 system must give what the flat one gives.
@@ -72,9 +73,6 @@ def nest(ssd: bytes) -> bytes:
     for p in system.iter("{%s}Parameter" % NS["ssv"]):
         if p.get("name").startswith("vehicle."):
             p.set("name", "train." + p.get("name"))
-        if p.get("name") == "track.rails":
-            (value,) = list(p)
-            value.set("value", "0")
         if p.get("name") == "train.vehicle.x0":
             (value,) = list(p)
             value.set("value", str(X0))
@@ -105,7 +103,7 @@ def bound_parameters(system):
 
 
 def run_master(master, system, columns, output, *parameters):
-    return run_fmpy_compatible(master, system, STEP, STOP, columns, output, ("track.rails=0",) + parameters)
+    return run_fmpy_compatible(master, system, STEP, STOP, columns, output, parameters)
 
 
 def in_train(name):
@@ -123,7 +121,7 @@ def test_the_nested_system_passes_fmpys_schema_check_and_the_masters(master, nes
 def test_fmpy_and_the_master_agree_on_the_nested_system_and_it_equals_the_flat_one(master, nested, tmp_path):
     parameters = bound_parameters(nested)
     assert {"train.vehicle.speed", "train.vehicle.x0", "track.rails"} <= {p.name for p in parameters.parameters}
-    assert next(p.value for p in parameters.parameters if p.name == "track.rails") == 0
+    assert next(p.value for p in parameters.parameters if p.name == "track.rails") == 1, "Winkler rails"
     fmpy = simulate_ssp(str(nested), stop_time=STOP, step_size=STEP, parameter_set=parameters)
     ours = run_master(master, nested, [in_train(c) for c in COLUMNS], tmp_path / "nested.csv")
     flat = run_master(master, FLAT, COLUMNS, tmp_path / "flat.csv", f"vehicle.x0={X0}")
@@ -134,10 +132,10 @@ def test_fmpy_and_the_master_agree_on_the_nested_system_and_it_equals_the_flat_o
         nested_name = in_train(name)
         assert np.array_equal(ours[nested_name], fmpy[nested_name]), f"{nested_name}: the master differs from FMPy"
         assert np.array_equal(ours[nested_name], flat[name]), f"{nested_name}: the nested run differs from the flat one"
-    # The coupling acted through the subsystem's connectors: from FMPy's zero start the wheel meets the rigid rail
-    # and the force rises to tens of kilonewtons.
+    # The coupling acted through the subsystem's connectors: from FMPy's zero start (the wheelsets on one rail point)
+    # the wheel meets the Winkler rail and the force rises to tens of kilonewtons.
     fz = fmpy["track.wheelset1.Fz"]
-    assert fz[0] == 0.0 and fz.max() > 1e4, fz
+    assert fz[0] == 0.0 and fz.max() > 1e4 and np.all(np.isfinite(fz)), fz
     # The bindings reached the vehicle through its path: from the second step on it is at the bound position.
     x = ours["train.vehicle.wheelset1.x"]
     assert X0 < x[1] < X0 + 0.1, x[:3]

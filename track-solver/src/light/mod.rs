@@ -6,7 +6,8 @@
 //! Unknowns: none on rigid rails; on Winkler rails the vertical deflection w and its rate under each wheel, rail r of
 //! wheelset s at index r·S + s (S wheelsets), moving with the wheels. The stiffness between a rail's wheels is
 //! computed for their positions at the start of each communication interval (they move together, so it holds over
-//! it). [`LightTrack::advance`] covers an interval h in n equal substeps on the communication clock of
+//! it). Wheels that (nearly) coincide ride on one rail point ([`winkler::RailPoints`]): the point takes the sum of
+//! their loads and carries the unknowns of its first wheel, which the others copy after every substep. [`LightTrack::advance`] covers an interval h in n equal substeps on the communication clock of
 //! [`crate::clock`] (the same rule as the FE track: n the smallest count with h/n ≤ the largest substep), by the
 //! central difference (leapfrog) u̇_{n+½} = u̇_{n−½} + Δt·M⁻¹(f_n − K·(u_n + (c/k)·u̇_{n−½})), u_{n+1} = u_n + Δt·u̇_{n+½};
 //! the load closure sees the time and (u_n, u̇_{n−½}) at every substep, as on the FE track.
@@ -21,7 +22,7 @@ use crate::error::TrackError;
 use crate::integrator::Moment;
 use crate::rail::{RailLoad, RailPoint};
 use crate::wheels::rails::{Rails, WheelId};
-pub use winkler::WinklerRail;
+pub use winkler::{RailPoints, WinklerRail};
 
 /// The rails of a light track.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -53,8 +54,9 @@ pub struct LightState {
 /// The vectors a call reuses; never saved.
 #[derive(Debug, Clone, Default)]
 pub struct LightWorkspace {
-    stiffness: Vec<f64>,
+    points: RailPoints,
     force: Vec<f64>,
+    point_force: Vec<f64>,
 }
 
 impl LightTrack {
@@ -134,7 +136,7 @@ impl LightTrack {
         let winkler = match &self.rails {
             LightRails::Rigid => None,
             LightRails::Winkler(w) => {
-                work.stiffness = w.stiffness_at(positions)?;
+                work.points = w.points_at(positions)?;
                 Some((w.point_mass(), w.damping / w.stiffness))
             }
         };
@@ -145,17 +147,31 @@ impl LightTrack {
             let m = Moment { time, displacement: &state.displacement, velocity: &state.velocity };
             loads(&m, &mut work.force);
             if let Some((mass, ratio)) = winkler {
-                let (u, v, k) = (&mut state.displacement, &mut state.velocity, &work.stiffness);
+                let (u, v, points) = (&mut state.displacement, &mut state.velocity, &work.points);
+                let (k, first) = (&points.stiffness, &points.first_wheel);
+                let c = first.len();
                 for rail in 0..2 {
                     let o = rail * s;
-                    for a in 0..s {
-                        let elastic: f64 = (0..s).map(|b| k[a * s + b] * (u[o + b] + ratio * v[o + b])).sum();
-                        work.force[o + a] -= elastic;
+                    // Each point's load: its wheels' loads, in wheel order.
+                    work.point_force.clear();
+                    work.point_force.resize(c, 0.0);
+                    for (w, &p) in points.point_of.iter().enumerate() {
+                        work.point_force[p] += work.force[o + w];
                     }
-                }
-                for d in 0..n {
-                    v[d] += i.dt * work.force[d] / mass;
-                    u[d] += i.dt * v[d];
+                    for a in 0..c {
+                        let elastic: f64 =
+                            (0..c).map(|b| k[a * c + b] * (u[o + first[b]] + ratio * v[o + first[b]])).sum();
+                        work.point_force[a] -= elastic;
+                    }
+                    for (p, &w) in first.iter().enumerate() {
+                        v[o + w] += i.dt * work.point_force[p] / mass;
+                        u[o + w] += i.dt * v[o + w];
+                    }
+                    for (w, &p) in points.point_of.iter().enumerate() {
+                        let (uf, vf) = (u[o + first[p]], v[o + first[p]]);
+                        u[o + w] = uf;
+                        v[o + w] = vf;
+                    }
                 }
                 if let Some(d) = (0..n).find(|&d| !u[d].is_finite()) {
                     return Err(TrackError::InvalidParameter {

@@ -14,8 +14,27 @@
 //! the rail's mass per length: waves below it do not travel) and the damping ratio c/(2√(kρA)) of the foundation.
 //! Above the cut-on frequency the real rail radiates waves this model does not carry; it is the light track, not
 //! the FE one. Lateral: the rails are rigid.
+//!
+//! Wheels closer than [`SHARED_POINT`]/β share one rail point (F is singular for coincident wheels, and near them
+//! K grows as 1/(βΔx)²): η(u) = 1 − u² + O(u³), so two loads that close deflect the rail under each other within
+//! 0.25% of the deflection under themselves. A master that steps every FMU before it connects any (FMPy's
+//! `simulate_ssp`) gives the track all wheelsets at x = 0 in its first step; they then ride on one point.
 
 use crate::error::TrackError;
+
+/// Wheels closer than this many 1/β share one rail point (module documentation).
+pub const SHARED_POINT: f64 = 0.05;
+
+/// The rail points under a rail's wheels: the point each wheel rides on, and the stiffness between the points.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RailPoints {
+    /// The point of each wheel; points are numbered in the order of their first wheel.
+    pub point_of: Vec<usize>,
+    /// The first wheel of each point (whose unknowns carry the point's).
+    pub first_wheel: Vec<usize>,
+    /// The stiffness K = F⁻¹ between the points [N/m] (row-major, points × points).
+    pub stiffness: Vec<f64>,
+}
 
 /// A rail on a Winkler foundation (per rail).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -92,6 +111,33 @@ impl WinklerRail {
         Ok((0..n * n).map(|e| 0.5 * (k[(e / n, e % n)] + k[(e % n, e / n)])).collect())
     }
 
+    /// The rail points under wheels at `x` [m] (module documentation: wheels closer than [`SHARED_POINT`]/β share
+    /// one) and the stiffness between them. Distinct wheels each get their own point, in order, and then the
+    /// stiffness is [`Self::stiffness_at`]'s to the last bit.
+    pub fn points_at(&self, x: &[f64]) -> Result<RailPoints, TrackError> {
+        let close = SHARED_POINT / self.beta();
+        let mut points = RailPoints::default();
+        for (i, &xi) in x.iter().enumerate() {
+            if !xi.is_finite() {
+                return Err(TrackError::InvalidParameter {
+                    name: "wheel position on a Winkler rail [m]",
+                    value: xi,
+                    range: "finite",
+                });
+            }
+            match points.first_wheel.iter().position(|&w| (x[w] - xi).abs() < close) {
+                Some(p) => points.point_of.push(p),
+                None => {
+                    points.point_of.push(points.first_wheel.len());
+                    points.first_wheel.push(i);
+                }
+            }
+        }
+        let at: Vec<f64> = points.first_wheel.iter().map(|&w| x[w]).collect();
+        points.stiffness = self.stiffness_at(&at)?;
+        Ok(points)
+    }
+
     /// The largest natural frequency of the wheels' points with a contact stiffness `contact` [N/m] at each
     /// [rad/s]: √(λ_max(K + k_c·I)/m), λ_max bounded by the largest row sum of |K| (Gershgorin).
     pub fn highest_frequency(&self, stiffness: &[f64], n: usize, contact: f64) -> f64 {
@@ -115,6 +161,15 @@ mod tests {
         let f = [r.influence(0.0), r.influence(2.5)];
         assert!((k[0] * f[0] + k[1] * f[1] - 1.0).abs() < 1e-12 && (k[0] * f[1] + k[1] * f[0]).abs() < 1e-12);
         assert!(r.stiffness_at(&[1.0, 1.0]).is_err());
+        // Coincident wheels share a point whose stiffness is one wheel's; distinct ones keep the plain stiffness.
+        let shared = r.points_at(&[1.0, 4.0, 1.0]).unwrap();
+        assert_eq!((shared.point_of, shared.first_wheel), (vec![0, 1, 0], vec![0, 1]));
+        assert_eq!(shared.stiffness, r.stiffness_at(&[1.0, 4.0]).unwrap());
+        let apart = r.points_at(&[0.0, 2.5]).unwrap();
+        assert_eq!((apart.point_of, apart.stiffness), (vec![0, 1], r.stiffness_at(&[0.0, 2.5]).unwrap()));
+        let near = 0.99 * SHARED_POINT / r.beta();
+        assert_eq!(r.points_at(&[0.0, near]).unwrap().first_wheel, vec![0]);
+        assert!(r.points_at(&[0.0, f64::NAN]).is_err());
         assert!(WinklerRail { stiffness: -1.0, ..r }.validate().is_err());
     }
 }

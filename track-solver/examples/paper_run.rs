@@ -116,7 +116,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, controls.safety * stable_step(&track))?;
         state.steady_load = track.gravity_loads();
         state.history.clone_from(&b.history);
-        let (steps, ratios) = preload::settle(&mut track, &mut state, &controls)?;
+        let (steps, ratios) = preload::settle(&track, &mut state, &controls)?;
         (
             state,
             "implicit preload, Model-B voids under the gravity state, settled under gravity".to_string(),

@@ -8,6 +8,8 @@ use track_solver::integrator::{Checks, ExplicitState, HistoryEnergy, StoredEnerg
 use track_solver::material::Elastic;
 use track_solver::mesh::Mesh;
 use track_solver::solid::{CHECKPOINT_ELEMENTS, Solid};
+use track_solver::track::forces::Relaxed;
+use track_solver::track::relaxation::Relaxation;
 use track_solver::track::{SlabTrack, TrackParameters};
 
 /// A structure seen without its own `forces_and_update`: the trait's default sequence runs.
@@ -114,15 +116,19 @@ fn the_fused_solid_update_is_bitwise_the_plain_one() {
 #[test]
 fn the_fused_track_update_is_the_plain_one_to_rounding() {
     // Two plates: two slab-unit blocks and two plate blocks, their contacts, rails and fasteners.
-    let undamped = SlabTrack::new(&TrackParameters { length: 2.0 * 11.34, ..Default::default() }).unwrap();
-    let mut damped = undamped.clone();
-    damped.contact_damping = 0.2;
-    damped.mass_damping = 5.0;
-    for track in [&undamped, &damped] {
-        let gravity = track.gravity_loads();
-        let dt = 0.9 * track_solver::integrator::stable_step(track);
-        let fused = run(track, 50, 4, dt, &gravity);
-        let plain = run(&Unfused(track), 50, 4, dt, &gravity);
+    let track = SlabTrack::new(&TrackParameters { length: 2.0 * 11.34, ..Default::default() }).unwrap();
+    let undamped = Relaxation::default();
+    let damped = Relaxation { contact_damping: 0.2, mass_damping: 5.0, ..Relaxation::default() };
+    let gravity = track.gravity_loads();
+    let dt = 0.9 * track_solver::integrator::stable_step(&track);
+    let alone = run(&track, 50, 4, dt, &gravity);
+    for relaxation in [&undamped, &damped] {
+        let relaxed = Relaxed { track: &track, relaxation };
+        let fused = run(&relaxed, 50, 4, dt, &gravity);
+        let plain = run(&Unfused(&relaxed), 50, 4, dt, &gravity);
+        if relaxation == &undamped {
+            assert_eq!(fused.displacement, alone.displacement, "no relaxation is the track alone");
+        }
         let scale = plain.displacement.iter().fold(0.0f64, |m, u| m.max(u.abs()));
         let worst = fused.displacement.iter().zip(&plain.displacement).fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         assert!(scale > 1e-7, "the track moved ({scale} m)");
@@ -136,7 +142,7 @@ fn the_fused_track_update_is_the_plain_one_to_rounding() {
             ("external work", a.external_work, b.external_work),
             ("dissipated", a.dissipated, b.dissipated),
         ] {
-            assert!(relative(x, y) <= 1e-9, "{what}: {x} fused, {y} plain (contact damping {})", track.contact_damping);
+            assert!(relative(x, y) <= 1e-9, "{what}: {x} fused, {y} plain ({relaxation:?})");
         }
     }
 }

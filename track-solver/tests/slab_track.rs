@@ -235,12 +235,12 @@ fn model_b_settles_to_the_static_equilibrium() {
     let controls = ExplicitControls::default();
     let dt = controls.safety * stable_step(&track);
     let mut bare = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, dt).unwrap();
-    let refused = settle(&mut track, &mut bare, &controls).unwrap_err().to_string();
+    let refused = settle(&track, &mut bare, &controls).unwrap_err().to_string();
     assert!(refused.contains("steady load length"), "{refused}");
     let mut state = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, dt).unwrap();
     state.steady_load.clone_from(&loads);
     state.history.clone_from(&b.history);
-    let (steps, (kinetic, residual)) = settle(&mut track, &mut state, &controls).unwrap();
+    let (steps, (kinetic, residual)) = settle(&track, &mut state, &controls).unwrap();
     assert!(kinetic <= controls.kinetic_tolerance && residual <= controls.residual_tolerance, "{kinetic} {residual}");
     let from = Equilibrium {
         displacement: b.displacement.clone(),

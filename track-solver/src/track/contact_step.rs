@@ -18,6 +18,7 @@
 
 use super::contact_law::{HISTORY, friction, penalty};
 use super::model::SlabTrack;
+use super::relaxation::Relaxation;
 use super::step_plan::ContactGroup;
 use crate::integrator::HistoryEnergy;
 
@@ -75,9 +76,9 @@ impl SlabTrack {
 
     /// The relaxation dashpot 2ζ·√(k·m_r) of closed isolation pair `i` [N·s/m] (zero without relaxation damping).
     #[inline]
-    pub(super) fn isolation_dashpot(&self, i: usize) -> f64 {
+    pub(super) fn isolation_dashpot(&self, r: &Relaxation, i: usize) -> f64 {
         let q = &self.isolation[i];
-        2.0 * self.contact_damping * (self.isolation_stiffness(i) * self.reduced_mass(q.upper, Some(q.lower))).sqrt()
+        2.0 * r.contact_damping * (self.isolation_stiffness(i) * self.reduced_mass(q.upper, Some(q.lower))).sqrt()
     }
 
     /// The dashpot of closed support node `i` at vertical velocity `rate` [m/s]: c·(u̇_z − ż_s) with c = c_s·A
@@ -85,22 +86,23 @@ impl SlabTrack {
     /// (force [N], power [W]): the power is that of the force on the track's node (the ground's side is prescribed
     /// motion).
     #[inline]
-    pub(super) fn support_dashpot(&self, i: usize, rate: f64) -> (f64, f64) {
+    pub(super) fn support_dashpot(&self, r: &Relaxation, i: usize, rate: f64) -> (f64, f64) {
         let s = &self.support[i];
         let mut c = self.parameters.subgrade.damping * s.area;
-        if self.contact_damping > 0.0 {
-            c += 2.0 * self.contact_damping * (self.support_stiffness(i) * self.reduced_mass(s.node, None)).sqrt();
+        if r.contact_damping > 0.0 {
+            c += 2.0 * r.contact_damping * (self.support_stiffness(i) * self.reduced_mass(s.node, None)).sqrt();
         }
-        let ground = self.surface_rate.get(i).copied().unwrap_or(0.0);
+        let ground = r.surface_rate.get(i).copied().unwrap_or(0.0);
         let force = c * (rate - ground);
         (force, force * rate)
     }
 
     /// One explicit step's interface forces of plate group `group` in one pass: its upper nodes' state and forces in
     /// `upper`, its lower nodes' in `lower`, its isolation pairs' and support nodes' friction histories in `iso_h`
-    /// and `sub_h`.
+    /// and `sub_h`, with relaxation `r`.
     pub(crate) fn group_step(
         &self,
+        r: &Relaxation,
         group: &ContactGroup,
         mut upper: Side<'_>,
         mut lower: Side<'_>,
@@ -128,8 +130,8 @@ impl SlabTrack {
             }
             out.friction.stored += e;
             out.friction.dissipated += d;
-            if self.contact_damping > 0.0 && closed {
-                let c = self.isolation_dashpot(i);
+            if r.contact_damping > 0.0 && closed {
+                let c = self.isolation_dashpot(r, i);
                 let rate = upper.v(q.upper, 2) - lower.v(q.lower, 2);
                 upper.add(q.upper, 2, c * rate);
                 lower.add(q.lower, 2, -c * rate);
@@ -153,7 +155,7 @@ impl SlabTrack {
             out.friction.stored += e;
             out.friction.dissipated += lost;
             if closed {
-                let (force, power) = self.support_dashpot(i, lower.v(node, 2));
+                let (force, power) = self.support_dashpot(r, i, lower.v(node, 2));
                 lower.add(node, 2, force);
                 out.power += power;
             }

@@ -10,6 +10,7 @@
 
 use super::contact_law::{ContactMode, HISTORY, penalty};
 use super::model::SlabTrack;
+use super::relaxation::Relaxation;
 use super::step_plan::ContactGroup;
 use crate::integrator::HistoryEnergy;
 
@@ -181,24 +182,24 @@ impl SlabTrack {
         HistoryEnergy { stored: energy.0, dissipated: energy.1 }
     }
 
-    /// Subgrade dashpots (relative to the ground's rate) and, with relaxation damping, the closed contacts'
+    /// Subgrade dashpots (relative to the ground's rate) and, with relaxation damping `r`, the closed contacts'
     /// dashpots, of velocities `v`, into the concrete forces `f`; returns their power [W].
-    pub(crate) fn contact_damping_pass(&self, u: &[f64], v: &[f64], f: &mut [[f64; 3]]) -> f64 {
+    pub(crate) fn contact_damping_pass(&self, r: &Relaxation, u: &[f64], v: &[f64], f: &mut [[f64; 3]]) -> f64 {
         self.each_group(split(&self.plan.contact_groups, f), |mut view| {
             let mut power = 0.0;
             for i in view.group.support.clone() {
                 if self.support_gap_of(u, i) < 0.0 {
                     let node = self.support[i].node;
-                    let (force, p) = self.support_dashpot(i, v[3 * node + 2]);
+                    let (force, p) = self.support_dashpot(r, i, v[3 * node + 2]);
                     view.add_lower(node, 2, force);
                     power += p;
                 }
             }
-            if self.contact_damping > 0.0 {
+            if r.contact_damping > 0.0 {
                 for i in view.group.isolation.clone() {
                     if self.isolation_gap_of(u, i) < 0.0 {
                         let q = &self.isolation[i];
-                        let c = self.isolation_dashpot(i);
+                        let c = self.isolation_dashpot(r, i);
                         let rate = v[3 * q.upper + 2] - v[3 * q.lower + 2];
                         view.add_upper(q.upper, 2, c * rate);
                         view.add_lower(q.lower, 2, -c * rate);

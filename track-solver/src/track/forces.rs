@@ -18,10 +18,12 @@
 //!   integrator ([`crate::integrator::Structure::grounded_dashpots`]), as the rotational ones exceed the explicit
 //!   damping limit.
 //! - Optional relaxation damping: mass-proportional α·m·u̇ and, on closed interface springs, dashpots 2ζ·√(k·m_r)
-//!   (m_r the pair's reduced mass; on the subgrade relative to the ground's rate).
+//!   (m_r the pair's reduced mass; on the subgrade relative to the ground's rate): [`super::relaxation`], run as
+//!   [`Relaxed`].
 
 use super::contact_law::{ContactMode, HISTORY};
 use super::model::SlabTrack;
+use super::relaxation::{self, Relaxation};
 use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices};
 use crate::rail::RAIL_DOFS;
 
@@ -186,35 +188,15 @@ impl Structure for SlabTrack {
         self.solid.parallel
     }
 
-    /// The links' forces and the fasteners' dampers first (they touch few concrete nodes), then the concrete plate
-    /// unit by plate unit (`track::unit_step`): each unit's contacts' normal,
-    /// friction and dashpot forces in one pass (`track::contact_step`), then its blocks' element loops with each
-    /// concrete node updated as soon as its element forces are in ([`crate::solid::Solid::add_block_forces_and_update`]),
-    /// then the rails' degrees of freedom.
+    /// [`SlabTrack::step_with`] without relaxation.
     fn forces_and_update(
         &self,
-        mut s: UpdateSlices<'_>,
+        s: UpdateSlices<'_>,
         history: &mut [f64],
         update: &NodeUpdate,
         account: bool,
     ) -> StepForces {
-        let (u, v, f) = s.state_and_forces();
-        let mut links = self.add_links(u, f);
-        let dampers = self.add_fastener_damping(v, f);
-        let (solid, rails) = s.split_at(3 * self.solid.nodes());
-        let (concrete, sums, contacts) = if account {
-            self.concrete_step::<true>(solid, history, update)
-        } else {
-            self.concrete_step::<false>(solid, history, update)
-        };
-        links.contact = contacts.normal;
-        let sums = sums.then(update.apply(rails));
-        let elastic = account.then_some(StoredEnergy {
-            strain: concrete.strain + links.strain,
-            hourglass: concrete.hourglass,
-            contact: links.contact,
-        });
-        StepForces { elastic, friction: contacts.friction, damping_power: contacts.power + dampers, sums }
+        self.step_with(&relaxation::NONE, s, history, update, account)
     }
 
     fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
@@ -249,15 +231,7 @@ impl Structure for SlabTrack {
     }
 
     fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
-        let power = self.add_fastener_damping(v, f);
-        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
-        power + self.contact_damping_pass(u, v, f3)
-    }
-
-    /// The relaxation's mass-proportional damping (the `mass_damping` field), which the integrator applies in its
-    /// node update.
-    fn mass_damping(&self) -> f64 {
-        self.mass_damping
+        self.damping_with(&relaxation::NONE, u, v, f)
     }
 
     fn history_len(&self) -> usize {
@@ -266,6 +240,110 @@ impl Structure for SlabTrack {
 
     fn add_history_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64]) -> HistoryEnergy {
         self.friction_forces(u, history, f, ContactMode::Actual)
+    }
+}
+
+impl SlabTrack {
+    /// The links' forces and the fasteners' dampers first (they touch few concrete nodes), then the concrete plate
+    /// unit by plate unit (`track::unit_step`): each unit's contacts' normal,
+    /// friction and dashpot forces in one pass (`track::contact_step`), then its blocks' element loops with each
+    /// concrete node updated as soon as its element forces are in ([`crate::solid::Solid::add_block_forces_and_update`]),
+    /// then the rails' degrees of freedom; with relaxation `r`.
+    fn step_with(
+        &self,
+        r: &Relaxation,
+        mut s: UpdateSlices<'_>,
+        history: &mut [f64],
+        update: &NodeUpdate,
+        account: bool,
+    ) -> StepForces {
+        let (u, v, f) = s.state_and_forces();
+        let mut links = self.add_links(u, f);
+        let dampers = self.add_fastener_damping(v, f);
+        let (solid, rails) = s.split_at(3 * self.solid.nodes());
+        let (concrete, sums, contacts) = if account {
+            self.concrete_step::<true>(r, solid, history, update)
+        } else {
+            self.concrete_step::<false>(r, solid, history, update)
+        };
+        links.contact = contacts.normal;
+        let sums = sums.then(update.apply(rails));
+        let elastic = account.then_some(StoredEnergy {
+            strain: concrete.strain + links.strain,
+            hourglass: concrete.hourglass,
+            contact: links.contact,
+        });
+        StepForces { elastic, friction: contacts.friction, damping_power: contacts.power + dampers, sums }
+    }
+
+    /// The fasteners' dashpots, the subgrade's and, with relaxation `r`, the closed contacts' of velocities `v` at
+    /// displacements `u` into `f`; returns their power [W].
+    fn damping_with(&self, r: &Relaxation, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
+        let power = self.add_fastener_damping(v, f);
+        let (f3, _) = f[..3 * self.solid.nodes()].as_chunks_mut::<3>();
+        power + self.contact_damping_pass(r, u, v, f3)
+    }
+}
+
+/// A track with relaxation damping ([`super::relaxation`]), run as one structure by the quasi-static runs: the
+/// track's forces with the relaxation's dashpots and mass-proportional damping added.
+#[derive(Debug, Clone, Copy)]
+pub struct Relaxed<'a> {
+    /// The track.
+    pub track: &'a SlabTrack,
+    /// Its relaxation damping.
+    pub relaxation: &'a Relaxation,
+}
+
+impl Structure for Relaxed<'_> {
+    fn dofs(&self) -> usize {
+        self.track.dofs()
+    }
+    fn masses(&self) -> Vec<f64> {
+        self.track.masses()
+    }
+    fn inverse_masses(&self, out: &mut Vec<f64>) {
+        self.track.inverse_masses(out)
+    }
+    fn fixed_dofs(&self) -> Vec<usize> {
+        self.track.fixed_dofs()
+    }
+    fn internal_forces(&self, u: &[f64], f: &mut [f64]) -> StoredEnergy {
+        self.track.internal_forces(u, f)
+    }
+    fn forces(&self, u: &[f64], f: &mut [f64]) {
+        self.track.forces(u, f)
+    }
+    fn parallel(&self) -> bool {
+        self.track.parallel()
+    }
+    fn forces_and_update(
+        &self,
+        s: UpdateSlices<'_>,
+        history: &mut [f64],
+        update: &NodeUpdate,
+        account: bool,
+    ) -> StepForces {
+        self.track.step_with(self.relaxation, s, history, update, account)
+    }
+    fn linearised_forces(&self, u: &[f64], f: &mut [f64]) {
+        self.track.linearised_forces(u, f)
+    }
+    fn grounded_dashpots(&self) -> Vec<(usize, f64)> {
+        self.track.grounded_dashpots()
+    }
+    fn add_damping_forces(&self, u: &[f64], v: &[f64], f: &mut [f64]) -> f64 {
+        self.track.damping_with(self.relaxation, u, v, f)
+    }
+    /// The relaxation's mass-proportional damping, which the integrator applies in its node update.
+    fn mass_damping(&self) -> f64 {
+        self.relaxation.mass_damping
+    }
+    fn history_len(&self) -> usize {
+        self.track.history_len()
+    }
+    fn add_history_forces(&self, u: &[f64], history: &mut [f64], f: &mut [f64]) -> HistoryEnergy {
+        self.track.add_history_forces(u, history, f)
     }
 }
 

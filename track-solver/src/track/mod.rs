@@ -10,6 +10,7 @@
 //! - [`forces`]: the model as a [`crate::integrator::Structure`] (contacts, friction, damping);
 //! - [`contacts`]: the interface passes, plate by plate in parallel (`contact_step`: the per-contact laws, and all
 //!   three in one pass for the explicit step; `unit_step`: that pass and the concrete in one parallel region);
+//! - [`relaxation`]: the relaxation damping of the quasi-static runs, kept apart from the model;
 //! - [`preload`]: the frost-heave preload, explicit and implicit ([`statics`]), with [`predictor`] for fine meshes;
 //! - [`paper_probes`]: Positions A and B sampled at every substep;
 //! - [`variants`]: the paper's no-frost case and Models A, B, C from the preload;
@@ -29,6 +30,7 @@ pub mod params;
 pub mod predictor;
 pub mod preload;
 pub mod probes;
+pub mod relaxation;
 pub mod run;
 pub mod statics;
 pub mod step_plan;

@@ -41,13 +41,6 @@ pub struct SlabTrack {
     pub surface: Vec<f64>,
     /// Initial gap of each isolation pair [m] (zero: in contact; Model-B style imports may set it).
     pub isolation_gap: Vec<f64>,
-    /// Mass-proportional damping rate α [1/s] (0 by default), for relaxation to a static state; the integrator
-    /// applies it in its node update ([`crate::integrator::Structure::mass_damping`]).
-    pub mass_damping: f64,
-    /// Contact damping ratio ζ of the closed interface springs (0 by default), for relaxation.
-    pub contact_damping: f64,
-    /// Rate of the subgrade surface per support node [m/s] (empty: at rest), while a heave is ramped.
-    pub surface_rate: Vec<f64>,
     pub(crate) masses: Vec<f64>,
     /// How the explicit step and the interface passes share the work out ([`StepPlan`]), formed once from the links.
     pub(crate) plan: StepPlan,
@@ -257,9 +250,6 @@ impl SlabTrack {
             support,
             surface: vec![0.0; nsupport],
             isolation_gap: vec![0.0; nisolation],
-            mass_damping: 0.0,
-            contact_damping: 0.0,
-            surface_rate: Vec::new(),
             masses,
             plan,
         })

@@ -18,8 +18,10 @@
 
 use wheel_rail::heave::HeaveShape;
 
+use super::forces::Relaxed;
 use super::model::{Component, SlabTrack};
 use super::predictor::{CoarseTrack, StatusPredictor};
+use super::relaxation::Relaxation;
 use super::statics::{Equilibrium, StaticSolver};
 use crate::error::TrackError;
 use crate::integrator::{Checks, ExplicitState, Structure};
@@ -207,8 +209,8 @@ fn convergence(track: &SlabTrack, state: &ExplicitState, loads: &[f64], scratch:
     (kinetic / (stored.strain + stored.hourglass + stored.contact).abs().max(f64::MIN_POSITIVE), residual / load)
 }
 
-/// The explicit preload (see the module documentation). Leaves the heave on the track's surface and the damping
-/// settings as they were. The returned state carries gravity as its steady load
+/// The explicit preload (see the module documentation), with the controls' relaxation damping
+/// ([`super::relaxation`]). Leaves the heave on the track's surface. The returned state carries gravity as its steady load
 /// ([`ExplicitState::steady_load`]), so a run continued from it adds only its own loads.
 pub fn explicit(
     track: &mut SlabTrack,
@@ -216,9 +218,11 @@ pub fn explicit(
     controls: &ExplicitControls,
 ) -> Result<(ExplicitState, ExplicitReport), TrackError> {
     check_heave(track, heave)?;
-    let (alpha, zeta) = (track.mass_damping, track.contact_damping);
-    track.mass_damping = controls.mass_damping;
-    track.contact_damping = controls.contact_damping;
+    let mut relaxation = Relaxation {
+        mass_damping: controls.mass_damping,
+        contact_damping: controls.contact_damping,
+        surface_rate: Vec::new(),
+    };
     track.set_surface(|_| 0.0);
     let n = track.dofs();
     let dt = controls.safety * crate::integrator::stable_step(&*track);
@@ -244,8 +248,9 @@ pub fn explicit(
                     }
                     // The ground's rate, for the subgrade dashpots, and the damping of the ramp.
                     let rate = if tau < 1.0 { 6.0 * tau * (1.0 - tau) / controls.ramp_time } else { 0.0 };
-                    track.surface_rate = target.iter().map(|z| rate * z).collect();
-                    track.mass_damping = if tau < 1.0 { controls.ramp_mass_damping } else { controls.mass_damping };
+                    relaxation.surface_rate = target.iter().map(|z| rate * z).collect();
+                    relaxation.mass_damping =
+                        if tau < 1.0 { controls.ramp_mass_damping } else { controls.mass_damping };
                 }
                 let weight = if phase == 0 && controls.gravity_ramp_time > 0.0 {
                     let tau = ((taken as f64) * dt / controls.gravity_ramp_time).min(1.0);
@@ -254,7 +259,8 @@ pub fn explicit(
                     1.0
                 };
                 // Gravity is the steady load; while it is ramped the closure takes back the part not yet applied.
-                state.advance(&*track, controls.check_interval, checks, |_, f| {
+                let relaxed = Relaxed { track: &*track, relaxation: &relaxation };
+                state.advance(&relaxed, controls.check_interval, checks, |_, f| {
                     if weight < 1.0 {
                         for (f, l) in f.iter_mut().zip(&loads) {
                             *f = (weight - 1.0) * l;
@@ -287,9 +293,6 @@ pub fn explicit(
         }
         Ok(())
     })();
-    track.mass_damping = alpha;
-    track.contact_damping = zeta;
-    track.surface_rate.clear();
     result?;
     Ok((state, ExplicitReport { dt, steps, kinetic_ratio: ratios.0, residual_ratio: ratios.1 }))
 }
@@ -299,9 +302,9 @@ pub fn explicit(
 /// criteria of the explicit preload (`kinetic_tolerance` and `residual_tolerance`, checked every `check_interval`
 /// steps, at most `max_steps`). For a start that is not in equilibrium before a run: Model-B's state G over the
 /// imported voids ([`super::variants`]), where gravity settles the unsupported plate into them. Returns the steps
-/// taken and the two ratios reached; leaves the damping settings as they were.
+/// taken and the two ratios reached.
 pub fn settle(
-    track: &mut SlabTrack,
+    track: &SlabTrack,
     state: &mut ExplicitState,
     controls: &ExplicitControls,
 ) -> Result<(u64, (f64, f64)), TrackError> {
@@ -313,17 +316,19 @@ pub fn settle(
             range: "the track's number of degrees of freedom (the gravity loads)",
         });
     }
-    let (alpha, zeta) = (track.mass_damping, track.contact_damping);
-    track.mass_damping = controls.mass_damping;
-    track.contact_damping = controls.contact_damping;
+    let relaxation = Relaxation {
+        mass_damping: controls.mass_damping,
+        contact_damping: controls.contact_damping,
+        surface_rate: Vec::new(),
+    };
+    let relaxed = Relaxed { track, relaxation: &relaxation };
     let loads = state.steady_load.clone();
     let checks = Checks { check_interval: controls.check_interval, blow_up_factor: 1e6 };
     let mut scratch = vec![0.0; n];
     let start = state.step;
-    let track_ref: &SlabTrack = track;
-    let result = (|| loop {
-        state.advance(track_ref, controls.check_interval, checks, |_, _| {})?;
-        let ratios = convergence(track_ref, state, &loads, &mut scratch);
+    loop {
+        state.advance(&relaxed, controls.check_interval, checks, |_, _| {})?;
+        let ratios = convergence(track, state, &loads, &mut scratch);
         if ratios.0 <= controls.kinetic_tolerance && ratios.1 <= controls.residual_tolerance {
             return Ok((state.step - start, ratios));
         }
@@ -338,10 +343,7 @@ pub fn settle(
                 ),
             });
         }
-    })();
-    track.mass_damping = alpha;
-    track.contact_damping = zeta;
-    result
+    }
 }
 
 /// Profiles along the track of a (preloaded) state.

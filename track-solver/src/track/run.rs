@@ -238,7 +238,7 @@ impl TrackModel {
                         let mut state = ExplicitState::new(b.displacement.clone(), vec![0.0; n], 0.0, dt)?;
                         state.steady_load = track.gravity_loads();
                         state.history.clone_from(&b.history);
-                        preload::settle(&mut track, &mut state, &settle)?;
+                        preload::settle(&track, &mut state, &settle)?;
                         InitialState { displacement: state.displacement, history: state.history, ..b }
                     }
                 }

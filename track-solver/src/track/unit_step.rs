@@ -20,6 +20,7 @@
 use super::contact_step::{ContactStep, Side};
 use super::contacts::history_views;
 use super::model::SlabTrack;
+use super::relaxation::Relaxation;
 use super::unit_team::{BlockResult, BlockWork, UnitTeam, UnitWork};
 use crate::element::hex8::InternalEnergy;
 use crate::integrator::{NodeUpdate, UpdateSlices, UpdateSums};
@@ -33,6 +34,7 @@ impl SlabTrack {
     /// [`super::unit_team::UnitTeam`]; the results are added in the same orders either way.
     pub(crate) fn concrete_step<const ENERGY: bool>(
         &self,
+        r: &Relaxation,
         s: UpdateSlices<'_>,
         history: &mut [f64],
         update: &NodeUpdate,
@@ -51,12 +53,12 @@ impl SlabTrack {
             .map(|(((unit, up), low), h)| (unit, up, low, h))
             .collect();
         let (per_unit, by_block) = if self.solid.parallel {
-            UnitTeam::new(self, work).run::<ENERGY>(update)
+            UnitTeam::new(self, r, work).run::<ENERGY>(update)
         } else {
             let mut by_block = vec![BlockResult::default(); self.solid.blocks.len()];
             let mut per_unit = Vec::with_capacity(work.len());
             for w in work {
-                let (contacts, blocks) = self.unit_contacts(w);
+                let (contacts, blocks) = self.unit_contacts(r, w);
                 per_unit.push(contacts);
                 for (b, s) in blocks {
                     by_block[b] = self.solid.add_block_forces_and_update::<ENERGY>(b, s, update);
@@ -74,6 +76,7 @@ impl SlabTrack {
     /// step's update), and its blocks' update slices: its slab units' blocks, then its plate's.
     pub(super) fn unit_contacts<'a>(
         &self,
+        r: &Relaxation,
         (unit, mut upper, mut lower, (iso_h, sub_h)): UnitWork<'_, 'a>,
     ) -> (ContactStep, Vec<BlockWork<'a>>) {
         let contacts = {
@@ -81,7 +84,7 @@ impl SlabTrack {
             let up = Side { first: unit.upper_nodes.start, u, v, f };
             let (u, v, f) = lower.state_and_forces();
             let low = Side { first: unit.lower_nodes.start, u, v, f };
-            self.group_step(&self.plan.contact_groups[unit.group], up, low, iso_h, sub_h)
+            self.group_step(r, &self.plan.contact_groups[unit.group], up, low, iso_h, sub_h)
         };
         let mut blocks = Vec::with_capacity(unit.upper_blocks.len() + 1);
         let mut rest = upper;

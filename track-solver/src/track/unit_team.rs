@@ -25,6 +25,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use super::contact_step::ContactStep;
 use super::model::SlabTrack;
+use super::relaxation::Relaxation;
 use super::step_plan::PlateUnit;
 use crate::element::hex8::InternalEnergy;
 use crate::integrator::{NodeUpdate, UpdateSlices, UpdateSums};
@@ -50,6 +51,7 @@ enum Slot<'s, 'a> {
 /// The tasks of one region and what they have produced.
 pub(super) struct UnitTeam<'t, 's, 'a> {
     track: &'t SlabTrack,
+    relaxation: &'t Relaxation,
     slots: Vec<Mutex<Slot<'s, 'a>>>,
     /// Each unit's contact results.
     contacts: Vec<Mutex<ContactStep>>,
@@ -85,9 +87,10 @@ impl Drop for PanicFlag<'_> {
 
 impl<'t, 's, 'a> UnitTeam<'t, 's, 'a> {
     /// The team for the units' `work` (in unit order).
-    pub(super) fn new(track: &'t SlabTrack, work: Vec<UnitWork<'s, 'a>>) -> Self {
+    pub(super) fn new(track: &'t SlabTrack, relaxation: &'t Relaxation, work: Vec<UnitWork<'s, 'a>>) -> Self {
         Self {
             track,
+            relaxation,
             contacts: work.iter().map(|_| Mutex::new(ContactStep::default())).collect(),
             slots: work.into_iter().map(|w| Mutex::new(Slot::Unit(w))).collect(),
             blocks: (0..track.solid.blocks.len()).map(|_| Mutex::new(BlockResult::default())).collect(),
@@ -149,7 +152,7 @@ impl<'t, 's, 'a> UnitTeam<'t, 's, 'a> {
     fn unit_task(&self, k: usize) {
         let taken = std::mem::replace(&mut *self.slots[k].lock().expect("unit slot"), Slot::Blocks(Vec::new()));
         let Slot::Unit(work) = taken else { unreachable!("unit {k}'s contacts claimed twice") };
-        let (contacts, blocks) = self.track.unit_contacts(work);
+        let (contacts, blocks) = self.track.unit_contacts(self.relaxation, work);
         *self.contacts[k].lock().expect("contact results") = contacts;
         *self.slots[k].lock().expect("unit slot") = Slot::Blocks(blocks.into_iter().map(Some).collect());
     }

@@ -8,6 +8,7 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
 use fmi::traits::FmiStatus;
 use std::path::Path;
+use std::rc::Rc;
 
 /// What went wrong in one FMI call: the function and the status.
 #[derive(Debug, Clone, PartialEq)]
@@ -94,27 +95,43 @@ pub trait Slave {
     }
 }
 
-/// An FMI 2.0 co-simulation FMU loaded through the `fmi` crate.
-pub struct FmiSlave {
-    // Field order matters: the instance must be dropped before the import that owns the unpacked files.
-    instance: InstanceCS,
-    /// The one saved FMU state, reused (`fmi2GetFMUstate` overwrites it), freed with the instance.
-    saved: Option<fmi::fmi2::instance::FmuState>,
-    _import: Fmi2Import,
+/// An FMU unpacked and its library loaded once, for any number of instances: a system that uses one FMU for
+/// several components loads one copy of its library, as FMI 2.0 allows unless the FMU declares
+/// `canBeInstantiatedOnlyOncePerProcess` ([`Self::shareable`]).
+#[derive(Clone)]
+pub struct LoadedFmu {
+    import: Rc<Fmi2Import>,
     description: Description,
+    path: std::path::PathBuf,
 }
 
-fn failure(call: &'static str) -> impl Fn(fmi::fmi2::Fmi2Error) -> CallFailure {
-    move |e| CallFailure { call, status: format!("{e:?}"), discard: matches!(e, fmi::fmi2::Fmi2Error::Discard) }
-}
-
-impl FmiSlave {
-    /// Unpack, load and instantiate `path` as `instance_name`.
-    pub fn load(path: &Path, instance_name: &str) -> Result<Self, MasterError> {
+impl LoadedFmu {
+    /// Unpack `path` and read its model description.
+    pub fn open(path: &Path) -> Result<Self, MasterError> {
         let fail = |why: String| MasterError::Fmu { path: path.to_path_buf(), why };
         let description = Description::from_fmu(path)?;
-        let import: Fmi2Import = crate::import::import(path).map_err(fail)?;
-        let mut instance = import.instantiate_cs(instance_name, false, true).map_err(|e| {
+        let import = Rc::new(crate::import::import(path).map_err(fail)?);
+        Ok(Self { import, description, path: path.to_path_buf() })
+    }
+
+    /// Whether a second instance may share this one's library (the FMU does not declare
+    /// `canBeInstantiatedOnlyOncePerProcess="true"`; an FMU that does gets a copy of its own per component).
+    pub fn shareable(&self) -> bool {
+        use fmi::traits::FmiImport;
+        let once = self
+            .import
+            .model_description()
+            .co_simulation
+            .as_ref()
+            .and_then(|cs| cs.can_be_instantiated_only_once_per_process);
+        once != Some(true)
+    }
+
+    /// Instantiate it as `instance_name` (with logging on; the non-status categories are switched off unless Info
+    /// is logged, [`quiet_ok_messages`]).
+    pub fn instantiate(&self, instance_name: &str) -> Result<FmiSlave, MasterError> {
+        let fail = |why: String| MasterError::Fmu { path: self.path.clone(), why };
+        let mut instance = self.import.instantiate_cs(instance_name, false, true).map_err(|e| {
             let e = e.to_string();
             // A pythonfmu FMU leaves the Python C API to its host (fmi-notes.md).
             let hint = if e.contains("undefined symbol: Py") || e.contains("undefined symbol: _Py") {
@@ -126,8 +143,29 @@ impl FmiSlave {
             };
             fail(format!("fmi2Instantiate failed: {e}{hint}"))
         })?;
-        quiet_ok_messages(&import, &mut instance, instance_name);
-        Ok(Self { instance, saved: None, _import: import, description })
+        quiet_ok_messages(&self.import, &mut instance, instance_name);
+        Ok(FmiSlave { instance, saved: None, _import: self.import.clone(), description: self.description.clone() })
+    }
+}
+
+/// An FMI 2.0 co-simulation FMU instance through the `fmi` crate.
+pub struct FmiSlave {
+    // Field order matters: the instance must be dropped before the import that owns the unpacked files.
+    instance: InstanceCS,
+    /// The one saved FMU state, reused (`fmi2GetFMUstate` overwrites it), freed with the instance.
+    saved: Option<fmi::fmi2::instance::FmuState>,
+    _import: Rc<Fmi2Import>,
+    description: Description,
+}
+
+fn failure(call: &'static str) -> impl Fn(fmi::fmi2::Fmi2Error) -> CallFailure {
+    move |e| CallFailure { call, status: format!("{e:?}"), discard: matches!(e, fmi::fmi2::Fmi2Error::Discard) }
+}
+
+impl FmiSlave {
+    /// Unpack, load and instantiate `path` as `instance_name` (a library of its own: [`LoadedFmu`] shares one).
+    pub fn load(path: &Path, instance_name: &str) -> Result<Self, MasterError> {
+        LoadedFmu::open(path)?.instantiate(instance_name)
     }
 }
 

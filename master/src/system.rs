@@ -10,7 +10,7 @@
 use crate::description::{Description, VariableInfo};
 use crate::error::MasterError;
 use crate::recorder::Recorder;
-use crate::slave::{CallFailure, FmiSlave, Slave};
+use crate::slave::{CallFailure, LoadedFmu, Slave};
 use crate::ssp::{Component, SystemStructure, Value};
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -670,10 +670,20 @@ impl System {
     /// the connections, apply the parameter values, and choose the recorded columns.
     pub fn load(s: &SystemStructure, settings: &RunSettings, scratch: &Path) -> Result<Self, MasterError> {
         let mut members = Vec::new();
+        // One unpacked FMU and library for every component of the same source, where the FMU allows it.
+        let mut loaded: std::collections::HashMap<&str, LoadedFmu> = std::collections::HashMap::new();
         for c in &s.components {
-            let path = fmu_path(s, c, scratch)?;
-            let slave = FmiSlave::load(&path, &c.name)?;
-            members.push(Member::new(c.name.clone(), Box::new(slave)));
+            let fmu = match loaded.get(c.source.as_str()) {
+                Some(fmu) => fmu.clone(),
+                None => {
+                    let fmu = LoadedFmu::open(&fmu_path(s, c, scratch)?)?;
+                    if fmu.shareable() {
+                        loaded.insert(&c.source, fmu.clone());
+                    }
+                    fmu
+                }
+            };
+            members.push(Member::new(c.name.clone(), Box::new(fmu.instantiate(&c.name)?)));
         }
         let boxed: Vec<(String, Description)> =
             members.iter().map(|m| (m.name.clone(), m.slave.description().clone())).collect();

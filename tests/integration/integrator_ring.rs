@@ -115,3 +115,41 @@ fn two_integrators_in_a_ring_are_explicit_euler_under_jacobi_and_symplectic_eule
         last(&gauss_seidel)
     );
 }
+
+/// `dist/Integrator.fmu` rewritten to declare `canBeInstantiatedOnlyOncePerProcess="true"`, at `path`.
+fn once_per_process_variant(path: &Path) {
+    use std::io::{Read, Write};
+    let mut source = zip::ZipArchive::new(std::fs::File::open(packaged_fmu("Integrator")).unwrap()).unwrap();
+    let mut target = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    for i in 0..source.len() {
+        let mut entry = source.by_index(i).unwrap();
+        let name = entry.name().to_string();
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).unwrap();
+        if name == "modelDescription.xml" {
+            let text = String::from_utf8(bytes).unwrap();
+            let from = "canBeInstantiatedOnlyOncePerProcess=\"false\"";
+            assert!(text.contains(from), "the packaged description declares the flag");
+            bytes = text.replace(from, "canBeInstantiatedOnlyOncePerProcess=\"true\"").into_bytes();
+        }
+        target.start_file(name, zip::write::SimpleFileOptions::default()).unwrap();
+        target.write_all(&bytes).unwrap();
+    }
+    target.finish().unwrap();
+}
+
+/// Components of one FMU file share its library unless the FMU declares that it can be instantiated only once per
+/// process; then each component gets a copy of its own, and the ring gives the same numbers bit for bit.
+#[test]
+fn an_fmu_instantiated_once_per_process_gets_a_library_per_component() {
+    use master::slave::LoadedFmu;
+    assert!(LoadedFmu::open(&packaged_fmu("Integrator")).unwrap().shareable());
+    let dir = system("once", &["a", "b"], &[("b", "a"), ("a", "b")], 0.2);
+    let parameters = [("a.gain", "-1"), ("a.y0", "1"), ("b.gain", "1"), ("b.y0", "0")];
+    let shared = rows(&dir, &parameters, "gauss-seidel");
+    once_per_process_variant(&dir.join("resources/Integrator.fmu"));
+    assert!(!LoadedFmu::open(&dir.join("resources/Integrator.fmu")).unwrap().shareable());
+    let copies = rows(&dir, &parameters, "gauss-seidel");
+    assert_eq!(shared.len(), 201);
+    assert!(shared.iter().flatten().zip(copies.iter().flatten()).all(|(a, b)| a.to_bits() == b.to_bits()));
+}

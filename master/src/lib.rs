@@ -1,9 +1,10 @@
 #![doc = include_str!("../README.md")]
 #![deny(missing_docs)]
-#![forbid(unsafe_code)]
+#![deny(unsafe_code)] // allowed in one place: the fatal-signal handler of `crash_flush`
 
 pub mod algorithm;
 pub mod case;
+pub mod crash_flush;
 pub mod description;
 pub mod error;
 pub mod import;

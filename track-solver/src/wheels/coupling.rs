@@ -39,6 +39,9 @@ pub struct WheelRail<G: ContactGeometry> {
     pub surface: RailSurface,
     /// r0: the rolling radius of the centred wheelset, from which the slot's z is measured [m].
     nominal_radius: f64,
+    /// y_c0: the lateral offset of each wheel's contact point on the centred wheelset (left, right) [m], where the
+    /// wheel meets its rail along x (computed once: the geometry is fixed for a run).
+    centred_offset: [f64; 2],
 }
 
 /// One wheel's results over an interval.
@@ -75,7 +78,8 @@ impl<G: ContactGeometry> WheelRail<G> {
     /// The coupling with `contact` and `surface`; r0 is the geometry's rolling radius of the centred wheelset.
     pub fn new(contact: ContactModel<G>, surface: RailSurface) -> Self {
         let nominal_radius = contact.geometry.wheel(Side::Left, 0.0).point.rolling_radius;
-        Self { contact, surface, nominal_radius }
+        let centred_offset = SIDES.map(|(side, _)| contact.geometry.wheel(side, 0.0).point.lateral_offset);
+        Self { contact, surface, nominal_radius, centred_offset }
     }
 
     /// r0 [m].
@@ -85,7 +89,7 @@ impl<G: ContactGeometry> WheelRail<G> {
 
     /// Where wheel `side` (0 left, 1 right) of a wheelset with kinematics `k` touches its rail: x_c = x − y_c0·ψ.
     pub fn contact_x(&self, k: &WheelsetKinematics, side: usize) -> f64 {
-        k.x - self.contact.geometry.wheel(SIDES[side].0, 0.0).point.lateral_offset * k.yaw
+        k.x - self.centred_offset[side] * k.yaw
     }
 
     /// One wheel at kinematics `k` on the state `m`: (rail, x_c, force on the wheel, wrench contribution, report).
@@ -98,8 +102,7 @@ impl<G: ContactGeometry> WheelRail<G> {
         side: Side,
         id: WheelId,
     ) -> Result<(f64, [f64; 3], [f64; 6], WheelReport), String> {
-        let y_c0 = self.contact.geometry.wheel(side, 0.0).point.lateral_offset;
-        let x_c = k.x - y_c0 * k.yaw;
+        let x_c = k.x - self.centred_offset[id.rail] * k.yaw;
         let rp = track.point(id, x_c, m).map_err(|e| e.to_string())?;
         let off = self.surface.at(id.rail, x_c);
         let y_rel = k.y - (rp.displacement[1] + off.lateral);

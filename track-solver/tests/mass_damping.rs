@@ -118,3 +118,19 @@ fn a_bad_mass_damping_is_refused() {
         assert_eq!(state.step, 0, "no step taken");
     }
 }
+
+/// The highest mode by power iteration: for independent oscillators it is the lightest one's, ω² = k/m; holding that
+/// one leaves the next lightest, its shape confined to it and of unit mass-weighted norm.
+#[test]
+fn the_highest_mode_and_the_mode_left_when_a_part_is_held() {
+    use track_solver::integrator::{highest_mode, stable_step};
+    let s = oscillators(true);
+    let free = highest_mode(&s, &[]);
+    assert!((free.omega_squared / (s.k / s.masses[0]) - 1.0).abs() < 1e-12, "ω² = {}", free.omega_squared);
+    assert!((stable_step(&s) - 2.0 / free.omega_squared.sqrt() * (1.0 - 1e-3)).abs() < 1e-15);
+    let held = highest_mode(&s, &[0]);
+    assert!((held.omega_squared / (s.k / s.masses[1]) - 1.0).abs() < 1e-12, "ω² = {}", held.omega_squared);
+    let energy: Vec<f64> = held.shape.iter().zip(&s.masses).map(|(x, m)| m * x * x).collect();
+    assert_eq!(energy[0], 0.0);
+    assert!((energy[1] - 1.0).abs() < 1e-9, "share of the oscillator left {}", energy[1]);
+}

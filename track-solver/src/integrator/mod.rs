@@ -171,14 +171,30 @@ pub struct StoredEnergy {
     pub contact: f64,
 }
 
-/// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K (500 iterations from a
-/// fixed pseudo-random start). The Rayleigh quotient approaches ω_max² from below, so the step approaches the limit
-/// from above: it is scaled by 1 − 1e-3, and callers apply their own safety factor (0.9 in practice); the tests check
-/// that 1.01× the result diverges and 0.99× does not.
+/// The stable step of an undamped structure, 2/ω_max [s], ω_max by power iteration on M⁻¹K ([`highest_mode`]). The
+/// Rayleigh quotient approaches ω_max² from below, so the step approaches the limit from above: it is scaled by
+/// 1 − 1e-3, and callers apply their own safety factor (0.9 in practice); the tests check that 1.01× the result
+/// diverges and 0.99× does not.
 pub fn stable_step<S: Structure>(structure: &S) -> f64 {
+    2.0 / highest_mode(structure, &[]).omega_squared.sqrt() * (1.0 - 1e-3)
+}
+
+/// The highest mode of an undamped structure as power iteration on M⁻¹K finds it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HighestMode {
+    /// Its Rayleigh quotient ω² [1/s²] (from below).
+    pub omega_squared: f64,
+    /// Its shape, scaled to unit mass-weighted norm (Σ m·x² = 1 over the last iterate's image).
+    pub shape: Vec<f64>,
+}
+
+/// The highest mode of M⁻¹K by 500 power iterations from a fixed pseudo-random start, with the structure's fixed
+/// degrees of freedom and `held` ones kept at zero (holding a part shows the limit of the rest).
+pub fn highest_mode<S: Structure>(structure: &S, held: &[usize]) -> HighestMode {
     let n = structure.dofs();
     let mass = structure.masses();
-    let fixed = structure.fixed_dofs();
+    let mut fixed = structure.fixed_dofs();
+    fixed.extend_from_slice(held);
     let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
     let mut x: Vec<f64> = (0..n)
         .map(|_| {
@@ -206,7 +222,10 @@ pub fn stable_step<S: Structure>(structure: &S) -> f64 {
             x[i] = f[i] * scale;
         }
     }
-    2.0 / lambda.sqrt() * (1.0 - 1e-3)
+    for &d in &fixed {
+        x[d] = 0.0;
+    }
+    HighestMode { omega_squared: lambda, shape: x }
 }
 
 /// The state of an explicit run: everything that evolves and nothing else, so that a clone or a serialised copy is

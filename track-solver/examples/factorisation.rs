@@ -3,18 +3,17 @@
 //!
 //! `cargo run --release -p track-solver --example factorisation -- [coarse|paper]` (default paper).
 
+#[path = "common/mesh.rs"]
+mod mesh;
+
 use std::time::Instant;
+use track_solver::track::SlabTrack;
 use track_solver::track::statics::StaticSolver;
-use track_solver::track::{SlabTrack, TrackParameters};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     env_logger::init();
     let mesh = std::env::args().nth(1).unwrap_or_else(|| "paper".into());
-    let parameters = match mesh.as_str() {
-        "coarse" => TrackParameters::default(),
-        "paper" => TrackParameters::paper_class(),
-        other => return Err(format!("mesh must be coarse or paper, not {other}").into()),
-    };
+    let parameters = mesh::parameters(&mesh)?;
     let track = SlabTrack::new(&parameters)?;
     let closed = vec![true; track.isolation.len() + track.support.len()];
     // The subgrade contacts of the middle plate unit opened (as a heave's crest would open some).

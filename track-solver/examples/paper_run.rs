@@ -18,6 +18,9 @@
 //! them); the output names then end in `-model-b`. (Model-A differs from no frost only by the rail irregularity,
 //! which constant wheel loads do not feel.)
 
+#[path = "common/mesh.rs"]
+mod mesh;
+
 use plotters::prelude::BLUE;
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -26,7 +29,7 @@ use track_solver::rail::RailLoad;
 use track_solver::track::preload::{self, ExplicitControls};
 use track_solver::track::run::{RunControls, Workspace};
 use track_solver::track::variants::Variant;
-use track_solver::track::{SlabTrack, TrackModel, TrackParameters, variants};
+use track_solver::track::{SlabTrack, TrackModel, variants};
 use wheel_rail::heave::CosineHeave;
 
 /// Static wheel load of the CRH3 (64 t on 8 wheels) [N] (railway-data.md §2).
@@ -71,11 +74,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let wavelength: f64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(5.0);
     let amplitude: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.010);
     let run_time: f64 = args.get(3).map(|s| s.parse()).transpose()?.unwrap_or(0.8);
-    let mut parameters = match mesh {
-        "coarse" => TrackParameters::default(),
-        "paper" => TrackParameters::paper_class(),
-        other => return Err(format!("mesh must be coarse or paper, not {other}").into()),
-    };
+    let mut parameters = mesh::parameters(mesh)?;
     // PLATE_DEPTH [m] overrides the foundation plate's depth (Table 2 prints 0.10 m; the data sheet's real plate is
     // 0.30 m) — the sensitivity study, as in `preload_study`; the output names carry it.
     let plate_depth: Option<f64> = std::env::var("PLATE_DEPTH").ok().map(|s| s.parse()).transpose()?;

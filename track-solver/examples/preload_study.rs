@@ -7,11 +7,14 @@
 //! four-plate track 1 and 10 increments differ by 0.4% in plate stress; `PLATE_DEPTH` [m] overrides the foundation
 //! plate's depth, 0.10 m by default as Table 2 prints it).
 
+#[path = "common/mesh.rs"]
+mod mesh;
+
 use plotters::prelude::{BLACK, BLUE, RED, RGBColor};
 use std::fmt::Write as _;
 use std::time::Instant;
+use track_solver::track::SlabTrack;
 use track_solver::track::preload::{self, ExplicitControls, Profiles};
-use track_solver::track::{SlabTrack, TrackParameters};
 use wheel_rail::heave::CosineHeave;
 
 #[path = "common/plot.rs"]
@@ -48,11 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let amplitude: f64 = args.get(2).map(|s| s.parse()).transpose()?.unwrap_or(0.010);
     let implicit_only = args.get(3).is_some_and(|s| s == "implicit-only");
     let increments: usize = std::env::var("HEAVE_INCREMENTS").ok().map(|s| s.parse()).transpose()?.unwrap_or(2);
-    let mut parameters = match mesh {
-        "coarse" => TrackParameters::default(),
-        "paper" => TrackParameters::paper_class(),
-        other => return Err(format!("mesh must be coarse or paper, not {other}").into()),
-    };
+    let mut parameters = mesh::parameters(mesh)?;
     // PLATE_DEPTH [m] overrides the foundation plate's depth (Table 2 prints 0.10 m; the data sheet's real plate is
     // 0.30 m) — the sensitivity study; the output names carry it.
     let plate_depth: Option<f64> = std::env::var("PLATE_DEPTH").ok().map(|s| s.parse()).transpose()?;

@@ -5,23 +5,22 @@
 //!
 //! `cargo run --release -p track-solver --example stable_step_limits -- [coarse|paper]` (default coarse).
 
+#[path = "common/mesh.rs"]
+mod mesh;
+
 use std::collections::BTreeMap;
 use track_solver::integrator::highest_mode;
 use track_solver::rail::RAIL_DOFS;
+use track_solver::track::SlabTrack;
 use track_solver::track::links::Component;
 use track_solver::track::run::RunControls;
-use track_solver::track::{SlabTrack, TrackParameters};
 
 /// Communication step the substep counts are given for [s].
 const MACRO_STEP: f64 = 1e-4;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mesh = std::env::args().nth(1).unwrap_or_else(|| "coarse".into());
-    let parameters = match mesh.as_str() {
-        "coarse" => TrackParameters::default(),
-        "paper" => TrackParameters::paper_class(),
-        other => return Err(format!("mesh must be coarse or paper, not {other}").into()),
-    };
+    let parameters = mesh::parameters(&mesh)?;
     let track = SlabTrack::new(&parameters)?;
     let rails: Vec<usize> = (track.rail_offset(0)..track.masses_len()).collect();
     println!("{mesh} track: {} degrees of freedom, {} of them in the rails", track.masses_len(), rails.len());

@@ -8,7 +8,10 @@ source scripts/setup.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 
-cargo xtask dist
+# The FMUs the tests run are packaged from the dev profile: its dependencies (optimised, `Cargo.toml`) are the ones
+# the test build needs anyway, where the release profile's LTO build of them cost CI another nine minutes. The
+# README's main job packages the release build.
+cargo xtask dist --profile dev
 cargo xtask model-descriptions --check
 cargo test --workspace
 # The benchmarks compile (in the dev profile the tests already built: the bench profile's LTO build of every crate

@@ -1,8 +1,9 @@
 //! `cargo xtask …`: packaging and reports.
 //!
-//! - `dist`: build the FMU libraries in release mode, write each `modelDescription/<id>/modelDescription.xml` and zip
-//!   `dist/<id>.fmu` (modelDescription.xml at the root, `binaries/linux64/<id>.so`), then the SSP systems of the
-//!   paper's runs into `dist/systems/` (`systems.rs`).
+//! - `dist [--profile P]`: build the FMU libraries (in the release profile unless another is named: the test command
+//!   packages the dev profile's, whose dependencies the tests build anyway), write each
+//!   `modelDescription/<id>/modelDescription.xml` and zip `dist/<id>.fmu` (modelDescription.xml at the root,
+//!   `binaries/linux64/<id>.so`), then the SSP systems of the paper's runs into `dist/systems/` (`systems.rs`).
 //! - `model-descriptions [--check]`: write (or check) the committed modelDescription.xml files.
 //! - `bench-report`: collect criterion's estimates from `target/criterion` into `docs/benchmarks.md`.
 
@@ -26,7 +27,11 @@ struct Cli {
 #[derive(Subcommand)]
 enum Task {
     /// Build and package every FMU into dist/.
-    Dist,
+    Dist {
+        /// The cargo profile the FMU libraries are built in.
+        #[arg(long, default_value = "release")]
+        profile: String,
+    },
     /// Write modelDescription/<id>/modelDescription.xml for every FMU.
     ModelDescriptions {
         /// Only check that the committed files are current; exit 1 if one is stale.
@@ -40,7 +45,7 @@ enum Task {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.task {
-        Task::Dist => package::dist(),
+        Task::Dist { profile } => package::dist(&profile),
         Task::ModelDescriptions { check } => package::model_descriptions(check),
         Task::BenchReport => bench_report::write(),
     };

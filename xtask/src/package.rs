@@ -75,24 +75,24 @@ pub fn model_descriptions(check: bool) -> Result<()> {
     Ok(())
 }
 
-/// Build every FMU library in release mode and zip it with its model description into dist/.
-pub fn dist() -> Result<()> {
+/// Build every FMU library in the cargo profile `profile` and zip it with its model description into dist/.
+pub fn dist(profile: &str) -> Result<()> {
     model_descriptions(false)?;
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let mut build = Command::new(cargo);
-    build.current_dir(root()).args(["build", "--release"]);
+    build.current_dir(root()).args(["build", "--profile", profile]);
     for f in fmus() {
         build.args(["-p", f.package]);
     }
     let status = build.status().context("running cargo build")?;
     if !status.success() {
-        bail!("cargo build --release failed");
+        bail!("cargo build --profile {profile} failed");
     }
     let target = std::env::var("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|_| root().join("target"));
     let dist = root().join("dist");
     std::fs::create_dir_all(&dist)?;
     for f in fmus() {
-        let lib = target.join("release").join(format!("lib{}.so", f.lib_stem));
+        let lib = target.join(profile_dir(profile)).join(format!("lib{}.so", f.lib_stem));
         let binary = std::fs::read(&lib).with_context(|| format!("reading {}", lib.display()))?;
         let fmu = dist.join(format!("{}.fmu", f.model_identifier));
         write_fmu(&fmu, &(f.render)(), f.model_identifier, &binary)?;
@@ -115,4 +115,14 @@ fn write_fmu(path: &Path, description: &str, id: &str, binary: &[u8]) -> Result<
     zip.add_directory("resources/", options)?;
     zip.finish()?;
     Ok(())
+}
+
+/// The folder under the target directory that cargo builds `profile` into: `debug` for the dev and test profiles,
+/// `release` for release and bench, the profile's own name for a custom one.
+fn profile_dir(profile: &str) -> &str {
+    match profile {
+        "dev" | "test" => "debug",
+        "release" | "bench" => "release",
+        custom => custom,
+    }
 }

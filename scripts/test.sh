@@ -8,15 +8,14 @@ source scripts/setup.sh
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets -- -D warnings
 
-# The FMUs the tests run are packaged from the dev profile: its dependencies (optimised, `Cargo.toml`) are the ones
-# the test build needs anyway, where the release profile's LTO build of them cost CI another nine minutes. The
-# README's main job packages the release build.
-cargo xtask dist --profile dev
+# One build of the workspace in the dev profile — libraries, FMUs, tests, benchmarks (they only compile here:
+# `cargo bench` builds them optimised) and examples — whose FMU libraries are then packaged as they are: a separate
+# build of the FMU packages alone would resolve other dependency features and compile them again (and a release
+# build of them with LTO cost CI nine minutes). The README's main job packages the release build.
+cargo build --workspace --all-targets
+cargo xtask dist --profile dev --no-build
 cargo xtask model-descriptions --check
 cargo test --workspace
-# The benchmarks compile (in the dev profile the tests already built: the bench profile's LTO build of every crate
-# took more than ten minutes on 2 cores; `cargo bench` builds them optimised). xtask has no benchmarks.
-cargo build --benches --workspace --exclude xtask
 
 venv="${VENV:-.venv}"
 if [ ! -x "$venv/bin/python" ]; then

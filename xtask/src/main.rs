@@ -1,7 +1,7 @@
 //! `cargo xtask …`: packaging and reports.
 //!
-//! - `dist [--profile P]`: build the FMU libraries (in the release profile unless another is named: the test command
-//!   packages the dev profile's, whose dependencies the tests build anyway), write each
+//! - `dist [--profile P] [--no-build]`: build the FMU libraries (in the release profile unless another is named; the
+//!   test command packages those its own workspace build of the dev profile left, `--no-build`), write each
 //!   `modelDescription/<id>/modelDescription.xml` and zip `dist/<id>.fmu` (modelDescription.xml at the root,
 //!   `binaries/linux64/<id>.so`), then the SSP systems of the paper's runs into `dist/systems/` (`systems.rs`).
 //! - `model-descriptions [--check]`: write (or check) the committed modelDescription.xml files.
@@ -31,6 +31,9 @@ enum Task {
         /// The cargo profile the FMU libraries are built in.
         #[arg(long, default_value = "release")]
         profile: String,
+        /// Package the libraries a build of the workspace in that profile left, without building them.
+        #[arg(long)]
+        no_build: bool,
     },
     /// Write modelDescription/<id>/modelDescription.xml for every FMU.
     ModelDescriptions {
@@ -45,7 +48,7 @@ enum Task {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.task {
-        Task::Dist { profile } => package::dist(&profile),
+        Task::Dist { profile, no_build } => package::dist(&profile, !no_build),
         Task::ModelDescriptions { check } => package::model_descriptions(check),
         Task::BenchReport => bench_report::write(),
     };

@@ -75,25 +75,29 @@ pub fn model_descriptions(check: bool) -> Result<()> {
     Ok(())
 }
 
-/// Build every FMU library in the cargo profile `profile` and zip it with its model description into dist/.
-pub fn dist(profile: &str) -> Result<()> {
+/// Build every FMU library in the cargo profile `profile` (unless `build` is false: then the libraries a workspace
+/// build left there are taken) and zip it with its model description into dist/.
+pub fn dist(profile: &str, build: bool) -> Result<()> {
     model_descriptions(false)?;
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut build = Command::new(cargo);
-    build.current_dir(root()).args(["build", "--profile", profile]);
-    for f in fmus() {
-        build.args(["-p", f.package]);
-    }
-    let status = build.status().context("running cargo build")?;
-    if !status.success() {
-        bail!("cargo build --profile {profile} failed");
+    if build {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let mut command = Command::new(cargo);
+        command.current_dir(root()).args(["build", "--profile", profile]);
+        for f in fmus() {
+            command.args(["-p", f.package]);
+        }
+        let status = command.status().context("running cargo build")?;
+        if !status.success() {
+            bail!("cargo build --profile {profile} failed");
+        }
     }
     let target = std::env::var("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|_| root().join("target"));
     let dist = root().join("dist");
     std::fs::create_dir_all(&dist)?;
     for f in fmus() {
         let lib = target.join(profile_dir(profile)).join(format!("lib{}.so", f.lib_stem));
-        let binary = std::fs::read(&lib).with_context(|| format!("reading {}", lib.display()))?;
+        let binary =
+            std::fs::read(&lib).with_context(|| format!("reading {} (built in profile {profile}?)", lib.display()))?;
         let fmu = dist.join(format!("{}.fmu", f.model_identifier));
         write_fmu(&fmu, &(f.render)(), f.model_identifier, &binary)?;
         println!("wrote {} ({} kB)", fmu.display(), std::fs::metadata(&fmu)?.len() / 1024);

@@ -33,7 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for (held, name) in [(&[][..], "nothing"), (&rails[..], "the rails")] {
         let mode = highest_mode(&track, held);
         // As `stable_step` gives it and the track model takes its substeps.
-        let step = 2.0 / mode.omega_squared.sqrt() * (1.0 - 1e-3);
+        let step = mode.stable_step();
         let substeps = track_solver::clock::substeps(MACRO_STEP, RunControls::default().safety * step)?;
         let shares = shares(&track, &mode.shape);
         let listed: Vec<String> =

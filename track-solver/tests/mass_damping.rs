@@ -128,6 +128,7 @@ fn the_highest_mode_and_the_mode_left_when_a_part_is_held() {
     let free = highest_mode(&s, &[]);
     assert!((free.omega_squared / (s.k / s.masses[0]) - 1.0).abs() < 1e-12, "ω² = {}", free.omega_squared);
     assert!((stable_step(&s) - 2.0 / free.omega_squared.sqrt() * (1.0 - 1e-3)).abs() < 1e-15);
+    assert_eq!(free.stable_step(), stable_step(&s));
     let held = highest_mode(&s, &[0]);
     assert!((held.omega_squared / (s.k / s.masses[1]) - 1.0).abs() < 1e-12, "ω² = {}", held.omega_squared);
     let energy: Vec<f64> = held.shape.iter().zip(&s.masses).map(|(x, m)| m * x * x).collect();

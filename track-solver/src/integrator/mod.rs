@@ -176,7 +176,7 @@ pub struct StoredEnergy {
 /// 1 − 1e-3, and callers apply their own safety factor (0.9 in practice); the tests check that 1.01× the result
 /// diverges and 0.99× does not.
 pub fn stable_step<S: Structure>(structure: &S) -> f64 {
-    2.0 / highest_mode(structure, &[]).omega_squared.sqrt() * (1.0 - 1e-3)
+    highest_mode(structure, &[]).stable_step()
 }
 
 /// The highest mode of an undamped structure as power iteration on M⁻¹K finds it.
@@ -186,6 +186,13 @@ pub struct HighestMode {
     pub omega_squared: f64,
     /// Its shape, scaled to unit mass-weighted norm (Σ m·x² = 1 over the last iterate's image).
     pub shape: Vec<f64>,
+}
+
+impl HighestMode {
+    /// The stable step this mode allows, 2/ω scaled by 1 − 1e-3 ([`stable_step`]) [s].
+    pub fn stable_step(&self) -> f64 {
+        2.0 / self.omega_squared.sqrt() * (1.0 - 1e-3)
+    }
 }
 
 /// The highest mode of M⁻¹K by 500 power iterations from a fixed pseudo-random start, with the structure's fixed

@@ -14,6 +14,13 @@
 /// History variables per contact.
 pub const HISTORY: usize = 4;
 
+/// The return mapping's stick test without a square root: |f_t|² < (1 − 4ε)·fl(cap²) implies fl(√|f_t|²) < cap, since
+/// fl(cap²)·(1 − 4ε), rounded, stays below cap²·(1 − 2ε), whose root is below cap·(1 − ε), and the correctly rounded
+/// square root adds at most ε/2 of relative error (ε = 2⁻⁵² the machine epsilon). So the fast test only takes
+/// contacts that the test on |f_t| itself sticks, and the results are bitwise those of that test; contacts at the
+/// cone within a few ulps, and caps whose square is not a normal number (where its rounding is coarser), go to it.
+const STICK_MARGIN: f64 = 1.0 - 4.0 * f64::EPSILON;
+
 /// Which contacts act.
 #[derive(Debug, Clone, Copy)]
 pub enum ContactMode<'a> {
@@ -68,13 +75,20 @@ pub fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64) -> ([f
     let force = if normal <= 0.0 {
         [0.0; 2]
     } else {
-        let size = (trial[0] * trial[0] + trial[1] * trial[1]).sqrt();
+        let size_squared = trial[0] * trial[0] + trial[1] * trial[1];
         let cap = mu * normal;
-        if size > cap {
-            let scale = cap / size;
-            [trial[0] * scale, trial[1] * scale]
-        } else {
+        let cap_squared = cap * cap;
+        if cap_squared >= f64::MIN_POSITIVE && size_squared < STICK_MARGIN * cap_squared {
+            // Sticking, told without the square root (STICK_MARGIN): the test on |f_t| would stick it too.
             trial
+        } else {
+            let size = size_squared.sqrt();
+            if size > cap {
+                let scale = cap / size;
+                [trial[0] * scale, trial[1] * scale]
+            } else {
+                trial
+            }
         }
     };
     h[0] = force[0];
@@ -90,6 +104,50 @@ pub fn friction(h: &mut [f64], normal: f64, s: [f64; 2], k: f64, mu: f64) -> ([f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The cone test on |f_t| itself (the return mapping before the fast stick test).
+    fn cone_with_root(trial: [f64; 2], cap: f64) -> [f64; 2] {
+        let size = (trial[0] * trial[0] + trial[1] * trial[1]).sqrt();
+        if size > cap {
+            let scale = cap / size;
+            [trial[0] * scale, trial[1] * scale]
+        } else {
+            trial
+        }
+    }
+
+    /// The fast stick test gives bitwise the forces of the test on |f_t|: on trial forces spread over 2⁻³⁰…2³⁰ times
+    /// the cap, and on trial forces within a few ulps of the cone, where the two tests could part.
+    #[test]
+    fn the_fast_stick_test_is_bitwise_the_cone_test() {
+        // A xorshift sequence: reproducible, no dependency.
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (k, mu) = (1e9, 0.5);
+        for case in 0..200_000 {
+            let normal = 1e4 * (1.0 + next());
+            let cap = mu * normal;
+            let angle = std::f64::consts::TAU * next();
+            let size = if case % 2 == 0 {
+                cap * 2f64.powf(60.0 * next() - 30.0)
+            } else {
+                // Within ±8 ulps of the cap.
+                let ulps = (16.0 * next()).floor() - 8.0;
+                cap * (1.0 + ulps * f64::EPSILON)
+            };
+            let trial = [size * angle.cos(), size * angle.sin()];
+            // History with zero force and slip: the trial force is k·s.
+            let mut h = [0.0; 4];
+            let (force, _, _) = friction(&mut h, normal, [trial[0] / k, trial[1] / k], k, mu);
+            let expected = cone_with_root([k * (trial[0] / k), k * (trial[1] / k)], cap);
+            assert_eq!(force.map(f64::to_bits), expected.map(f64::to_bits), "case {case}: trial {trial:?}, cap {cap}");
+        }
+    }
 
     /// The return mapping sticks inside the cone (no dissipation), slides on it with the dissipation of the slip, and
     /// releases an open contact, dissipating what its spring stored.

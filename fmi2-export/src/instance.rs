@@ -61,7 +61,8 @@ pub fn reject<T>(message: impl Into<String>) -> Result<T, Failure> {
 
 /// The heap object behind an `fmi2Component`.
 pub struct Instance<M: CoSimulation> {
-    name_c: std::sync::Arc<CString>,
+    /// The instance name for the logger; its buffer stays put while the instance lives ([`crate::log_bridge`]).
+    name_c: CString,
     callbacks: fmi2CallbackFunctions,
     categories: [bool; LOG_CATEGORIES.len()],
     pub(crate) state: State,
@@ -81,7 +82,7 @@ impl<M: CoSimulation> Instance<M> {
         guid: String,
         model: M,
     ) -> Self {
-        let name_c = std::sync::Arc::new(c_string(&context.instance_name));
+        let name_c = c_string(&context.instance_name);
         let mut categories = [logging_on; LOG_CATEGORIES.len()];
         categories[Category::Error as usize] = true;
         categories[Category::Fatal as usize] = true;
@@ -121,7 +122,7 @@ impl<M: CoSimulation> Instance<M> {
 
     /// Where the `log` crate's records of this instance's calls go ([`crate::log_bridge`]).
     pub(crate) fn log_target(&self) -> crate::log_bridge::Target {
-        crate::log_bridge::Target { callbacks: self.callbacks, name: self.name_c.clone(), categories: self.categories }
+        crate::log_bridge::Target { callbacks: self.callbacks, name: self.name_c.as_ptr(), categories: self.categories }
     }
 
     /// Log an error message (always delivered).
@@ -149,6 +150,21 @@ pub(crate) fn send_log(
     category: &str,
     message: &str,
 ) {
+    // SAFETY: `name` is a NUL-terminated string that lives until the call returns.
+    unsafe { send_log_named(callbacks, name.as_ptr(), status, category, message) }
+}
+
+/// [`send_log`] with the instance name as a C string pointer.
+///
+/// # Safety
+/// `name` must point to a NUL-terminated string that stays valid until the call returns.
+pub(crate) unsafe fn send_log_named(
+    callbacks: &fmi2CallbackFunctions,
+    name: *const c_char,
+    status: fmi2Status,
+    category: &str,
+    message: &str,
+) {
     let Some(logger) = callbacks.logger else { return };
     let category = c_string(category);
     let message = c_string(message);
@@ -159,7 +175,7 @@ pub(crate) fn send_log(
     unsafe {
         logger(
             callbacks.component_environment,
-            name.as_ptr(),
+            name,
             status,
             category.as_ptr(),
             format.as_ptr() as *const c_char,

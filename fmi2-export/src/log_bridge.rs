@@ -6,22 +6,25 @@
 //! call, or on other threads (a model's worker pool), are dropped. The bridge is installed as the process's logger
 //! by the first `fmi2Instantiate` unless the host already has one (then the host's logger receives them).
 
-use crate::instance::{Category, LOG_CATEGORIES, send_log};
+use crate::instance::{Category, LOG_CATEGORIES, send_log_named};
 use crate::types::*;
-use std::cell::RefCell;
-use std::ffi::CString;
-use std::sync::Arc;
+use std::cell::Cell;
+use std::ffi::c_char;
 
-/// Where the current call's records go.
-#[derive(Clone)]
+/// Where the current call's records go: plain data, copied in and out of the thread's slot without reference counts
+/// (this runs on every call of every instance).
+#[derive(Clone, Copy)]
 pub(crate) struct Target {
     pub(crate) callbacks: fmi2CallbackFunctions,
-    pub(crate) name: Arc<CString>,
+    /// The instance's name, owned by the instance, which outlives the call the target is routed for.
+    pub(crate) name: *const c_char,
     pub(crate) categories: [bool; LOG_CATEGORIES.len()],
 }
 
 thread_local! {
-    static CURRENT: RefCell<Option<Target>> = const { RefCell::new(None) };
+    /// The target of the call running on this thread; taken out while a record is delivered, so that a logger that
+    /// logs (re-entrantly) finds none and its record is dropped.
+    static CURRENT: Cell<Option<Target>> = const { Cell::new(None) };
 }
 
 /// Records go to `target` until the guard is dropped (also on unwinding).
@@ -30,13 +33,14 @@ pub(crate) struct Guard(Option<Target>);
 impl Drop for Guard {
     fn drop(&mut self) {
         let previous = self.0.take();
-        CURRENT.with(|c| *c.borrow_mut() = previous);
+        CURRENT.with(|c| c.set(previous));
     }
 }
 
-/// Route this thread's records to `target` for the lifetime of the returned guard.
+/// Route this thread's records to `target` for the lifetime of the returned guard, which must not outlive the
+/// instance `target` names (it lives inside the call, [`crate::instance::enter`]).
 pub(crate) fn route(target: Target) -> Guard {
-    Guard(CURRENT.with(|c| c.borrow_mut().replace(target)))
+    Guard(CURRENT.with(|c| c.replace(Some(target))))
 }
 
 struct Bridge;
@@ -54,14 +58,17 @@ impl log::Log for Bridge {
             log::Level::Error | log::Level::Warn => (FMI2_WARNING, Category::Warning),
             _ => (FMI2_OK, Category::Info),
         };
-        // A logger that logs (re-entrantly) finds the cell borrowed and drops the record instead of panicking.
         let _ = CURRENT.try_with(|c| {
-            if let Ok(current) = c.try_borrow()
-                && let Some(t) = current.as_ref()
-                && t.categories[category as usize]
-            {
-                let message = format!("{} ({})", record.args(), record.target());
-                send_log(&t.callbacks, &t.name, status, LOG_CATEGORIES[category as usize].0, &message);
+            if let Some(t) = c.take() {
+                if t.categories[category as usize] {
+                    let message = format!("{} ({})", record.args(), record.target());
+                    // SAFETY: a routed target's name belongs to the instance whose call is running on this thread
+                    // (`route`), so it is valid until the call returns.
+                    unsafe {
+                        send_log_named(&t.callbacks, t.name, status, LOG_CATEGORIES[category as usize].0, &message)
+                    };
+                }
+                c.set(Some(t));
             }
         });
     }

@@ -9,6 +9,7 @@ pub mod equilibrium;
 pub mod error;
 pub mod fmu;
 pub mod integrator;
+pub mod lanes;
 pub mod linear_part;
 pub mod linearise;
 pub mod modal;

@@ -18,6 +18,7 @@
 use crate::dof::{Axis, Body, NUM_BODIES, Pose};
 use crate::error::VehicleError;
 use crate::integrator::{Vector, advance_verlet};
+use crate::lanes::{LaneOps, Portable};
 use crate::linear_part::LinearPart;
 use crate::params::VehicleParams;
 use crate::suspension::{CompiledSuspension, Suspension, nominal_positions};
@@ -173,10 +174,16 @@ impl Vehicle {
     /// M⁻¹·[`Self::generalized_forces`] without inputs to rounding.
     #[inline(always)]
     pub fn internal_accelerations(&self, q: &Pose, v: &Pose, a: &mut Pose) {
+        self.internal_accelerations_with(Portable, q, v, a);
+    }
+
+    /// [`Self::internal_accelerations`] with the lane operations `o` ([`crate::lanes`]).
+    #[inline(always)]
+    fn internal_accelerations_with<O: LaneOps>(&self, o: O, q: &Pose, v: &Pose, a: &mut Pose) {
         *a = [[0.0; 6]; NUM_BODIES];
         self.compiled.add_nonlinear_forces(q, v, a);
         self.scale_by_inverse_mass(a);
-        self.linear.add_accelerations(q, v, a);
+        self.linear.add_accelerations(o, q, v, a);
     }
 
     /// Advance poses `q` and rates `v` by `n` substeps of `dt` with the modified velocity Verlet method
@@ -185,18 +192,31 @@ impl Vehicle {
     /// AVX2 and runs the AVX2 build where the CPU has it: the same operations in the same order, so the same bits.
     pub fn advance(&self, q: &mut Pose, v: &mut Pose, a_int: &mut Pose, a_ext: &Pose, dt: f64, n: u64) -> bool {
         #[cfg(target_arch = "x86_64")]
-        if self.avx2 {
-            // SAFETY: `avx2` is true only where the CPU reported AVX2 (`avx2_detected`).
+        if self.avx2
+            && let Some(o) = crate::lanes::Avx2::detect()
+        {
+            // SAFETY: the licence `o` exists only where the CPU has AVX2.
             #[allow(unsafe_code)]
             unsafe {
-                return self.advance_avx2(q, v, a_int, a_ext, dt, n);
+                return self.advance_avx2(o, q, v, a_int, a_ext, dt, n);
             }
         }
-        self.advance_portable(q, v, a_int, a_ext, dt, n)
+        self.advance_with(Portable, q, v, a_int, a_ext, dt, n)
     }
 
+    /// [`Self::advance`] with the lane operations `o`.
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    fn advance_portable(&self, q: &mut Pose, v: &mut Pose, a_int: &mut Pose, a_ext: &Pose, dt: f64, n: u64) -> bool {
+    fn advance_with<O: LaneOps>(
+        &self,
+        o: O,
+        q: &mut Pose,
+        v: &mut Pose,
+        a_int: &mut Pose,
+        a_ext: &Pose,
+        dt: f64,
+        n: u64,
+    ) -> bool {
         advance_verlet(
             q,
             v,
@@ -205,20 +225,29 @@ impl Vehicle {
             dt,
             n,
             #[inline(always)]
-            |q, v, a| self.internal_accelerations(q, v, a),
+            |q, v, a| self.internal_accelerations_with(o, q, v, a),
         );
         q.is_finite() && v.is_finite()
     }
 
-    /// [`Self::advance`] compiled for AVX2.
+    /// [`Self::advance`] compiled for AVX2, the linear part on AVX2 registers.
     ///
     /// # Safety
-    /// The CPU must have AVX2.
+    /// The CPU must have AVX2 (as the licence `o` proves).
     #[cfg(target_arch = "x86_64")]
-    #[allow(unsafe_code)]
+    #[allow(unsafe_code, clippy::too_many_arguments)]
     #[target_feature(enable = "avx2")]
-    unsafe fn advance_avx2(&self, q: &mut Pose, v: &mut Pose, a_int: &mut Pose, a_ext: &Pose, dt: f64, n: u64) -> bool {
-        self.advance_portable(q, v, a_int, a_ext, dt, n)
+    unsafe fn advance_avx2(
+        &self,
+        o: crate::lanes::Avx2,
+        q: &mut Pose,
+        v: &mut Pose,
+        a_int: &mut Pose,
+        a_ext: &Pose,
+        dt: f64,
+        n: u64,
+    ) -> bool {
+        self.advance_with(o, q, v, a_int, a_ext, dt, n)
     }
 
     /// The same vehicle with [`Self::advance`] on the x86-64 baseline build even where the CPU has AVX2 (for the test

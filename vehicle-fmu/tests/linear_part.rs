@@ -70,6 +70,37 @@ fn the_block_form_gives_the_element_form_accelerations_to_rounding() {
     }
 }
 
+/// A suspension that is not symmetric about the centre plane (one air spring moved 0.2 m outwards) does not fit the
+/// vehicle's layout: it is evaluated as the dense product, which gives the element form's accelerations as well.
+#[test]
+fn an_asymmetric_suspension_takes_the_dense_product_with_the_same_accelerations() {
+    let symmetric = Vehicle::new(VehicleParams::default()).unwrap();
+    let mut suspension = symmetric.suspension.clone();
+    let spring = suspension
+        .connectors
+        .iter_mut()
+        .find(|c| c.upper == Body::CarBody && c.p_upper[1] > 0.0)
+        .expect("an air spring on the left");
+    spring.p_upper[1] += 0.2;
+    spring.p_lower[1] += 0.2;
+    let vehicle = symmetric.with_suspension(suspension);
+    assert!(!vehicle.linear_part().is_split(), "the moved spring couples the in-plane and out-of-plane slots");
+    let mut seed = 5;
+    for _ in 0..50 {
+        let (q, v) = sample(&mut seed);
+        let reference = element_form(&vehicle, &q, &v);
+        let mut a = [[0.0; 6]; 7];
+        vehicle.internal_accelerations(&q, &v, &mut a);
+        let scale = reference.as_flattened().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        for b in 0..7 {
+            for k in 0..6 {
+                let d = (a[b][k] - reference[b][k]).abs();
+                assert!(d <= 1e-13 * scale, "body {b} slot {k}: {} vs {}", a[b][k], reference[b][k]);
+            }
+        }
+    }
+}
+
 #[test]
 fn a_run_in_block_form_follows_the_element_form_run_to_rounding() {
     let vehicle = Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap();

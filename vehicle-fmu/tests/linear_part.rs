@@ -49,24 +49,28 @@ fn vehicles() -> Vec<(&'static str, Vehicle)> {
     ]
 }
 
+/// The internal accelerations equal the element form's to 1e-13 of the largest, for 50 samples from `seed`.
+fn assert_element_form_accelerations(name: &str, vehicle: &Vehicle, mut seed: u64) {
+    for _ in 0..50 {
+        let (q, v) = sample(&mut seed);
+        let reference = element_form(vehicle, &q, &v);
+        let mut a = [[0.0; 6]; 7];
+        vehicle.internal_accelerations(&q, &v, &mut a);
+        let scale = reference.as_flattened().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        for b in 0..7 {
+            for k in 0..6 {
+                let d = (a[b][k] - reference[b][k]).abs();
+                assert!(d <= 1e-13 * scale, "{name}: body {b} slot {k}: {} vs {}", a[b][k], reference[b][k]);
+            }
+        }
+    }
+}
+
 #[test]
 fn the_block_form_gives_the_element_form_accelerations_to_rounding() {
     for (name, vehicle) in vehicles() {
         assert!(vehicle.linear_part().is_split(), "{name}: the CRH3 is symmetric about its centre plane");
-        let mut seed = 7;
-        for _ in 0..50 {
-            let (q, v) = sample(&mut seed);
-            let reference = element_form(&vehicle, &q, &v);
-            let mut a = [[0.0; 6]; 7];
-            vehicle.internal_accelerations(&q, &v, &mut a);
-            let scale = reference.as_flattened().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-            for b in 0..7 {
-                for k in 0..6 {
-                    let d = (a[b][k] - reference[b][k]).abs();
-                    assert!(d <= 1e-13 * scale, "{name}: body {b} slot {k}: {} vs {}", a[b][k], reference[b][k]);
-                }
-            }
-        }
+        assert_element_form_accelerations(name, &vehicle, 7);
     }
 }
 
@@ -85,20 +89,7 @@ fn an_asymmetric_suspension_takes_the_dense_product_with_the_same_accelerations(
     spring.p_lower[1] += 0.2;
     let vehicle = symmetric.with_suspension(suspension);
     assert!(!vehicle.linear_part().is_split(), "the moved spring couples the in-plane and out-of-plane slots");
-    let mut seed = 5;
-    for _ in 0..50 {
-        let (q, v) = sample(&mut seed);
-        let reference = element_form(&vehicle, &q, &v);
-        let mut a = [[0.0; 6]; 7];
-        vehicle.internal_accelerations(&q, &v, &mut a);
-        let scale = reference.as_flattened().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-        for b in 0..7 {
-            for k in 0..6 {
-                let d = (a[b][k] - reference[b][k]).abs();
-                assert!(d <= 1e-13 * scale, "body {b} slot {k}: {} vs {}", a[b][k], reference[b][k]);
-            }
-        }
-    }
+    assert_element_form_accelerations("asymmetric", &vehicle, 5);
 }
 
 #[test]

@@ -17,6 +17,7 @@ import tempfile
 import time
 from types import SimpleNamespace
 
+from dist_profile import require_optimised
 from fmpy.ssp.simulation import simulate_ssp
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -65,6 +66,7 @@ def run_master(out):
 
 def main():
     assert SYSTEM.exists() and MASTER.exists(), "run `cargo xtask dist` and `cargo build --release -p master` first"
+    require_optimised(ROOT / "dist")
     fmpy, master = [], []
     with tempfile.TemporaryDirectory() as tmp:
         exchange = []

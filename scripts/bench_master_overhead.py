@@ -22,6 +22,7 @@ import tempfile
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from bench_fmpy_ratio import cpu  # noqa: E402
+from dist_profile import require_optimised  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 FMU = ROOT / "dist" / "Integrator.fmu"
@@ -76,6 +77,7 @@ def run(directory: pathlib.Path, algorithm: str, record_one: bool, master=MASTER
 
 def main(baseline=None, baseline_name=""):
     assert FMU.exists() and MASTER.exists(), "run `cargo xtask dist` and `cargo build --release -p master` first"
+    require_optimised(ROOT / "dist")
     steps = round(STOP / STEP)
     lines, worst = [], []
     per_step = lambda total, n: total / (steps * n) * 1e6  # noqa: E731

@@ -24,6 +24,16 @@ struct Coupled {
 fn dist(name: &str) -> PathBuf {
     let p = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..").join("dist").join(name);
     assert!(p.exists(), "{} is missing: run `cargo xtask dist` first", p.display());
+    // The test command packages its dev-profile build into dist/ too; timing those FMUs would mean nothing.
+    let marker = p.parent().unwrap().join("BUILD_PROFILE");
+    let profile = std::fs::read_to_string(&marker).unwrap_or_default();
+    assert!(
+        matches!(profile.trim(), "release" | "bench"),
+        "{} holds FMUs built in profile {:?} ({}), not release: run `cargo xtask dist` first",
+        p.parent().unwrap().display(),
+        profile.trim(),
+        marker.display()
+    );
     p
 }
 

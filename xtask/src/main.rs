@@ -3,7 +3,8 @@
 //! - `dist [--profile P] [--no-build]`: build the FMU libraries (in the release profile unless another is named; the
 //!   test command packages those its own workspace build of the dev profile left, `--no-build`), write each
 //!   `modelDescription/<id>/modelDescription.xml` and zip `dist/<id>.fmu` (modelDescription.xml at the root,
-//!   `binaries/linux64/<id>.so`), then the SSP systems of the paper's runs into `dist/systems/` (`systems.rs`).
+//!   `binaries/linux64/<id>.so`), then the SSP systems of the paper's runs into `dist/systems/` (`systems.rs`);
+//!   `dist/BUILD_PROFILE` names the profile, so that the benchmarks refuse the test command's dev-profile FMUs.
 //! - `model-descriptions [--check]`: write (or check) the committed modelDescription.xml files.
 //! - `bench-report`: collect criterion's estimates from `target/criterion` into `docs/benchmarks.md`.
 

@@ -102,8 +102,13 @@ pub fn dist(profile: &str, build: bool) -> Result<()> {
         write_fmu(&fmu, &(f.render)(), f.model_identifier, &binary)?;
         println!("wrote {} ({} kB)", fmu.display(), std::fs::metadata(&fmu)?.len() / 1024);
     }
+    // The benchmarks read this and refuse FMUs of an unoptimised build (the test command packages the dev build).
+    std::fs::write(dist.join(PROFILE_FILE), format!("{profile}\n"))?;
     crate::systems::write(&dist)
 }
+
+/// The file under dist/ naming the cargo profile its FMU libraries were built in.
+pub const PROFILE_FILE: &str = "BUILD_PROFILE";
 
 /// Zip an FMU: modelDescription.xml at the root, the library under binaries/linux64/.
 fn write_fmu(path: &Path, description: &str, id: &str, binary: &[u8]) -> Result<()> {

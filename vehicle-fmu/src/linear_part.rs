@@ -124,7 +124,9 @@ fn scatter(out: &mut [f64; 6], rows: [usize; 4], lanes: Lanes) {
 /// Column (s, c) of a matrix: the accelerations of every slot for a unit value of slot c of body s.
 type Columns = [[Pose; 6]; NUM_BODIES];
 
-/// a_lin's coefficients: constant M⁻¹·f_static, pose columns −M⁻¹·K, rate columns −M⁻¹·C.
+/// a_lin's coefficients: constant M⁻¹·f_static, pose columns −M⁻¹·K, rate columns −M⁻¹·C. Evaluated as they are
+/// (the dense product) for a suspension that does not fit the layout.
+#[derive(Debug, Clone, PartialEq)]
 struct Matrices {
     constant: Pose,
     q: Box<Columns>,
@@ -214,15 +216,8 @@ impl Layout {
     }
 }
 
-/// The dense product, for a suspension that does not fit the layout.
-#[derive(Debug, Clone, PartialEq)]
-struct Dense {
-    constant: Pose,
-    q: Box<Columns>,
-    v: Box<Columns>,
-}
-
-impl Dense {
+impl Matrices {
+    /// Add a_lin(q, v) as the dense product.
     #[inline(always)]
     fn add_accelerations(&self, q: &Pose, v: &Pose, a: &mut Pose) {
         let mut sum = self.constant;
@@ -256,7 +251,7 @@ enum Form {
     /// The vehicle's layout (a vehicle symmetric about its centre plane).
     Layout(Box<Layout>),
     /// Any other suspension.
-    Dense(Box<Dense>),
+    Dense(Box<Matrices>),
 }
 
 impl LinearPart {
@@ -284,27 +279,21 @@ impl LinearPart {
             minus_c[w][5][w][3] += spin_momentum;
             minus_c[w][3][w][5] -= spin_momentum;
         }
-        let scale = |columns: &mut Columns| {
-            for column in columns.as_flattened_mut() {
-                for (row, inv) in column.iter_mut().zip(inverse_mass) {
-                    for (x, i) in row.iter_mut().zip(inv) {
-                        *x *= i;
-                    }
+        // Row by row times M⁻¹.
+        let scale = |p: &mut Pose| {
+            for (row, inv) in p.iter_mut().zip(inverse_mass) {
+                for (x, i) in row.iter_mut().zip(inv) {
+                    *x *= i;
                 }
             }
         };
-        scale(&mut minus_k);
-        scale(&mut minus_c);
+        minus_k.as_flattened_mut().iter_mut().chain(minus_c.as_flattened_mut()).for_each(scale);
         let mut constant = *static_load;
-        for (row, inv) in constant.iter_mut().zip(inverse_mass) {
-            for (x, i) in row.iter_mut().zip(inv) {
-                *x *= i;
-            }
-        }
+        scale(&mut constant);
         let m = Matrices { constant, q: minus_k, v: minus_c };
         match Layout::new(&m) {
             Some(layout) => Self(Form::Layout(Box::new(layout))),
-            None => Self(Form::Dense(Box::new(Dense { constant: m.constant, q: m.q, v: m.v }))),
+            None => Self(Form::Dense(Box::new(m))),
         }
     }
 

@@ -308,7 +308,7 @@ impl Vehicle {
 fn avx2_detected() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
-        std::is_x86_feature_detected!("avx2")
+        crate::lanes::Avx2::detect().is_some()
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

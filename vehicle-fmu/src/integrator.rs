@@ -16,9 +16,14 @@
 //!
 //! Time inside a step is t + k·Δt, counted in substeps, never accumulated.
 
+use crate::lanes::{LaneOps, Lanes};
+
 /// How many equal substeps a communication step `h` needs so that no substep exceeds `max_substep`.
 pub fn substeps_for(h: f64, max_substep: f64) -> u64 {
-    ((h / max_substep) * (1.0 - 1e-12)).ceil().max(1.0) as u64
+    // ⌈x⌉ by truncation: `f64::ceil` is a library call on the x86-64 baseline, once per step.
+    let x = (h / max_substep) * (1.0 - 1e-12);
+    let n = x as u64;
+    (n + u64::from((n as f64) < x)).max(1)
 }
 
 /// A state vector the integrator can update: fixed-size arrays of `f64`.
@@ -153,6 +158,57 @@ pub fn advance_verlet<V: Vector>(
     }
 }
 
+/// [`advance_verlet`] on states of four-lane registers, written with the lane operations `o` ([`crate::lanes`]) so
+/// that every update is one whole-register operation: the same scheme as [`advance_verlet`], each product and its
+/// sum rounded once (fused multiply–add), so equal to it to rounding.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn advance_verlet_lanes<O: LaneOps, const R: usize>(
+    o: O,
+    q: &mut [Lanes; R],
+    v: &mut [Lanes; R],
+    a_int: &mut [Lanes; R],
+    a_ext: &[Lanes; R],
+    dt: f64,
+    n: u64,
+    mut internal: impl FnMut(&[Lanes; R], &[Lanes; R], &mut [Lanes; R]),
+) {
+    let (half, step) = (o.splat(0.5 * dt), o.splat(dt));
+    let mut predicted = [[0.0; 4]; R];
+    for _ in 0..n {
+        for r in 0..R {
+            let a = o.add(o.load(&a_int[r]), o.load(&a_ext[r]));
+            let vr = o.mul_add(half, a, o.load(&v[r]));
+            v[r] = o.store(vr);
+            q[r] = o.store(o.mul_add(step, vr, o.load(&q[r])));
+            predicted[r] = o.store(o.mul_add(half, a, vr));
+        }
+        internal(q, &predicted, a_int);
+        for r in 0..R {
+            let a = o.add(o.load(&a_int[r]), o.load(&a_ext[r]));
+            v[r] = o.store(o.mul_add(half, a, o.load(&v[r])));
+        }
+    }
+}
+
+/// Whether every lane of every register of `a` and `b` is finite: x·0 + s is s for finite x and NaN for an
+/// infinite or NaN one, summed in four chains and tested once.
+#[inline(always)]
+pub fn all_finite<O: LaneOps, const R: usize>(o: O, a: &[Lanes; R], b: &[Lanes; R]) -> bool {
+    let zero = o.splat(0.0);
+    let (mut a0, mut a1, mut b0, mut b1) = (zero, zero, zero, zero);
+    for r in 0..R {
+        if r % 2 == 0 {
+            a0 = o.mul_add(o.load(&a[r]), zero, a0);
+            b0 = o.mul_add(o.load(&b[r]), zero, b0);
+        } else {
+            a1 = o.mul_add(o.load(&a[r]), zero, a1);
+            b1 = o.mul_add(o.load(&b[r]), zero, b1);
+        }
+    }
+    o.sum(o.add(o.add(a0, a1), o.add(b0, b1))).is_finite()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -201,5 +257,8 @@ mod tests {
         assert_eq!(substeps_for(1e-4, 1e-4), 1);
         assert_eq!(substeps_for(1e-3, 1e-4), 10);
         assert_eq!(substeps_for(1.5e-4, 1e-4), 2);
+        assert_eq!(substeps_for(1e-6, 1e-4), 1);
+        assert_eq!(substeps_for(2.0000001e-4, 1e-4), 3);
+        assert_eq!(substeps_for(0.1, 1e-4), 1000);
     }
 }

@@ -13,110 +13,163 @@
 //! two wheelsets, nothing else. A vehicle symmetric about its centre plane (every element has its mirror image, as
 //! the CRH3's left and right elements do) moreover couples the in-plane slots (x, z, pitch) only with in-plane slots
 //! and the out-of-plane ones (y, roll, yaw) only with out-of-plane ones. With both, the accelerations fall into ten
-//! groups of at most four rows, each the width of one AVX2 register:
+//! groups of at most four rows, each one register of the step's layout ([`crate::lane_state`]):
 //!
-//! | group | rows (lanes) | fed by the slots of |
+//! | group | rows (lanes) | fed by |
 //! |---|---|---|
-//! | car body, in-plane / out-of-plane | x, z, pitch / y, roll, yaw | car body, bogie 1, bogie 2 (that half) |
-//! | bogie frame, in-plane / out-of-plane | the same | car body, the bogie, its two wheelsets (that half) |
-//! | wheelset | y, z, roll, yaw | the wheelset, its bogie (all six slots) |
+//! | car body, in-plane / out-of-plane | x, z, pitch / y, roll, yaw | that half of the car body and both bogies |
+//! | bogie frame, in-plane | x, z, pitch | in-plane half of the car body and the bogie; x, z of its wheelsets |
+//! | bogie frame, out-of-plane | y, roll, yaw | that half of the car body, the bogie and its wheelsets |
+//! | wheelset | y, z, roll, yaw | its own y, z, roll, yaw; its bogie's slots but x |
 //!
-//! 228 columns of four coefficients in all. The layout is fixed, so the evaluation is straight-line code with every
-//! index a constant: the poses are read once per use from fixed places, the partial sums stay in registers. A
-//! group's sum runs in two partial sums (pose columns, rate columns), added at the end with its constant.
-//! [`LinearPart::new`] checks that every non-zero coefficient has its place in the layout; a suspension that does not
-//! fit (one not symmetric about its centre plane) is evaluated as the dense 42 × 84 product instead, slower and
-//! equally exact.
+//! A wheelset's spin slot has no kinematic coefficient in any element, and its x and its bogie's x reach its rows only
+//! through yaw, where the left and right elements cancel; so those columns are left out. 196 columns of four
+//! coefficients (98 from poses, 98 from rates) in all. The layout is fixed, so the evaluation is straight-line code
+//! with every index a constant: each source is broadcast from its fixed place and multiplied into the group's
+//! register with one fused multiply–add, in two partial sums (pose columns, rate columns). [`LinearPart::new`] checks
+//! that every non-zero coefficient has its place in the layout; a suspension that does not fit (one not symmetric
+//! about its centre plane) is evaluated as the dense 42 × 84 product instead, slower and equally exact.
 //!
-//! The result equals the element form to rounding (only the order of the sums differs; checked in the tests). The
-//! evaluation is inlined into the integrator's step, which is compiled twice — for the x86-64 baseline and for AVX2,
-//! chosen at run time ([`crate::vehicle::Vehicle::advance`]) — with the same products and sums in the same order
-//! (no fused multiply–add), so both give the same bits.
+//! The result equals the element form to rounding (only the order of the sums and their rounding differ; checked in
+//! the tests). The evaluation is inlined into the integrator's step, which is compiled twice — for the x86-64
+//! baseline and for AVX2 with FMA, chosen at run time ([`crate::vehicle::Vehicle::advance`]) — with the same
+//! operations in the same order, each multiply–add rounded once in both ([`crate::lanes`]), so both give the same
+//! bits.
 
 use crate::dof::{Body, NUM_BODIES, Pose};
+use crate::lane_state::{self, LaneState};
 use crate::lanes::{LaneOps, Lanes};
 use crate::suspension::CompiledSuspension;
 
-/// Marks a lane that maps to no slot.
-const PAD: usize = usize::MAX;
-
-/// The slots of the in-plane and the out-of-plane half of a six-slot body.
-const HALVES: [[usize; 3]; 2] = [[0, 2, 4], [1, 3, 5]];
-/// A half's rows in the four lanes.
-const HALF_LANES: [[usize; 4]; 2] = [[0, 2, 4, PAD], [1, 3, 5, PAD]];
-/// A wheelset's rows in the four lanes: its x is prescribed and its spin has no internal force.
-const WHEELSET_LANES: [usize; 4] = [1, 2, 3, 5];
-/// All six slots of a source.
-const ALL_SLOTS: [usize; 6] = [0, 1, 2, 3, 4, 5];
+/// The in-plane slots (x, z, pitch) and the out-of-plane slots (y, roll, yaw) of a car body or bogie frame.
+const IN_PLANE: [usize; 3] = [0, 2, 4];
+const OUT_OF_PLANE: [usize; 3] = [1, 3, 5];
+/// The slots of a wheelset that feed its bogie frame's halves: its x and z (its spin slot has no kinematic
+/// coefficient in any element), and y, roll, yaw.
+const WHEELSET_IN_PLANE: [usize; 2] = [0, 2];
+/// The slots of a wheelset that feed its own rows: y, z, roll, yaw (its x feeds only yaw, and for a vehicle
+/// symmetric about its centre plane the left and right elements' terms cancel; its spin feeds nothing).
+const WHEELSET_OWN: [usize; 4] = [1, 2, 3, 5];
+/// The slots of a bogie frame that feed a wheelset's rows: all but x (x feeds only the wheelset's yaw, which
+/// cancels as above).
+const BOGIE_TO_WHEELSET: [usize; 5] = [1, 2, 3, 4, 5];
 const CARBODY: usize = Body::CarBody.index();
 const BOGIES: [usize; 2] = [Body::Bogie1.index(), Body::Bogie2.index()];
 /// The wheelsets of each bogie frame.
 const WHEELSETS_OF: [[usize; 2]; 2] =
     [[Body::Wheelset1.index(), Body::Wheelset2.index()], [Body::Wheelset3.index(), Body::Wheelset4.index()]];
 
-/// The coefficients by which `C` slots of one source (pose and rate) feed the four lanes of a group.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Feed<const C: usize> {
-    q: [Lanes; C],
-    v: [Lanes; C],
+/// A group's sources: `N` slots (body, slot) of the bodies that feed it.
+type Sources<const N: usize> = [(usize, usize); N];
+
+/// The slots `slots` of each body `bodies`, in that order, as one list of `N` = S·C sources.
+const fn sources<const N: usize, const S: usize, const C: usize>(bodies: [usize; S], slots: [usize; C]) -> Sources<N> {
+    assert!(N == S * C);
+    let mut out = [(0, 0); N];
+    let mut i = 0;
+    while i < N {
+        out[i] = (bodies[i / C], slots[i % C]);
+        i += 1;
+    }
+    out
 }
 
-/// One group: its constant (M⁻¹·f_static) and its `S` feeds.
+/// `a` followed by `b`.
+const fn join<const A: usize, const B: usize, const N: usize>(a: Sources<A>, b: Sources<B>) -> Sources<N> {
+    assert!(N == A + B);
+    let mut out = [(0, 0); N];
+    let mut i = 0;
+    while i < N {
+        out[i] = if i < A { a[i] } else { b[i - A] };
+        i += 1;
+    }
+    out
+}
+
+/// The sources as places (register, lane) in the step's layout ([`crate::lane_state`]).
+const fn places<const N: usize>(sources: Sources<N>) -> [(usize, usize); N] {
+    let mut out = [(0, 0); N];
+    let mut i = 0;
+    while i < N {
+        out[i] = lane_state::place(sources[i].0, sources[i].1);
+        i += 1;
+    }
+    out
+}
+
+/// The register of the rows of half `h` (0 in-plane, 1 out-of-plane) of the car body or bogie frame `body`, or of
+/// wheelset `body`.
+const fn register(body: usize, h: usize) -> usize {
+    lane_state::place(body, if body < 3 { h } else { 1 }).0
+}
+
+/// The sources of the car body's halves: the same half of the car body and both bogie frames.
+const fn carbody_sources(h: usize) -> Sources<9> {
+    sources([CARBODY, BOGIES[0], BOGIES[1]], if h == 0 { IN_PLANE } else { OUT_OF_PLANE })
+}
+
+/// The sources of the in-plane half of bogie frame `b`: the car body's and its own in-plane slots, x and z of its
+/// wheelsets.
+const fn bogie_in_plane_sources(b: usize) -> Sources<10> {
+    join::<6, 4, 10>(sources([CARBODY, BOGIES[b]], IN_PLANE), sources(WHEELSETS_OF[b], WHEELSET_IN_PLANE))
+}
+
+/// The sources of the out-of-plane half of bogie frame `b`: that half of the car body, itself and its wheelsets.
+const fn bogie_out_of_plane_sources(b: usize) -> Sources<12> {
+    sources([CARBODY, BOGIES[b], WHEELSETS_OF[b][0], WHEELSETS_OF[b][1]], OUT_OF_PLANE)
+}
+
+/// The sources of wheelset `k` (0 … 3): its own y, z, roll, yaw and its bogie frame's slots but x.
+const fn wheelset_sources(k: usize) -> Sources<9> {
+    join::<4, 5, 9>(sources([WHEELSETS_OF[k / 2][k % 2]], WHEELSET_OWN), sources([BOGIES[k / 2]], BOGIE_TO_WHEELSET))
+}
+
+/// One group: its constant (M⁻¹·f_static) and the coefficients by which its `N` source slots feed its four lanes,
+/// from their poses (`q`) and from their rates (`v`).
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Group<const C: usize, const S: usize> {
+struct Group<const N: usize> {
     constant: Lanes,
-    feeds: [Feed<C>; S],
+    q: [Lanes; N],
+    v: [Lanes; N],
 }
 
-impl<const C: usize, const S: usize> Group<C, S> {
-    /// The group's accelerations for the sources' slots (`q`, `v`, in the order of the feeds).
+impl<const N: usize> Group<N> {
+    /// Add the group's accelerations to its register `target` of `a`, for the sources at `places` (in the order of
+    /// the coefficients).
     #[inline(always)]
-    fn evaluate<O: LaneOps>(&self, o: O, q: [[f64; C]; S], v: [[f64; C]; S]) -> Lanes {
-        // Four partial sums (pose and rate columns, even and odd), so that the multiply–adds do not wait on each other.
-        let mut partial = [o.splat(0.0); 4];
-        for s in 0..S {
-            let f = &self.feeds[s];
-            for c in 0..C {
-                let k = (s * C + c) % 2;
-                partial[k] = o.add(partial[k], o.mul(o.load(&f.q[c]), o.splat(q[s][c])));
-                partial[2 + k] = o.add(partial[2 + k], o.mul(o.load(&f.v[c]), o.splat(v[s][c])));
-            }
+    fn add_to<O: LaneOps>(
+        &self,
+        o: O,
+        places: [(usize, usize); N],
+        q: &LaneState,
+        v: &LaneState,
+        a: &mut LaneState,
+        target: usize,
+    ) {
+        // Two partial sums (pose columns, rate columns), so that the multiply–adds do not all wait on each other.
+        let (mut from_q, mut from_v) = (o.load(&self.constant), o.load(&a[target]));
+        for c in 0..N {
+            let (r, l) = places[c];
+            from_q = o.mul_add(o.load(&self.q[c]), o.splat(q[r][l]), from_q);
+            from_v = o.mul_add(o.load(&self.v[c]), o.splat(v[r][l]), from_v);
         }
-        let sum = o.add(o.add(partial[0], partial[1]), o.add(partial[2], partial[3]));
-        o.store(o.add(o.load(&self.constant), sum))
+        a[target] = o.store(o.add(from_q, from_v));
     }
 
-    /// Fill the group of target `body` with rows `lanes` from the sources `(body, slots)`, marking what it covers.
-    fn build(
-        m: &Matrices,
-        body: usize,
-        lanes: [usize; 4],
-        sources: [(usize, [usize; C]); S],
-        covered: &mut Coverage,
-    ) -> Self {
-        let constant = lanes.map(|r| if r == PAD { 0.0 } else { m.constant[body][r] });
-        for r in lanes.into_iter().filter(|&r| r != PAD) {
+    /// Fill the group of register `target` from `sources`, marking what it covers.
+    fn build(m: &Matrices, target: usize, sources: Sources<N>, covered: &mut Coverage) -> Self {
+        let rows: [Option<(usize, usize)>; 4] = std::array::from_fn(|l| lane_state::slot_of(target, l));
+        let constant = rows.map(|r| r.map_or(0.0, |(body, r)| m.constant[body][r]));
+        for (body, r) in rows.into_iter().flatten() {
             covered.constant[body][r] = true;
-            for (s, slots) in sources {
-                for c in slots {
-                    covered.column[s][c][body][r] = true;
-                }
+            for (s, c) in sources {
+                covered.column[s][c][body][r] = true;
             }
         }
-        let feeds = sources.map(|(s, slots)| Feed {
-            q: slots.map(|c| lanes.map(|r| if r == PAD { 0.0 } else { m.q[s][c][body][r] })),
-            v: slots.map(|c| lanes.map(|r| if r == PAD { 0.0 } else { m.v[s][c][body][r] })),
-        });
-        Self { constant, feeds }
-    }
-}
-
-/// Add `lanes` to the slots `rows` of `out`.
-#[inline(always)]
-fn scatter(out: &mut [f64; 6], rows: [usize; 4], lanes: Lanes) {
-    for l in 0..4 {
-        if rows[l] != PAD {
-            out[rows[l]] += lanes[l];
+        Self {
+            constant,
+            q: sources.map(|(s, c)| rows.map(|r| r.map_or(0.0, |(body, r)| m.q[s][c][body][r]))),
+            v: sources.map(|(s, c)| rows.map(|r| r.map_or(0.0, |(body, r)| m.v[s][c][body][r]))),
         }
     }
 }
@@ -142,12 +195,14 @@ struct Coverage {
 /// The ten groups of the layout (module documentation).
 #[derive(Debug, Clone, PartialEq)]
 struct Layout {
-    /// In-plane and out-of-plane half; fed by the car body and bogies 1 and 2.
-    carbody: [Group<3, 3>; 2],
-    /// Per bogie frame, per half; fed by the car body, the bogie frame and its two wheelsets.
-    bogies: [[Group<3, 4>; 2]; 2],
-    /// Per wheelset; fed by the wheelset and its bogie frame.
-    wheelsets: [Group<6, 2>; 4],
+    /// In-plane and out-of-plane half.
+    carbody: [Group<9>; 2],
+    /// Per bogie frame, the in-plane half.
+    bogies_in_plane: [Group<10>; 2],
+    /// Per bogie frame, the out-of-plane half.
+    bogies_out_of_plane: [Group<12>; 2],
+    /// Per wheelset.
+    wheelsets: [Group<9>; 4],
 }
 
 impl Layout {
@@ -157,22 +212,17 @@ impl Layout {
             constant: [[false; 6]; NUM_BODIES],
             column: Box::new([[[[false; 6]; NUM_BODIES]; 6]; NUM_BODIES]),
         };
+        let c = &mut covered;
         let layout = Self {
-            carbody: std::array::from_fn(|h| {
-                let sources = [CARBODY, BOGIES[0], BOGIES[1]].map(|s| (s, HALVES[h]));
-                Group::build(m, CARBODY, HALF_LANES[h], sources, &mut covered)
+            carbody: std::array::from_fn(|h| Group::build(m, register(CARBODY, h), carbody_sources(h), c)),
+            bogies_in_plane: std::array::from_fn(|b| {
+                Group::build(m, register(BOGIES[b], 0), bogie_in_plane_sources(b), c)
             }),
-            bogies: std::array::from_fn(|b| {
-                std::array::from_fn(|h| {
-                    let [w1, w2] = WHEELSETS_OF[b];
-                    let sources = [CARBODY, BOGIES[b], w1, w2].map(|s| (s, HALVES[h]));
-                    Group::build(m, BOGIES[b], HALF_LANES[h], sources, &mut covered)
-                })
+            bogies_out_of_plane: std::array::from_fn(|b| {
+                Group::build(m, register(BOGIES[b], 1), bogie_out_of_plane_sources(b), c)
             }),
             wheelsets: std::array::from_fn(|k| {
-                let w = WHEELSETS_OF[k / 2][k % 2];
-                let sources = [(w, ALL_SLOTS), (BOGIES[k / 2], ALL_SLOTS)];
-                Group::build(m, w, WHEELSET_LANES, sources, &mut covered)
+                Group::build(m, register(WHEELSETS_OF[k / 2][k % 2], 0), wheelset_sources(k), c)
             }),
         };
         let mut fits = true;
@@ -190,36 +240,32 @@ impl Layout {
         fits.then_some(layout)
     }
 
+    /// Add the ten groups' accelerations, each with constant places.
     #[inline(always)]
-    fn add_accelerations<O: LaneOps>(&self, o: O, q: &Pose, v: &Pose, a: &mut Pose) {
-        let half = |p: &Pose, body: usize, h: usize| HALVES[h].map(|c| p[body][c]);
-        for h in 0..2 {
-            let sources = [CARBODY, BOGIES[0], BOGIES[1]];
-            let lanes = self.carbody[h].evaluate(o, sources.map(|s| half(q, s, h)), sources.map(|s| half(v, s, h)));
-            scatter(&mut a[CARBODY], HALF_LANES[h], lanes);
+    fn add_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+        macro_rules! group {
+            ($group:expr, $sources:expr, $register:expr) => {
+                $group.add_to(o, const { places($sources) }, q, v, a, const { $register })
+            };
         }
-        for b in 0..2 {
-            let [w1, w2] = WHEELSETS_OF[b];
-            let sources = [CARBODY, BOGIES[b], w1, w2];
-            for h in 0..2 {
-                let lanes =
-                    self.bogies[b][h].evaluate(o, sources.map(|s| half(q, s, h)), sources.map(|s| half(v, s, h)));
-                scatter(&mut a[BOGIES[b]], HALF_LANES[h], lanes);
-            }
-        }
-        for k in 0..4 {
-            let w = WHEELSETS_OF[k / 2][k % 2];
-            let sources = [w, BOGIES[k / 2]];
-            let lanes = self.wheelsets[k].evaluate(o, sources.map(|s| q[s]), sources.map(|s| v[s]));
-            scatter(&mut a[w], WHEELSET_LANES, lanes);
-        }
+        const W: [[usize; 2]; 2] = WHEELSETS_OF;
+        group!(self.carbody[0], carbody_sources(0), register(CARBODY, 0));
+        group!(self.carbody[1], carbody_sources(1), register(CARBODY, 1));
+        group!(self.bogies_in_plane[0], bogie_in_plane_sources(0), register(BOGIES[0], 0));
+        group!(self.bogies_out_of_plane[0], bogie_out_of_plane_sources(0), register(BOGIES[0], 1));
+        group!(self.bogies_in_plane[1], bogie_in_plane_sources(1), register(BOGIES[1], 0));
+        group!(self.bogies_out_of_plane[1], bogie_out_of_plane_sources(1), register(BOGIES[1], 1));
+        group!(self.wheelsets[0], wheelset_sources(0), register(W[0][0], 0));
+        group!(self.wheelsets[1], wheelset_sources(1), register(W[0][1], 0));
+        group!(self.wheelsets[2], wheelset_sources(2), register(W[1][0], 0));
+        group!(self.wheelsets[3], wheelset_sources(3), register(W[1][1], 0));
     }
 }
 
 impl Matrices {
     /// Add a_lin(q, v) as the dense product.
-    #[inline(always)]
-    fn add_accelerations(&self, q: &Pose, v: &Pose, a: &mut Pose) {
+    fn add_accelerations(&self, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+        let (q, v) = (lane_state::to_pose(q), lane_state::to_pose(v));
         let mut sum = self.constant;
         for s in 0..NUM_BODIES {
             for c in 0..6 {
@@ -233,7 +279,8 @@ impl Matrices {
         }
         for body in 0..NUM_BODIES {
             for r in 0..6 {
-                a[body][r] += sum[body][r];
+                let (reg, l) = lane_state::place(body, r);
+                a[reg][l] += sum[body][r];
             }
         }
     }
@@ -301,7 +348,7 @@ impl LinearPart {
     /// caller's instruction set ([`crate::vehicle::Vehicle::advance`] chooses AVX2 at run time), with the lane
     /// operations `o` ([`crate::lanes`]).
     #[inline(always)]
-    pub fn add_accelerations<O: LaneOps>(&self, o: O, q: &Pose, v: &Pose, a: &mut Pose) {
+    pub fn add_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
         match &self.0 {
             Form::Empty => {}
             Form::Layout(layout) => layout.add_accelerations(o, q, v, a),

@@ -228,6 +228,27 @@ pub struct Element {
     d_ref: f64,
 }
 
+impl Element {
+    /// The kinematic rows of the upper and the lower body (d = J_u·q_u − J_l·q_l).
+    pub(crate) fn rows(&self) -> (&[f64; 6], &[f64; 6]) {
+        (&self.j_upper, &self.j_lower)
+    }
+
+    /// The reference shift added to the elongation [m].
+    pub(crate) fn d_ref(&self) -> f64 {
+        self.d_ref
+    }
+
+    /// The force F = F_s(d) + F_d(ḋ) for elongation `d` (reference shift included) and its rate `dv`.
+    #[inline(always)]
+    pub(crate) fn force(&self, d: f64, dv: f64) -> f64 {
+        match &self.law {
+            ElementLaw::Linear { k, c } => k * d + c * dv,
+            ElementLaw::General { spring, damper } => spring.force(d) + damper.force(dv),
+        }
+    }
+}
+
 /// A linear element along one axis: F = k·d + c·ḋ. Its kinematic rows have three non-zeros each — the translation
 /// along the axis (coefficient 1) and two rotations (coefficients `a`, `b`; see [`kinematic_row`]) — so only those are
 /// stored and the slot indices are constants of the axis.
@@ -407,16 +428,18 @@ impl CompiledSuspension {
             for e in &g.elements {
                 let d = dot6(&e.j_upper, qu) - dot6(&e.j_lower, ql) + e.d_ref;
                 let dv = dot6(&e.j_upper, vu) - dot6(&e.j_lower, vl);
-                let force = match &e.law {
-                    ElementLaw::Linear { k, c } => k * d + c * dv,
-                    ElementLaw::General { spring, damper } => spring.force(d) + damper.force(dv),
-                };
+                let force = e.force(d, dv);
                 for i in 0..6 {
                     f[u][i] -= force * e.j_upper[i];
                     f[l][i] += force * e.j_lower[i];
                 }
             }
         }
+    }
+
+    /// The nonlinear elements (bump stops, nonlinear damper curves), each with the bodies it connects (upper, lower).
+    pub(crate) fn nonlinear_elements(&self) -> impl Iterator<Item = (usize, usize, &Element)> {
+        self.groups.iter().flat_map(|g| g.elements.iter().map(move |e| (g.upper, g.lower, e)))
     }
 
     /// Shift the reference length of every nonlinear element so that its spring sees at pose 0 the elongation it has

@@ -17,9 +17,11 @@
 
 use crate::dof::{Axis, Body, NUM_BODIES, Pose};
 use crate::error::VehicleError;
-use crate::integrator::{Vector, advance_verlet};
+use crate::integrator::{advance_verlet_lanes, all_finite};
+use crate::lane_state::{self, LaneState};
 use crate::lanes::{LaneOps, Portable};
 use crate::linear_part::LinearPart;
+use crate::nonlinear_part::NonlinearPart;
 use crate::params::VehicleParams;
 use crate::suspension::{CompiledSuspension, Suspension, nominal_positions};
 
@@ -47,9 +49,11 @@ pub struct Vehicle {
     spin_momentum: f64,
     /// Generalized forces that do not depend on the state: gravity and, with levelling, the springs' preload [N, N·m].
     static_load: Pose,
-    /// The linear part of the internal accelerations as block matrices, evaluated once per substep.
+    /// The linear part of the internal accelerations in the step's layout, evaluated once per substep.
     linear: LinearPart,
-    /// Whether [`Self::advance`] runs its AVX2 build (the CPU has AVX2 and it was not turned off).
+    /// The nonlinear elements in the step's layout.
+    nonlinear: NonlinearPart,
+    /// Whether [`Self::advance`] runs its AVX2 build (the CPU has AVX2 and FMA, and it was not turned off).
     avx2: bool,
 }
 
@@ -101,23 +105,26 @@ impl Vehicle {
             inverse_mass,
             static_load,
             linear: LinearPart::default(),
+            nonlinear: NonlinearPart::default(),
             avx2: avx2_detected(),
             params,
         };
-        vehicle.rebuild_linear_part();
+        vehicle.rebuild_parts();
         if vehicle.params.levelling {
             let (sag, _) = crate::equilibrium::static_equilibrium(&vehicle)?;
             vehicle.level(&sag);
-            vehicle.rebuild_linear_part();
+            vehicle.rebuild_parts();
         }
         Ok(vehicle)
     }
 
-    /// Build the block form of the linear part from the compiled suspension and the static load.
-    fn rebuild_linear_part(&mut self) {
+    /// Lay out the linear part and the nonlinear elements for the step from the compiled suspension and the
+    /// static load.
+    fn rebuild_parts(&mut self) {
         let wheelsets = Body::WHEELSETS.map(Body::index);
         self.linear =
             LinearPart::new(&self.compiled, &self.static_load, &self.inverse_mass, self.spin_momentum, &wheelsets);
+        self.nonlinear = NonlinearPart::new(&self.compiled, &self.inverse_mass);
     }
 
     /// Shift the springs' reference lengths so that pose `q_s` of the unlevelled vehicle becomes pose 0 (module doc).
@@ -170,84 +177,74 @@ impl Vehicle {
     }
 
     /// The internal part of the accelerations (suspension, gravity, gyroscopic moments), without the wheel–rail input:
-    /// the nonlinear elements in element form plus the linear part in block form ([`crate::linear_part`]); equal to
-    /// M⁻¹·[`Self::generalized_forces`] without inputs to rounding.
-    #[inline(always)]
+    /// the nonlinear elements and the linear part in the step's layout ([`crate::nonlinear_part`],
+    /// [`crate::linear_part`]); equal to M⁻¹·[`Self::generalized_forces`] without inputs to rounding.
     pub fn internal_accelerations(&self, q: &Pose, v: &Pose, a: &mut Pose) {
-        self.internal_accelerations_with(Portable, q, v, a);
+        let mut lanes = [[0.0; 4]; lane_state::REGISTERS];
+        self.internal_accelerations_with(Portable, &lane_state::from_pose(q), &lane_state::from_pose(v), &mut lanes);
+        *a = lane_state::to_pose(&lanes);
     }
 
-    /// [`Self::internal_accelerations`] with the lane operations `o` ([`crate::lanes`]).
+    /// [`Self::internal_accelerations`] in the step's layout with the lane operations `o` ([`crate::lanes`]).
     #[inline(always)]
-    fn internal_accelerations_with<O: LaneOps>(&self, o: O, q: &Pose, v: &Pose, a: &mut Pose) {
-        *a = [[0.0; 6]; NUM_BODIES];
-        self.compiled.add_nonlinear_forces(q, v, a);
-        self.scale_by_inverse_mass(a);
+    fn internal_accelerations_with<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+        *a = [[0.0; 4]; lane_state::REGISTERS];
+        self.nonlinear.add_accelerations(o, q, v, a);
         self.linear.add_accelerations(o, q, v, a);
     }
 
-    /// Advance poses `q` and rates `v` by `n` substeps of `dt` with the modified velocity Verlet method
-    /// ([`advance_verlet`]), the internal accelerations `a_int` carried and the input accelerations `a_ext` held;
-    /// returns whether every pose and rate is still finite. The whole step is compiled for the x86-64 baseline and for
-    /// AVX2 and runs the AVX2 build where the CPU has it: the same operations in the same order, so the same bits.
-    pub fn advance(&self, q: &mut Pose, v: &mut Pose, a_int: &mut Pose, a_ext: &Pose, dt: f64, n: u64) -> bool {
+    /// The motion at poses `q` and rates `v`, ready to step: both in the step's layout, with a_int(q, v).
+    pub fn motion(&self, q: &Pose, v: &Pose) -> Motion {
+        let (q, v) = (lane_state::from_pose(q), lane_state::from_pose(v));
+        let mut a_internal = [[0.0; 4]; lane_state::REGISTERS];
+        self.internal_accelerations_with(Portable, &q, &v, &mut a_internal);
+        Motion { q, v, a_internal }
+    }
+
+    /// Advance `motion` by `n` substeps of `dt` with the modified velocity Verlet method ([`advance_verlet`]), the
+    /// input accelerations `a_ext` held; returns whether every pose and rate is still finite. The whole step is
+    /// compiled for the x86-64 baseline and for AVX2 with FMA and runs the AVX2 build where the CPU has both: the
+    /// same operations in the same order, each multiply–add rounded once in both, so the same bits.
+    pub fn advance(&self, motion: &mut Motion, a_ext: &LaneState, dt: f64, n: u64) -> bool {
         #[cfg(target_arch = "x86_64")]
         if self.avx2
             && let Some(o) = crate::lanes::Avx2::detect()
         {
-            // SAFETY: the licence `o` exists only where the CPU has AVX2.
+            // SAFETY: the licence `o` exists only where the CPU has AVX2 and FMA.
             #[allow(unsafe_code)]
             unsafe {
-                return self.advance_avx2(o, q, v, a_int, a_ext, dt, n);
+                return self.advance_avx2(o, motion, a_ext, dt, n);
             }
         }
-        self.advance_with(Portable, q, v, a_int, a_ext, dt, n)
+        self.advance_with(Portable, motion, a_ext, dt, n)
     }
 
     /// [`Self::advance`] with the lane operations `o`.
-    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    fn advance_with<O: LaneOps>(
-        &self,
-        o: O,
-        q: &mut Pose,
-        v: &mut Pose,
-        a_int: &mut Pose,
-        a_ext: &Pose,
-        dt: f64,
-        n: u64,
-    ) -> bool {
-        advance_verlet(
-            q,
-            v,
-            a_int,
+    fn advance_with<O: LaneOps>(&self, o: O, m: &mut Motion, a_ext: &LaneState, dt: f64, n: u64) -> bool {
+        advance_verlet_lanes(
+            o,
+            &mut m.q,
+            &mut m.v,
+            &mut m.a_internal,
             a_ext,
             dt,
             n,
             #[inline(always)]
             |q, v, a| self.internal_accelerations_with(o, q, v, a),
         );
-        q.is_finite() && v.is_finite()
+        all_finite(o, &m.q, &m.v)
     }
 
-    /// [`Self::advance`] compiled for AVX2, the linear part on AVX2 registers.
+    /// [`Self::advance`] compiled for AVX2 and FMA, the step on AVX2 registers.
     ///
     /// # Safety
-    /// The CPU must have AVX2 (as the licence `o` proves).
+    /// The CPU must have AVX2 and FMA (as the licence `o` proves).
     #[cfg(target_arch = "x86_64")]
-    #[allow(unsafe_code, clippy::too_many_arguments)]
-    #[target_feature(enable = "avx2")]
-    unsafe fn advance_avx2(
-        &self,
-        o: crate::lanes::Avx2,
-        q: &mut Pose,
-        v: &mut Pose,
-        a_int: &mut Pose,
-        a_ext: &Pose,
-        dt: f64,
-        n: u64,
-    ) -> bool {
-        self.advance_with(o, q, v, a_int, a_ext, dt, n)
+    #[allow(unsafe_code)]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn advance_avx2(&self, o: crate::lanes::Avx2, m: &mut Motion, a_ext: &LaneState, dt: f64, n: u64) -> bool {
+        self.advance_with(o, m, a_ext, dt, n)
     }
 
     /// The same vehicle with [`Self::advance`] on the x86-64 baseline build even where the CPU has AVX2 (for the test
@@ -256,16 +253,15 @@ impl Vehicle {
         Self { avx2: false, ..self.clone() }
     }
 
-    /// The accelerations the wheel–rail wrenches alone cause (they enter linearly).
-    pub fn input_accelerations(&self, wr: &Wrenches) -> Pose {
-        let mut a = [[0.0; 6]; NUM_BODIES];
-        for (k, w) in Body::WHEELSETS.iter().enumerate() {
-            let i = w.index();
-            for c in 1..6 {
-                a[i][c] = wr[k][c] * self.inverse_mass[i][c];
-            }
-        }
-        a
+    /// The accelerations the wheel–rail wrenches alone cause (they enter linearly), in the step's layout.
+    pub fn input_accelerations(&self, wr: &Wrenches) -> LaneState {
+        std::array::from_fn(|r| {
+            std::array::from_fn(|l| match lane_state::slot_of(r, l) {
+                // Wheelsets only, and not their prescribed x.
+                Some((body, c)) if body >= 3 && c > 0 => wr[body - 3][c] * self.inverse_mass[body][c],
+                _ => 0.0,
+            })
+        })
     }
 
     #[inline(always)]
@@ -290,7 +286,7 @@ impl Vehicle {
         let mut v = self.clone();
         v.compiled = suspension.compile();
         v.suspension = suspension;
-        v.rebuild_linear_part();
+        v.rebuild_parts();
         v
     }
 
@@ -302,6 +298,35 @@ impl Vehicle {
             out[k] = x1 - self.nominal[w.index()][0];
         }
         out
+    }
+}
+
+/// The state the step carries, in the step's layout ([`crate::lane_state`]): poses, rates and the internal
+/// accelerations a_int(q, ṽ) of the last substep ([`advance_verlet`]).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Motion {
+    /// Poses [m, rad].
+    pub q: LaneState,
+    /// Rates [m/s, rad/s].
+    pub v: LaneState,
+    /// Internal accelerations carried by the integrator [m/s², rad/s²].
+    pub a_internal: LaneState,
+}
+
+impl Motion {
+    /// The poses as a [`Pose`].
+    pub fn pose(&self) -> Pose {
+        lane_state::to_pose(&self.q)
+    }
+
+    /// The rates as a [`Pose`].
+    pub fn rate(&self) -> Pose {
+        lane_state::to_pose(&self.v)
+    }
+
+    /// The internal accelerations as a [`Pose`].
+    pub fn internal_accelerations(&self) -> Pose {
+        lane_state::to_pose(&self.a_internal)
     }
 }
 

@@ -95,10 +95,9 @@ fn an_asymmetric_suspension_takes_the_dense_product_with_the_same_accelerations(
 #[test]
 fn a_run_in_block_form_follows_the_element_form_run_to_rounding() {
     let vehicle = Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap();
-    let (mut q, mut v) = sample(&mut 11);
+    let (q, v) = sample(&mut 11);
     let (mut q_ref, mut v_ref) = (q, v);
-    let mut a = [[0.0; 6]; 7];
-    vehicle.internal_accelerations(&q, &v, &mut a);
+    let mut motion = vehicle.motion(&q, &v);
     let mut a_ref = element_form(&vehicle, &q_ref, &v_ref);
     // Static wheel loads and a lateral kick on wheelset 1, 1 s at 1e-4 s.
     let mut wrenches = [[0.0; 6]; 4];
@@ -107,12 +106,14 @@ fn a_run_in_block_form_follows_the_element_form_run_to_rounding() {
     }
     wrenches[0][1] = 2e4;
     let external = vehicle.input_accelerations(&wrenches);
+    let external_pose = crh3_vehicle::lane_state::to_pose(&external);
     for _ in 0..10_000 {
-        assert!(vehicle.advance(&mut q, &mut v, &mut a, &external, 1e-4, 1));
-        advance_verlet(&mut q_ref, &mut v_ref, &mut a_ref, &external, 1e-4, 1, |q, v, a| {
+        assert!(vehicle.advance(&mut motion, &external, 1e-4, 1));
+        advance_verlet(&mut q_ref, &mut v_ref, &mut a_ref, &external_pose, 1e-4, 1, |q, v, a| {
             *a = element_form(&vehicle, q, v)
         });
     }
+    let (q, v) = (motion.pose(), motion.rate());
     for d in Dof::all() {
         let (b, i) = (d.body.index(), d.axis as usize);
         let scale = 1e-3 + q_ref[b][i].abs();
@@ -135,13 +136,11 @@ fn the_avx2_and_baseline_steps_give_the_same_bits() {
     let wrenches = [[0.0, 1.5e4, 156_960.0, 1e3, 0.0, -2e3]; 4];
     let external = fast.input_accelerations(&wrenches);
     let run = |vehicle: &Vehicle| {
-        let (mut q, mut v) = start;
-        let mut a = [[0.0; 6]; 7];
-        vehicle.internal_accelerations(&q, &v, &mut a);
+        let mut motion = vehicle.motion(&start.0, &start.1);
         for _ in 0..2000 {
-            assert!(vehicle.advance(&mut q, &mut v, &mut a, &external, 1e-4, 1));
+            assert!(vehicle.advance(&mut motion, &external, 1e-4, 1));
         }
-        (q, v, a)
+        (motion.pose(), motion.rate(), motion.internal_accelerations())
     };
     let (one, other) = (run(&fast), run(&baseline));
     let bits = |p: &Pose| p.as_flattened().iter().map(|x| x.to_bits()).collect::<Vec<_>>();

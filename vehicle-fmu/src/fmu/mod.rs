@@ -14,9 +14,10 @@ pub mod variables;
 use crate::dof::{Axis, Body, Pose};
 use crate::equilibrium::static_equilibrium;
 use crate::integrator::{Vector, substeps_for};
+use crate::lane_state;
 use crate::linearise::{linearise, stable_substep};
 use crate::params::{SPECS, VehicleParams};
-use crate::vehicle::{Vehicle, Wrenches};
+use crate::vehicle::{Motion, Vehicle, Wrenches};
 use fmi2_export::{CallError, CoSimulation, Experiment, InstanceContext, ModelInfo, Variable};
 use variables::{Output, Role, interface};
 
@@ -41,12 +42,8 @@ primary and secondary suspension; inputs are the wheel-rail wrenches on the whee
 pub struct Running {
     /// The vehicle.
     pub vehicle: Vehicle,
-    /// Poses.
-    pub q: Pose,
-    /// Rates.
-    pub v: Pose,
-    /// Internal accelerations carried by the integrator, a_int(q, ṽ).
-    pub a_internal: Pose,
+    /// Poses, rates and the internal accelerations the integrator carries, in the step's layout.
+    pub motion: Motion,
     /// Internal substep limit [s].
     pub max_substep: f64,
     /// Time of the state [s].
@@ -81,13 +78,10 @@ impl VehicleFmu {
         let limit = stable_substep(&linearise(&stiffest, &equilibrium));
         let mut q = equilibrium;
         q.add_scaled(1.0, &self.initial_offset);
-        let mut a_internal = [[0.0; 6]; 7];
-        vehicle.internal_accelerations(&q, &self.initial_rate, &mut a_internal);
+        let motion = vehicle.motion(&q, &self.initial_rate);
         self.running = Some(Running {
             vehicle,
-            q,
-            v: self.initial_rate,
-            a_internal,
+            motion,
             max_substep: (0.5 * limit).min(MAX_SUBSTEP),
             time: start_time,
             start_time,
@@ -110,7 +104,7 @@ impl VehicleFmu {
         let inputs = self.inputs;
         let r = self.running()?;
         let mut a = [[0.0; 6]; 7];
-        r.vehicle.accelerations(&r.q, &r.v, &inputs, &mut a);
+        r.vehicle.accelerations(&r.motion.pose(), &r.motion.rate(), &inputs, &mut a);
         self.accelerations = Some(a);
         Ok(a)
     }
@@ -125,10 +119,11 @@ impl VehicleFmu {
             Output::WheelsetVx(_) => self.params.speed,
             Output::WheelsetOmega(k) => {
                 let r = self.running()?;
-                r.vehicle.params.nominal_spin_rate() + r.v[Body::WHEELSETS[k].index()][Axis::Pitch as usize]
+                r.vehicle.params.nominal_spin_rate()
+                    + lane_state::get(&r.motion.v, Body::WHEELSETS[k].index(), Axis::Pitch as usize)
             }
-            Output::Position(b, a) => self.running()?.q[b.index()][a as usize],
-            Output::Rate(b, a) => self.running()?.v[b.index()][a as usize],
+            Output::Position(b, a) => lane_state::get(&self.running()?.motion.q, b.index(), a as usize),
+            Output::Rate(b, a) => lane_state::get(&self.running()?.motion.v, b.index(), a as usize),
             Output::Acceleration(b, a) => self.accelerations()?[b.index()][a as usize],
             Output::CarbodyPoint(i, vertical) => {
                 let half = self.params.bogie_distance / 2.0;
@@ -241,15 +236,15 @@ impl CoSimulation for VehicleFmu {
         let n = substeps_for(h, r.max_substep);
         let dt = h / n as f64;
         let external = r.vehicle.input_accelerations(&inputs);
-        let finite = r.vehicle.advance(&mut r.q, &mut r.v, &mut r.a_internal, &external, dt, n);
+        let finite = r.vehicle.advance(&mut r.motion, &external, dt, n);
         r.time = t + h;
         self.accelerations = None;
         if !finite {
+            let (q, v) = (r.motion.pose(), r.motion.rate());
             let bad = crate::dof::Dof::all()
                 .into_iter()
                 .find(|d| {
-                    !(r.q[d.body.index()][d.axis as usize].is_finite()
-                        && r.v[d.body.index()][d.axis as usize].is_finite())
+                    !(q[d.body.index()][d.axis as usize].is_finite() && v[d.body.index()][d.axis as usize].is_finite())
                 })
                 .map(|d| d.name())
                 .unwrap_or_default();

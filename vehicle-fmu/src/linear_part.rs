@@ -134,10 +134,10 @@ struct Group<const N: usize> {
 }
 
 impl<const N: usize> Group<N> {
-    /// Add the group's accelerations to its register `target` of `a`, for the sources at `places` (in the order of
-    /// the coefficients).
+    /// Write the group's accelerations into its register `target` of `a`, for the sources at `places` (in the order
+    /// of the coefficients).
     #[inline(always)]
-    fn add_to<O: LaneOps>(
+    fn write_to<O: LaneOps>(
         &self,
         o: O,
         places: [(usize, usize); N],
@@ -147,7 +147,7 @@ impl<const N: usize> Group<N> {
         target: usize,
     ) {
         // Two partial sums (pose columns, rate columns), so that the multiply–adds do not all wait on each other.
-        let (mut from_q, mut from_v) = (o.load(&self.constant), o.load(&a[target]));
+        let (mut from_q, mut from_v) = (o.load(&self.constant), o.splat(0.0));
         for c in 0..N {
             let (r, l) = places[c];
             from_q = o.mul_add(o.load(&self.q[c]), o.splat(q[r][l]), from_q);
@@ -240,12 +240,15 @@ impl Layout {
         fits.then_some(layout)
     }
 
-    /// Add the ten groups' accelerations, each with constant places.
+    /// Write the ten groups' accelerations, each with constant places, and zero into the registers of the
+    /// wheelsets' x and spin slots (no linear term reaches them: [`Layout::new`] checks it).
     #[inline(always)]
-    fn add_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+    fn write_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+        a[lane_state::WHEELSET_X] = [0.0; 4];
+        a[lane_state::WHEELSET_SPIN] = [0.0; 4];
         macro_rules! group {
             ($group:expr, $sources:expr, $register:expr) => {
-                $group.add_to(o, const { places($sources) }, q, v, a, const { $register })
+                $group.write_to(o, const { places($sources) }, q, v, a, const { $register })
             };
         }
         const W: [[usize; 2]; 2] = WHEELSETS_OF;
@@ -263,8 +266,8 @@ impl Layout {
 }
 
 impl Matrices {
-    /// Add a_lin(q, v) as the dense product.
-    fn add_accelerations(&self, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+    /// Write a_lin(q, v) as the dense product.
+    fn write_accelerations(&self, q: &LaneState, v: &LaneState, a: &mut LaneState) {
         let (q, v) = (lane_state::to_pose(q), lane_state::to_pose(v));
         let mut sum = self.constant;
         for s in 0..NUM_BODIES {
@@ -277,12 +280,7 @@ impl Matrices {
                 }
             }
         }
-        for body in 0..NUM_BODIES {
-            for r in 0..6 {
-                let (reg, l) = lane_state::place(body, r);
-                a[reg][l] += sum[body][r];
-            }
-        }
+        *a = lane_state::from_pose(&sum);
     }
 }
 
@@ -344,15 +342,15 @@ impl LinearPart {
         }
     }
 
-    /// Add a_lin(q, v) (module documentation) to `a`. Inlined into its caller, so that it is compiled for the
-    /// caller's instruction set ([`crate::vehicle::Vehicle::advance`] chooses AVX2 at run time), with the lane
-    /// operations `o` ([`crate::lanes`]).
+    /// Write a_lin(q, v) (module documentation) into `a`, every register. Inlined into its caller, so that it is
+    /// compiled for the caller's instruction set ([`crate::vehicle::Vehicle::advance`] chooses AVX2 at run time),
+    /// with the lane operations `o` ([`crate::lanes`]).
     #[inline(always)]
-    pub fn add_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+    pub fn write_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
         match &self.0 {
-            Form::Empty => {}
-            Form::Layout(layout) => layout.add_accelerations(o, q, v, a),
-            Form::Dense(dense) => dense.add_accelerations(q, v, a),
+            Form::Empty => *a = [[0.0; 4]; lane_state::REGISTERS],
+            Form::Layout(layout) => layout.write_accelerations(o, q, v, a),
+            Form::Dense(dense) => dense.write_accelerations(q, v, a),
         }
     }
 

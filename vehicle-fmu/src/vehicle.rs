@@ -188,9 +188,8 @@ impl Vehicle {
     /// [`Self::internal_accelerations`] in the step's layout with the lane operations `o` ([`crate::lanes`]).
     #[inline(always)]
     fn internal_accelerations_with<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
-        *a = [[0.0; 4]; lane_state::REGISTERS];
+        self.linear.write_accelerations(o, q, v, a);
         self.nonlinear.add_accelerations(o, q, v, a);
-        self.linear.add_accelerations(o, q, v, a);
     }
 
     /// The motion at poses `q` and rates `v`, ready to step: both in the step's layout, with a_int(q, v).
@@ -206,6 +205,18 @@ impl Vehicle {
     /// compiled for the x86-64 baseline and for AVX2 with FMA and runs the AVX2 build where the CPU has both: the
     /// same operations in the same order, each multiply–add rounded once in both, so the same bits.
     pub fn advance(&self, motion: &mut Motion, a_ext: &LaneState, dt: f64, n: u64) -> bool {
+        let mut finite = true;
+        for k in 0..n {
+            finite = self.substep(motion, a_ext, dt, k + 1 == n);
+        }
+        finite
+    }
+
+    /// One substep of [`Self::advance`], with the finiteness test if `check`, else returning true. Not inlined into
+    /// the loop over the substeps: for the usual single substep, a body that holds the state across substeps in
+    /// registers only adds copies.
+    #[inline(never)]
+    fn substep(&self, motion: &mut Motion, a_ext: &LaneState, dt: f64, check: bool) -> bool {
         #[cfg(target_arch = "x86_64")]
         if self.avx2
             && let Some(o) = crate::lanes::Avx2::detect()
@@ -213,15 +224,15 @@ impl Vehicle {
             // SAFETY: the licence `o` exists only where the CPU has AVX2 and FMA.
             #[allow(unsafe_code)]
             unsafe {
-                return self.advance_avx2(o, motion, a_ext, dt, n);
+                return self.substep_avx2(o, motion, a_ext, dt, check);
             }
         }
-        self.advance_with(Portable, motion, a_ext, dt, n)
+        self.substep_with(Portable, motion, a_ext, dt, check)
     }
 
-    /// [`Self::advance`] with the lane operations `o`.
+    /// [`Self::substep`] with the lane operations `o`.
     #[inline(always)]
-    fn advance_with<O: LaneOps>(&self, o: O, m: &mut Motion, a_ext: &LaneState, dt: f64, n: u64) -> bool {
+    fn substep_with<O: LaneOps>(&self, o: O, m: &mut Motion, a_ext: &LaneState, dt: f64, check: bool) -> bool {
         advance_verlet_lanes(
             o,
             &mut m.q,
@@ -229,22 +240,29 @@ impl Vehicle {
             &mut m.a_internal,
             a_ext,
             dt,
-            n,
+            1,
             #[inline(always)]
             |q, v, a| self.internal_accelerations_with(o, q, v, a),
         );
-        all_finite(o, &m.q, &m.v)
+        !check || all_finite(o, &m.q, &m.v)
     }
 
-    /// [`Self::advance`] compiled for AVX2 and FMA, the step on AVX2 registers.
+    /// [`Self::substep`] compiled for AVX2 and FMA, on AVX2 registers.
     ///
     /// # Safety
     /// The CPU must have AVX2 and FMA (as the licence `o` proves).
     #[cfg(target_arch = "x86_64")]
     #[allow(unsafe_code)]
     #[target_feature(enable = "avx2,fma")]
-    unsafe fn advance_avx2(&self, o: crate::lanes::Avx2, m: &mut Motion, a_ext: &LaneState, dt: f64, n: u64) -> bool {
-        self.advance_with(o, m, a_ext, dt, n)
+    unsafe fn substep_avx2(
+        &self,
+        o: crate::lanes::Avx2,
+        m: &mut Motion,
+        a_ext: &LaneState,
+        dt: f64,
+        check: bool,
+    ) -> bool {
+        self.substep_with(o, m, a_ext, dt, check)
     }
 
     /// The same vehicle with [`Self::advance`] on the x86-64 baseline build even where the CPU has AVX2 (for the test

@@ -5,7 +5,8 @@
 //! ([`crate::suspension`]); its force F = F_s(d) + F_d(ḋ) acts as −F·J_u on the upper body and +F·J_l on the lower
 //! one, so its accelerations are F·(−M⁻¹·J_u) and F·(M⁻¹·J_l). In the layout the signed row (J_u, −J_l) falls onto
 //! at most a few registers; each keeps its row lanes and its scaled lanes −M⁻¹·(signed row), so an element costs a
-//! few whole-register products, two sums across lanes and its force law.
+//! few whole-register products, two sums across lanes and its force law. The forces are evaluated before the linear
+//! part and applied after it, so that their chain of dependent operations overlaps the linear part's products.
 
 use crate::dof::{NUM_BODIES, Pose};
 use crate::lane_state::{self, LaneState, REGISTERS};
@@ -29,6 +30,10 @@ struct LaneElement {
     element: Element,
 }
 
+/// The most nonlinear elements a suspension may have: the CRH3 has two lateral bump stops and, with the nonlinear
+/// yaw-damper curve, four yaw dampers.
+pub const MAX_ELEMENTS: usize = 16;
+
 /// The nonlinear elements of a suspension in the step's layout.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct NonlinearPart {
@@ -37,6 +42,9 @@ pub struct NonlinearPart {
 
 impl NonlinearPart {
     /// Lay out the nonlinear elements of `suspension` with the inverse masses `inverse_mass` [1/kg, 1/(kg·m²)].
+    ///
+    /// # Panics
+    /// If the suspension has more than [`MAX_ELEMENTS`] nonlinear elements (no parameter set of the CRH3 has).
     pub fn new(suspension: &CompiledSuspension, inverse_mass: &Pose) -> Self {
         let elements = suspension
             .nonlinear_elements()
@@ -61,21 +69,31 @@ impl NonlinearPart {
                     .collect();
                 LaneElement { rows, element: e.clone() }
             })
-            .collect();
+            .collect::<Vec<_>>();
+        assert!(elements.len() <= MAX_ELEMENTS, "{} nonlinear elements, at most {MAX_ELEMENTS}", elements.len());
         Self { elements }
     }
 
-    /// Add the elements' accelerations for poses `q` and rates `v` to `a`, with the lane operations `o`.
+    /// The forces of the elements for poses `q` and rates `v` [N], written into `forces` (one per element, at most
+    /// [`MAX_ELEMENTS`]).
     #[inline(always)]
-    pub fn add_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
-        for e in &self.elements {
+    pub fn forces<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, forces: &mut [f64; MAX_ELEMENTS]) {
+        for (e, f) in self.elements.iter().zip(forces.iter_mut()) {
             let (mut d, mut dv) = (o.splat(0.0), o.splat(0.0));
             for r in &e.rows {
                 let j = o.load(&r.j);
                 d = o.mul_add(j, o.load(&q[r.register]), d);
                 dv = o.mul_add(j, o.load(&v[r.register]), dv);
             }
-            let force = o.splat(e.element.force(o.sum(d) + e.element.d_ref(), o.sum(dv)));
+            *f = e.element.force(o.sum(d) + e.element.d_ref(), o.sum(dv));
+        }
+    }
+
+    /// Add the accelerations of the element forces `forces` ([`Self::forces`]) to `a`.
+    #[inline(always)]
+    pub fn add_accelerations<O: LaneOps>(&self, o: O, forces: &[f64; MAX_ELEMENTS], a: &mut LaneState) {
+        for (e, &f) in self.elements.iter().zip(forces) {
+            let force = o.splat(f);
             for r in &e.rows {
                 a[r.register] = o.store(o.mul_add(force, o.load(&r.push), o.load(&a[r.register])));
             }

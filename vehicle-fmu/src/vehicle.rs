@@ -188,8 +188,10 @@ impl Vehicle {
     /// [`Self::internal_accelerations`] in the step's layout with the lane operations `o` ([`crate::lanes`]).
     #[inline(always)]
     fn internal_accelerations_with<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+        let mut forces = [0.0; crate::nonlinear_part::MAX_ELEMENTS];
+        self.nonlinear.forces(o, q, v, &mut forces);
         self.linear.write_accelerations(o, q, v, a);
-        self.nonlinear.add_accelerations(o, q, v, a);
+        self.nonlinear.add_accelerations(o, &forces, a);
     }
 
     /// The motion at poses `q` and rates `v`, ready to step: both in the step's layout, with a_int(q, v).

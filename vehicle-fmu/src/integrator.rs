@@ -1,7 +1,7 @@
 //! Time integration, apart from the physics.
 //!
-//! [`advance_verlet`], used by the FMU: velocity Verlet with a predicted velocity for the velocity-dependent forces
-//! (the modified velocity Verlet of Groot & Warren, J. Chem. Phys. 107:4423, 1997, with λ = ½). The acceleration is
+//! [`advance_verlet`] and its substep on four-lane registers [`verlet_substep_lanes`], which the FMU runs: velocity
+//! Verlet with a predicted velocity for the velocity-dependent forces (the modified velocity Verlet of Groot & Warren, J. Chem. Phys. 107:4423, 1997, with λ = ½). The acceleration is
 //! split into an internal part a_int(q, v) (suspension, gravity, gyroscopic terms) and an external part a_ext held
 //! constant over the step (the wheel–rail inputs):
 //!
@@ -158,36 +158,32 @@ pub fn advance_verlet<V: Vector>(
     }
 }
 
-/// [`advance_verlet`] on states of four-lane registers, written with the lane operations `o` ([`crate::lanes`]) so
-/// that every update is one whole-register operation: the same scheme as [`advance_verlet`], each product and its
+/// One substep of [`advance_verlet`] on states of four-lane registers, written with the lane operations `o`
+/// ([`crate::lanes`]) so that every update is one whole-register operation: the same scheme, each product and its
 /// sum rounded once (fused multiply–add), so equal to it to rounding.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
-pub fn advance_verlet_lanes<O: LaneOps, const R: usize>(
+pub fn verlet_substep_lanes<O: LaneOps, const R: usize>(
     o: O,
     q: &mut [Lanes; R],
     v: &mut [Lanes; R],
     a_int: &mut [Lanes; R],
     a_ext: &[Lanes; R],
     dt: f64,
-    n: u64,
-    mut internal: impl FnMut(&[Lanes; R], &[Lanes; R], &mut [Lanes; R]),
+    internal: impl FnOnce(&[Lanes; R], &[Lanes; R], &mut [Lanes; R]),
 ) {
     let (half, step) = (o.splat(0.5 * dt), o.splat(dt));
     let mut predicted = [[0.0; 4]; R];
-    for _ in 0..n {
-        for r in 0..R {
-            let a = o.add(o.load(&a_int[r]), o.load(&a_ext[r]));
-            let vr = o.mul_add(half, a, o.load(&v[r]));
-            v[r] = o.store(vr);
-            q[r] = o.store(o.mul_add(step, vr, o.load(&q[r])));
-            predicted[r] = o.store(o.mul_add(half, a, vr));
-        }
-        internal(q, &predicted, a_int);
-        for r in 0..R {
-            let a = o.add(o.load(&a_int[r]), o.load(&a_ext[r]));
-            v[r] = o.store(o.mul_add(half, a, o.load(&v[r])));
-        }
+    for r in 0..R {
+        let a = o.add(o.load(&a_int[r]), o.load(&a_ext[r]));
+        let vr = o.mul_add(half, a, o.load(&v[r]));
+        v[r] = o.store(vr);
+        q[r] = o.store(o.mul_add(step, vr, o.load(&q[r])));
+        predicted[r] = o.store(o.mul_add(half, a, vr));
+    }
+    internal(q, &predicted, a_int);
+    for r in 0..R {
+        let a = o.add(o.load(&a_int[r]), o.load(&a_ext[r]));
+        v[r] = o.store(o.mul_add(half, a, o.load(&v[r])));
     }
 }
 

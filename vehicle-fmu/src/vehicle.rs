@@ -17,7 +17,7 @@
 
 use crate::dof::{Axis, Body, NUM_BODIES, Pose};
 use crate::error::VehicleError;
-use crate::integrator::{advance_verlet_lanes, all_finite};
+use crate::integrator::{all_finite, verlet_substep_lanes};
 use crate::lane_state::{self, LaneState};
 use crate::lanes::{LaneOps, Portable};
 use crate::linear_part::LinearPart;
@@ -202,7 +202,7 @@ impl Vehicle {
         Motion { q, v, a_internal }
     }
 
-    /// Advance `motion` by `n` substeps of `dt` with the modified velocity Verlet method ([`advance_verlet`]), the
+    /// Advance `motion` by `n` substeps of `dt` with the modified velocity Verlet method ([`crate::integrator::advance_verlet`]), the
     /// input accelerations `a_ext` held; returns whether every pose and rate is still finite. The whole step is
     /// compiled for the x86-64 baseline and for AVX2 with FMA and runs the AVX2 build where the CPU has both: the
     /// same operations in the same order, each multiply–add rounded once in both, so the same bits.
@@ -235,14 +235,13 @@ impl Vehicle {
     /// [`Self::substep`] with the lane operations `o`.
     #[inline(always)]
     fn substep_with<O: LaneOps>(&self, o: O, m: &mut Motion, a_ext: &LaneState, dt: f64, check: bool) -> bool {
-        advance_verlet_lanes(
+        verlet_substep_lanes(
             o,
             &mut m.q,
             &mut m.v,
             &mut m.a_internal,
             a_ext,
             dt,
-            1,
             #[inline(always)]
             |q, v, a| self.internal_accelerations_with(o, q, v, a),
         );
@@ -322,7 +321,7 @@ impl Vehicle {
 }
 
 /// The state the step carries, in the step's layout ([`crate::lane_state`]): poses, rates and the internal
-/// accelerations a_int(q, ṽ) of the last substep ([`advance_verlet`]).
+/// accelerations a_int(q, ṽ) of the last substep ([`crate::integrator::advance_verlet`]).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Motion {
     /// Poses [m, rad].

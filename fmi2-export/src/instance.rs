@@ -8,8 +8,10 @@ use crate::{
     types::*,
     variable::{BaseType, Variable},
 };
+use std::cell::Cell;
 use std::ffi::{CString, c_char};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::rc::Rc;
 
 /// Log categories of every FMU built on this layer (`<LogCategories>` in modelDescription.xml).
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -59,12 +61,33 @@ pub fn reject<T>(message: impl Into<String>) -> Result<T, Failure> {
     Err(Failure::Rejected(message.into()))
 }
 
+/// Where an instance's messages go: the master's callbacks, the instance name and the enabled categories. Shared
+/// (not owned through the instance's unique borrow), so that [`crate::log_bridge`] can reach it by pointer while a
+/// call of the instance runs.
+pub(crate) struct LogSink {
+    pub(crate) callbacks: fmi2CallbackFunctions,
+    /// The instance name as a C string.
+    pub(crate) name: CString,
+    pub(crate) categories: [Cell<bool>; LOG_CATEGORIES.len()],
+}
+
+impl LogSink {
+    /// Whether messages of `category` reach the master.
+    pub(crate) fn logs(&self, category: Category) -> bool {
+        self.categories[category as usize].get()
+    }
+
+    /// Send `message` to the master's logger if its category is enabled.
+    pub(crate) fn log(&self, status: fmi2Status, category: Category, message: &str) {
+        if self.logs(category) {
+            send_log(&self.callbacks, &self.name, status, LOG_CATEGORIES[category as usize].0, message);
+        }
+    }
+}
+
 /// The heap object behind an `fmi2Component`.
 pub struct Instance<M: CoSimulation> {
-    /// The instance name for the logger; its buffer stays put while the instance lives ([`crate::log_bridge`]).
-    name_c: CString,
-    callbacks: fmi2CallbackFunctions,
-    categories: [bool; LOG_CATEGORIES.len()],
+    sink: Rc<LogSink>,
     pub(crate) state: State,
     pub(crate) experiment: Experiment,
     pub(crate) time: f64,
@@ -82,14 +105,11 @@ impl<M: CoSimulation> Instance<M> {
         guid: String,
         model: M,
     ) -> Self {
-        let name_c = c_string(&context.instance_name);
-        let mut categories = [logging_on; LOG_CATEGORIES.len()];
-        categories[Category::Error as usize] = true;
-        categories[Category::Fatal as usize] = true;
+        let categories = std::array::from_fn(|i| {
+            Cell::new(logging_on || i == Category::Error as usize || i == Category::Fatal as usize)
+        });
         Self {
-            name_c,
-            callbacks,
-            categories,
+            sink: Rc::new(LogSink { callbacks, name: c_string(&context.instance_name), categories }),
             state: State::Instantiated,
             experiment: Experiment::default(),
             time: 0.0,
@@ -102,27 +122,19 @@ impl<M: CoSimulation> Instance<M> {
 
     /// Whether messages of `category` reach the master.
     pub fn logs(&self, category: Category) -> bool {
-        self.categories[category as usize]
+        self.sink.logs(category)
     }
 
     pub(crate) fn set_category(&mut self, index: usize, on: bool) {
         // Errors are always logged: a master must be able to see why a call failed.
         if index != Category::Error as usize && index != Category::Fatal as usize {
-            self.categories[index] = on;
+            self.sink.categories[index].set(on);
         }
     }
 
     /// Send `message` to the master's logger if its category is enabled.
     pub fn log(&self, status: fmi2Status, category: Category, message: &str) {
-        if !self.logs(category) {
-            return;
-        }
-        send_log(&self.callbacks, &self.name_c, status, LOG_CATEGORIES[category as usize].0, message);
-    }
-
-    /// Where the `log` crate's records of this instance's calls go ([`crate::log_bridge`]).
-    pub(crate) fn log_target(&self) -> crate::log_bridge::Target {
-        crate::log_bridge::Target { callbacks: self.callbacks, name: self.name_c.as_ptr(), categories: self.categories }
+        self.sink.log(status, category, message);
     }
 
     /// Log an error message (always delivered).
@@ -150,21 +162,6 @@ pub(crate) fn send_log(
     category: &str,
     message: &str,
 ) {
-    // SAFETY: `name` is a NUL-terminated string that lives until the call returns.
-    unsafe { send_log_named(callbacks, name.as_ptr(), status, category, message) }
-}
-
-/// [`send_log`] with the instance name as a C string pointer.
-///
-/// # Safety
-/// `name` must point to a NUL-terminated string that stays valid until the call returns.
-pub(crate) unsafe fn send_log_named(
-    callbacks: &fmi2CallbackFunctions,
-    name: *const c_char,
-    status: fmi2Status,
-    category: &str,
-    message: &str,
-) {
     let Some(logger) = callbacks.logger else { return };
     let category = c_string(category);
     let message = c_string(message);
@@ -175,7 +172,7 @@ pub(crate) unsafe fn send_log_named(
     unsafe {
         logger(
             callbacks.component_environment,
-            name,
+            name.as_ptr(),
             status,
             category.as_ptr(),
             format.as_ptr() as *const c_char,
@@ -224,7 +221,7 @@ pub unsafe fn enter<M: CoSimulation>(
                 &format!("{} (state {:?}, t = {} s)", call.c_name(), inst.state, inst.time),
             );
         }
-        let _routed = crate::log_bridge::route(inst.log_target());
+        let _routed = crate::log_bridge::route(&inst.sink);
         match body(inst) {
             Ok(status) => status,
             Err(Failure::Rejected(why)) => {

@@ -6,41 +6,31 @@
 //! call, or on other threads (a model's worker pool), are dropped. The bridge is installed as the process's logger
 //! by the first `fmi2Instantiate` unless the host already has one (then the host's logger receives them).
 
-use crate::instance::{Category, LOG_CATEGORIES, send_log_named};
+use crate::instance::{Category, LogSink};
 use crate::types::*;
 use std::cell::Cell;
-use std::ffi::c_char;
-
-/// Where the current call's records go: plain data, copied in and out of the thread's slot without reference counts
-/// (this runs on every call of every instance).
-#[derive(Clone, Copy)]
-pub(crate) struct Target {
-    pub(crate) callbacks: fmi2CallbackFunctions,
-    /// The instance's name, owned by the instance, which outlives the call the target is routed for.
-    pub(crate) name: *const c_char,
-    pub(crate) categories: [bool; LOG_CATEGORIES.len()],
-}
+use std::rc::Rc;
 
 thread_local! {
-    /// The target of the call running on this thread; taken out while a record is delivered, so that a logger that
-    /// logs (re-entrantly) finds none and its record is dropped.
-    static CURRENT: Cell<Option<Target>> = const { Cell::new(None) };
+    /// The sink of the instance whose call is running on this thread, or NULL; set to NULL while a record is
+    /// delivered, so that a logger that logs (re-entrantly) finds none and its record is dropped. A pointer, not a
+    /// copy of the sink: routing runs on every call of every instance.
+    static CURRENT: Cell<*const LogSink> = const { Cell::new(std::ptr::null()) };
 }
 
-/// Records go to `target` until the guard is dropped (also on unwinding).
-pub(crate) struct Guard(Option<Target>);
+/// Records go to the routed sink until the guard is dropped (also on unwinding); then to the one before.
+pub(crate) struct Guard(*const LogSink);
 
 impl Drop for Guard {
     fn drop(&mut self) {
-        let previous = self.0.take();
-        CURRENT.with(|c| c.set(previous));
+        CURRENT.with(|c| c.set(self.0));
     }
 }
 
-/// Route this thread's records to `target` for the lifetime of the returned guard, which must not outlive the
-/// instance `target` names (it lives inside the call, [`crate::instance::enter`]).
-pub(crate) fn route(target: Target) -> Guard {
-    Guard(CURRENT.with(|c| c.replace(Some(target))))
+/// Route this thread's records to `sink` for the lifetime of the returned guard, which must not outlive the
+/// instance that owns `sink` (it lives inside the call, [`crate::instance::enter`]).
+pub(crate) fn route(sink: &Rc<LogSink>) -> Guard {
+    Guard(CURRENT.with(|c| c.replace(Rc::as_ptr(sink))))
 }
 
 struct Bridge;
@@ -59,17 +49,16 @@ impl log::Log for Bridge {
             _ => (FMI2_OK, Category::Info),
         };
         let _ = CURRENT.try_with(|c| {
-            if let Some(t) = c.take() {
-                if t.categories[category as usize] {
-                    let message = format!("{} ({})", record.args(), record.target());
-                    // SAFETY: a routed target's name belongs to the instance whose call is running on this thread
-                    // (`route`), so it is valid until the call returns.
-                    unsafe {
-                        send_log_named(&t.callbacks, t.name, status, LOG_CATEGORIES[category as usize].0, &message)
-                    };
-                }
-                c.set(Some(t));
+            let routed = c.replace(std::ptr::null());
+            // SAFETY: a non-NULL routed pointer is the sink of the instance whose call is running on this thread
+            // (`route`); the instance holds the sink and outlives the call, and the sink is only ever reached through
+            // shared references.
+            if let Some(sink) = unsafe { routed.as_ref() }
+                && sink.logs(category)
+            {
+                sink.log(status, category, &format!("{} ({})", record.args(), record.target()));
             }
+            c.set(routed);
         });
     }
 

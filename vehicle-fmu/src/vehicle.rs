@@ -283,6 +283,17 @@ impl Vehicle {
         })
     }
 
+    /// Update `a_ext` ([`Self::input_accelerations`]) for component `c` (Fx, Fy, Fz, Mx, My, Mz) of wheelset `k`'s
+    /// wrench set to `value` [N, N·m]: the one slot it drives, so that a master setting the inputs does not make the
+    /// step rebuild all of them. The longitudinal force drives nothing (the wheelset's x is prescribed).
+    pub fn set_input_acceleration(&self, a_ext: &mut LaneState, k: usize, c: usize, value: f64) {
+        let body = 3 + k;
+        if c > 0 {
+            let (r, l) = lane_state::place(body, c);
+            a_ext[r][l] = value * self.inverse_mass[body][c];
+        }
+    }
+
     #[inline(always)]
     fn scale_by_inverse_mass(&self, a: &mut Pose) {
         for b in 0..NUM_BODIES {

@@ -14,7 +14,7 @@ pub mod variables;
 use crate::dof::{Axis, Body, Pose};
 use crate::equilibrium::static_equilibrium;
 use crate::integrator::{Vector, substeps_for};
-use crate::lane_state;
+use crate::lane_state::{self, LaneState};
 use crate::linearise::{linearise, stable_substep};
 use crate::params::{SPECS, VehicleParams};
 use crate::vehicle::{Motion, Vehicle, Wrenches};
@@ -50,6 +50,28 @@ pub struct Running {
     pub time: f64,
     /// Start time [s].
     pub start_time: f64,
+    /// The accelerations the wheel–rail inputs cause, in the step's layout; kept up to date as the inputs are set.
+    pub input_accelerations: LaneState,
+    /// The substeps of the last communication step size; derived, so not saved.
+    #[serde(skip)]
+    pub plan: SubstepPlan,
+}
+
+/// The substeps of one communication step size h: n equal substeps of h / n, computed again only when h changes.
+#[derive(Debug, Clone, Copy)]
+pub struct SubstepPlan {
+    /// The step size the plan is for [s] (NaN: none yet).
+    pub h: f64,
+    /// Substeps per step.
+    pub n: u64,
+    /// Substep [s].
+    pub dt: f64,
+}
+
+impl Default for SubstepPlan {
+    fn default() -> Self {
+        Self { h: f64::NAN, n: 1, dt: f64::NAN }
+    }
 }
 
 /// The FMU instance's model state.
@@ -79,12 +101,15 @@ impl VehicleFmu {
         let mut q = equilibrium;
         q.add_scaled(1.0, &self.initial_offset);
         let motion = vehicle.motion(&q, &self.initial_rate);
+        let input_accelerations = vehicle.input_accelerations(&self.inputs);
         self.running = Some(Running {
             vehicle,
             motion,
             max_substep: (0.5 * limit).min(MAX_SUBSTEP),
             time: start_time,
             start_time,
+            input_accelerations,
+            plan: SubstepPlan::default(),
         });
         self.accelerations = None;
         Ok(())
@@ -180,7 +205,12 @@ impl CoSimulation for VehicleFmu {
                 self.initial_rate[b.index()][a as usize] = value;
                 self.running = None;
             }
-            Role::Input(k, c) => self.inputs[k][c] = value,
+            Role::Input(k, c) => {
+                self.inputs[k][c] = value;
+                if let Some(r) = self.running.as_mut() {
+                    r.vehicle.set_input_acceleration(&mut r.input_accelerations, k, c, value);
+                }
+            }
             Role::Output(_) | Role::YawDamperCurve | Role::Levelling => {
                 return Err(error(format!("value reference {vr} is not a settable Real")));
             }
@@ -231,12 +261,12 @@ impl CoSimulation for VehicleFmu {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), CallError> {
-        let inputs = self.inputs;
         let r = self.running.as_mut().ok_or_else(|| error("not initialised"))?;
-        let n = substeps_for(h, r.max_substep);
-        let dt = h / n as f64;
-        let external = r.vehicle.input_accelerations(&inputs);
-        let finite = r.vehicle.advance(&mut r.motion, &external, dt, n);
+        if h != r.plan.h {
+            let n = substeps_for(h, r.max_substep);
+            r.plan = SubstepPlan { h, n, dt: h / n as f64 };
+        }
+        let finite = r.vehicle.advance(&mut r.motion, &r.input_accelerations, r.plan.dt, r.plan.n);
         r.time = t + h;
         self.accelerations = None;
         if !finite {
@@ -268,6 +298,50 @@ mod tests {
         };
         let report = check_feedthrough::<VehicleFmu>(static_loads, 1e-4).unwrap();
         assert!(report.is_exact(), "{report:#?}");
+    }
+
+    /// The input accelerations are kept up to date as the inputs are set (also before initialisation) and the substep
+    /// plan as the step size changes: the FMU's steps equal, bit for bit, steps whose input accelerations are rebuilt
+    /// from the wrenches and whose substeps are computed anew every step.
+    #[test]
+    fn inputs_kept_up_to_date_as_set_give_the_steps_of_inputs_rebuilt_each_step() {
+        let context = InstanceContext { instance_name: "inputs".into(), resource_dir: None };
+        let mut fmu = VehicleFmu::instantiate(&context).unwrap();
+        let inputs: Vec<(u32, usize, usize)> = interface()
+            .roles
+            .iter()
+            .enumerate()
+            .filter_map(|(vr, role)| match role {
+                Role::Input(k, c) => Some((vr as u32, *k, *c)),
+                _ => None,
+            })
+            .collect();
+        assert_eq!(inputs.len(), 24);
+        for &(vr, _, c) in &inputs {
+            fmu.set_real(vr, if c == 2 { 156_960.0 } else { 0.0 }).unwrap();
+        }
+        fmu.exit_initialization(&Experiment::default()).unwrap();
+        let mut reference = fmu.running.clone().unwrap();
+        let start = reference.motion;
+        let mut t = 0.0;
+        for step in 0..300 {
+            // Step sizes of one, then three, then one substep again.
+            let h = if (100..200).contains(&step) { 3e-4 } else { 1e-4 };
+            let mut wrenches = [[0.0; 6]; 4];
+            for &(vr, k, c) in &inputs {
+                let base = if c == 2 { 156_960.0 } else { 0.0 };
+                let value = base + 1e3 * (1.0 + c as f64) * ((7.0 + 3.0 * k as f64 + c as f64) * t).sin();
+                fmu.set_real(vr, value).unwrap();
+                wrenches[k][c] = value;
+            }
+            fmu.do_step(t, h).unwrap();
+            let n = substeps_for(h, reference.max_substep);
+            let external = reference.vehicle.input_accelerations(&wrenches);
+            assert!(reference.vehicle.advance(&mut reference.motion, &external, h / n as f64, n));
+            assert_eq!(fmu.running.as_ref().unwrap().motion, reference.motion, "step {step}");
+            t += h;
+        }
+        assert_ne!(reference.motion.q, start.q, "the run must move");
     }
 
     #[test]

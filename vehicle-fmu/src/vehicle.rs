@@ -202,6 +202,46 @@ impl Vehicle {
         Motion { q, v, a_internal }
     }
 
+    /// The accelerations q̈ = a_int(q, v) + a_ext at the poses and rates of `motion` with the input accelerations
+    /// `a_ext` ([`Self::input_accelerations`]), in the step's layout: what the FMU's acceleration outputs read. The
+    /// internal part as in the step (AVX2 build where the CPU has it); equal to [`Self::accelerations`] to rounding.
+    pub fn accelerations_of(&self, motion: &Motion, a_ext: &LaneState) -> LaneState {
+        let mut a = [[0.0; 4]; lane_state::REGISTERS];
+        #[cfg(target_arch = "x86_64")]
+        if self.avx2
+            && let Some(o) = crate::lanes::Avx2::detect()
+        {
+            // SAFETY: the licence `o` exists only where the CPU has AVX2 and FMA.
+            #[allow(unsafe_code)]
+            unsafe {
+                self.accelerations_avx2(o, motion, a_ext, &mut a);
+            }
+            return a;
+        }
+        self.accelerations_with(Portable, motion, a_ext, &mut a);
+        a
+    }
+
+    /// [`Self::accelerations_of`] with the lane operations `o`.
+    #[inline(always)]
+    fn accelerations_with<O: LaneOps>(&self, o: O, m: &Motion, a_ext: &LaneState, a: &mut LaneState) {
+        self.internal_accelerations_with(o, &m.q, &m.v, a);
+        for (ar, er) in a.iter_mut().zip(a_ext) {
+            *ar = o.store(o.add(o.load(ar), o.load(er)));
+        }
+    }
+
+    /// [`Self::accelerations_of`] compiled for AVX2 and FMA.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2 and FMA (as the licence `o` proves).
+    #[cfg(target_arch = "x86_64")]
+    #[allow(unsafe_code)]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn accelerations_avx2(&self, o: crate::lanes::Avx2, m: &Motion, a_ext: &LaneState, a: &mut LaneState) {
+        self.accelerations_with(o, m, a_ext, a)
+    }
+
     /// Advance `motion` by `n` substeps of `dt` with the modified velocity Verlet method ([`crate::integrator::advance_verlet`]), the
     /// input accelerations `a_ext` held; returns whether every pose and rate is still finite. The whole step is
     /// compiled for the x86-64 baseline and for AVX2 with FMA and runs the AVX2 build where the CPU has both: the
@@ -305,9 +345,9 @@ impl Vehicle {
 
     /// Acceleration [m/s²] of the car-body point at `x` [m] forward of the car-body centre of gravity (same height),
     /// vertical and lateral: a(p) = a_cg + α × p.
-    pub fn carbody_point_acceleration(a: &Pose, x: f64) -> (f64, f64) {
-        let c = &a[Body::CarBody.index()];
-        (c[2] - c[4] * x, c[1] + c[5] * x)
+    pub fn carbody_point_acceleration(a: &LaneState, x: f64) -> (f64, f64) {
+        let c = |axis: Axis| lane_state::get(a, Body::CarBody.index(), axis as usize);
+        (c(Axis::Z) - c(Axis::Pitch) * x, c(Axis::Y) + c(Axis::Yaw) * x)
     }
 
     /// The same vehicle with a different suspension (e.g. [`Suspension::stiffest`]), for linearisation: the static load

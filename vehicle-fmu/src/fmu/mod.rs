@@ -82,9 +82,10 @@ pub struct VehicleFmu {
     initial_rate: Pose,
     inputs: Wrenches,
     running: Option<Running>,
-    /// Accelerations for the current state and inputs; recomputed on demand, so not part of the saved state.
+    /// Accelerations for the current state and inputs, in the step's layout; recomputed on demand, so not part of the
+    /// saved state.
     #[serde(skip)]
-    accelerations: Option<Pose>,
+    accelerations: Option<LaneState>,
 }
 
 fn error(e: impl std::fmt::Display) -> CallError {
@@ -122,16 +123,12 @@ impl VehicleFmu {
         self.running.as_ref().ok_or_else(|| error("not initialised"))
     }
 
-    fn accelerations(&mut self) -> Result<Pose, CallError> {
-        if let Some(a) = self.accelerations {
-            return Ok(a);
+    fn accelerations(&mut self) -> Result<&LaneState, CallError> {
+        if self.accelerations.is_none() {
+            let r = self.running()?;
+            self.accelerations = Some(r.vehicle.accelerations_of(&r.motion, &r.input_accelerations));
         }
-        let inputs = self.inputs;
-        let r = self.running()?;
-        let mut a = [[0.0; 6]; 7];
-        r.vehicle.accelerations(&r.motion.pose(), &r.motion.rate(), &inputs, &mut a);
-        self.accelerations = Some(a);
-        Ok(a)
+        self.accelerations.as_ref().ok_or_else(|| error("no accelerations"))
     }
 
     fn output(&mut self, o: Output) -> Result<f64, CallError> {
@@ -149,11 +146,11 @@ impl VehicleFmu {
             }
             Output::Position(b, a) => lane_state::get(&self.running()?.motion.q, b.index(), a as usize),
             Output::Rate(b, a) => lane_state::get(&self.running()?.motion.v, b.index(), a as usize),
-            Output::Acceleration(b, a) => self.accelerations()?[b.index()][a as usize],
+            Output::Acceleration(b, a) => lane_state::get(self.accelerations()?, b.index(), a as usize),
             Output::CarbodyPoint(i, vertical) => {
                 let half = self.params.bogie_distance / 2.0;
                 let x = [0.0, half, -half][i];
-                let (az, ay) = Vehicle::carbody_point_acceleration(&self.accelerations()?, x);
+                let (az, ay) = Vehicle::carbody_point_acceleration(self.accelerations()?, x);
                 if vertical { az } else { ay }
             }
         })
@@ -342,6 +339,50 @@ mod tests {
             t += h;
         }
         assert_ne!(reference.motion.q, start.q, "the run must move");
+    }
+
+    /// The acceleration outputs, evaluated in the step's layout, equal the element form M⁻¹·F(q, v, inputs) of the
+    /// current state to 1e-12 of the largest (car-body points from the car body's, a = a_cg + α × p).
+    #[test]
+    fn the_acceleration_outputs_are_the_element_form_accelerations() {
+        let context = InstanceContext { instance_name: "accelerations".into(), resource_dir: None };
+        let mut fmu = VehicleFmu::instantiate(&context).unwrap();
+        fmu.exit_initialization(&Experiment::default()).unwrap();
+        let roles = &interface().roles;
+        let vr_of = |wanted: Role| roles.iter().position(|r| *r == wanted).unwrap() as u32;
+        let mut t = 0.0;
+        for step in 0..400 {
+            let s = step as f64;
+            for k in 0..4 {
+                fmu.set_real(vr_of(Role::Input(k, 1)), 2e4 * (0.05 * s + k as f64).sin()).unwrap();
+                fmu.set_real(vr_of(Role::Input(k, 2)), 156_960.0 + 3e4 * (0.03 * s).cos()).unwrap();
+                fmu.set_real(vr_of(Role::Input(k, 5)), 1e3 * (0.07 * s).sin()).unwrap();
+            }
+            fmu.do_step(t, 1e-4).unwrap();
+            t += 1e-4;
+        }
+        let r = fmu.running.clone().unwrap();
+        let mut expected = [[0.0; 6]; 7];
+        r.vehicle.accelerations(&r.motion.pose(), &r.motion.rate(), &fmu.inputs, &mut expected);
+        let scale = expected.as_flattened().iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        assert!(scale > 1.0, "the run must accelerate: {scale}");
+        let mut checked = 0;
+        for (vr, role) in roles.iter().enumerate() {
+            let Role::Output(o) = *role else { continue };
+            let want = match o {
+                Output::Acceleration(b, a) => expected[b.index()][a as usize],
+                Output::CarbodyPoint(i, vertical) => {
+                    let x = [0.0, 0.5, -0.5][i] * fmu.params.bogie_distance;
+                    let c = &expected[Body::CarBody.index()];
+                    if vertical { c[2] - c[4] * x } else { c[1] + c[5] * x }
+                }
+                _ => continue,
+            };
+            let got = fmu.get_real(vr as u32).unwrap();
+            assert!((got - want).abs() <= 1e-12 * scale, "value reference {vr}: {got} vs {want}");
+            checked += 1;
+        }
+        assert!(checked >= 20, "{checked} acceleration outputs");
     }
 
     #[test]

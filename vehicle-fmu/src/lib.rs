@@ -15,6 +15,7 @@ pub mod linear_part;
 pub mod linearise;
 pub mod modal;
 pub mod nonlinear_part;
+pub mod pair_lanes;
 pub mod params;
 pub mod suspension;
 pub mod vehicle;

@@ -31,15 +31,19 @@
 //! about its centre plane) is evaluated as the dense 42 × 84 product instead, slower and equally exact.
 //!
 //! The result equals the element form to rounding (only the order of the sums and their rounding differ; checked in
-//! the tests). The evaluation is inlined into the integrator's step, which is compiled twice — for the x86-64
-//! baseline and for AVX2 with FMA, chosen at run time ([`crate::vehicle::Vehicle::advance`]) — with the same
-//! operations in the same order, each multiply–add rounded once in both ([`crate::lanes`]), so both give the same
-//! bits.
+//! the tests). The evaluation is inlined into the integrator's step, which is compiled three times — for the x86-64
+//! baseline, for AVX2 with FMA and for AVX-512, chosen at run time ([`crate::vehicle::Vehicle::advance`]) — with
+//! the same operations in the same order, each multiply–add rounded once in all ([`crate::lanes`]), so all give the
+//! same bits. The AVX-512 build evaluates each group with its pose and rate columns side by side in one register of
+//! eight lanes ([`crate::pair_lanes`], [`paired`]): the same products and sums, half the loads.
 
 use crate::dof::{Body, NUM_BODIES, Pose};
 use crate::lane_state::{self, LaneState};
 use crate::lanes::{LaneOps, Lanes};
+use crate::pair_lanes::PairOps;
 use crate::suspension::CompiledSuspension;
+
+mod paired;
 
 /// The in-plane slots (x, z, pitch) and the out-of-plane slots (y, roll, yaw) of a car body or bogie frame.
 const IN_PLANE: [usize; 3] = [0, 2, 4];
@@ -125,12 +129,34 @@ const fn wheelset_sources(k: usize) -> Sources<9> {
 }
 
 /// One group: its constant (M⁻¹·f_static) and the coefficients by which its `N` source slots feed its four lanes,
-/// from their poses (`q`) and from their rates (`v`).
+/// from their poses (`q`) and from their rates (`v`); the same numbers in pairs for the eight-lane form
+/// ([`paired`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Group<const N: usize> {
     constant: Lanes,
     q: [Lanes; N],
     v: [Lanes; N],
+    pairs: paired::PairColumns<N>,
+}
+
+/// How a group's accelerations are evaluated: in four lanes ([`FourLanes`]) or in pairs ([`paired::PairLanes`]).
+trait Evaluate {
+    /// Write the accelerations of group `g`, whose sources are at `places`, into register `target` of `a`.
+    fn group<const N: usize>(&self, g: &Group<N>, places: [(usize, usize); N], a: &mut LaneState, target: usize);
+}
+
+/// The four-lane evaluation at poses `q` and rates `v` with the lane operations `o`.
+struct FourLanes<'a, O> {
+    o: O,
+    q: &'a LaneState,
+    v: &'a LaneState,
+}
+
+impl<O: LaneOps> Evaluate for FourLanes<'_, O> {
+    #[inline(always)]
+    fn group<const N: usize>(&self, g: &Group<N>, places: [(usize, usize); N], a: &mut LaneState, target: usize) {
+        g.write_to(self.o, places, self.q, self.v, a, target)
+    }
 }
 
 impl<const N: usize> Group<N> {
@@ -166,11 +192,9 @@ impl<const N: usize> Group<N> {
                 covered.column[s][c][body][r] = true;
             }
         }
-        Self {
-            constant,
-            q: sources.map(|(s, c)| rows.map(|r| r.map_or(0.0, |(body, r)| m.q[s][c][body][r]))),
-            v: sources.map(|(s, c)| rows.map(|r| r.map_or(0.0, |(body, r)| m.v[s][c][body][r]))),
-        }
+        let q = sources.map(|(s, c)| rows.map(|r| r.map_or(0.0, |(body, r)| m.q[s][c][body][r])));
+        let v = sources.map(|(s, c)| rows.map(|r| r.map_or(0.0, |(body, r)| m.v[s][c][body][r])));
+        Self { constant, q, v, pairs: paired::PairColumns::new(&constant, &q, &v) }
     }
 }
 
@@ -240,15 +264,15 @@ impl Layout {
         fits.then_some(layout)
     }
 
-    /// Write the ten groups' accelerations, each with constant places, and zero into the registers of the
-    /// wheelsets' x and spin slots (no linear term reaches them: [`Layout::new`] checks it).
+    /// Write the ten groups' accelerations by the evaluation `e`, each with constant places, and zero into the
+    /// registers of the wheelsets' x and spin slots (no linear term reaches them: [`Layout::new`] checks it).
     #[inline(always)]
-    fn write_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+    fn write_accelerations<E: Evaluate>(&self, e: &E, a: &mut LaneState) {
         a[lane_state::WHEELSET_X] = [0.0; 4];
         a[lane_state::WHEELSET_SPIN] = [0.0; 4];
         macro_rules! group {
             ($group:expr, $sources:expr, $register:expr) => {
-                $group.write_to(o, const { places($sources) }, q, v, a, const { $register })
+                e.group(&$group, const { places($sources) }, a, const { $register })
             };
         }
         const W: [[usize; 2]; 2] = WHEELSETS_OF;
@@ -349,8 +373,26 @@ impl LinearPart {
     pub fn write_accelerations<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
         match &self.0 {
             Form::Empty => *a = [[0.0; 4]; lane_state::REGISTERS],
-            Form::Layout(layout) => layout.write_accelerations(o, q, v, a),
+            Form::Layout(layout) => layout.write_accelerations(&FourLanes { o, q, v }, a),
             Form::Dense(dense) => dense.write_accelerations(q, v, a),
+        }
+    }
+
+    /// [`Self::write_accelerations`] with the vehicle's layout evaluated in pairs, a pose column and a rate column
+    /// side by side in eight lanes ([`crate::pair_lanes`]) with the pair operations `w`: the same bits, half the
+    /// loads. Any other form is evaluated as [`Self::write_accelerations`] does, with `o`.
+    #[inline(always)]
+    pub fn write_accelerations_in_pairs<O: LaneOps, W: PairOps>(
+        &self,
+        o: O,
+        w: W,
+        q: &LaneState,
+        v: &LaneState,
+        a: &mut LaneState,
+    ) {
+        match &self.0 {
+            Form::Layout(layout) => layout.write_accelerations(&paired::PairLanes::new(w, q, v), a),
+            _ => self.write_accelerations(o, q, v, a),
         }
     }
 

@@ -19,9 +19,10 @@ use crate::dof::{Axis, Body, NUM_BODIES, Pose};
 use crate::error::VehicleError;
 use crate::integrator::{all_finite, verlet_substep_lanes};
 use crate::lane_state::{self, LaneState};
-use crate::lanes::{LaneOps, Portable};
+use crate::lanes::{InstructionSet, LaneOps, Portable};
 use crate::linear_part::LinearPart;
 use crate::nonlinear_part::NonlinearPart;
+use crate::pair_lanes::PairOps;
 use crate::params::VehicleParams;
 use crate::suspension::{CompiledSuspension, Suspension, nominal_positions};
 
@@ -53,8 +54,8 @@ pub struct Vehicle {
     linear: LinearPart,
     /// The nonlinear elements in the step's layout.
     nonlinear: NonlinearPart,
-    /// Whether [`Self::advance`] runs its AVX2 build (the CPU has AVX2 and FMA, and it was not turned off).
-    avx2: bool,
+    /// The build [`Self::advance`] runs: the widest the CPU has, unless a narrower one was chosen.
+    isa: InstructionSet,
 }
 
 impl From<Vehicle> for VehicleParams {
@@ -106,7 +107,7 @@ impl Vehicle {
             static_load,
             linear: LinearPart::default(),
             nonlinear: NonlinearPart::default(),
-            avx2: avx2_detected(),
+            isa: InstructionSet::detect(),
             params,
         };
         vehicle.rebuild_parts();
@@ -208,7 +209,7 @@ impl Vehicle {
     pub fn accelerations_of(&self, motion: &Motion, a_ext: &LaneState) -> LaneState {
         let mut a = [[0.0; 4]; lane_state::REGISTERS];
         #[cfg(target_arch = "x86_64")]
-        if self.avx2
+        if self.isa >= InstructionSet::Avx2
             && let Some(o) = crate::lanes::Avx2::detect()
         {
             // SAFETY: the licence `o` exists only where the CPU has AVX2 and FMA.
@@ -244,8 +245,9 @@ impl Vehicle {
 
     /// Advance `motion` by `n` substeps of `dt` with the modified velocity Verlet method ([`crate::integrator::advance_verlet`]), the
     /// input accelerations `a_ext` held; returns whether every pose and rate is still finite. The whole step is
-    /// compiled for the x86-64 baseline and for AVX2 with FMA and runs the AVX2 build where the CPU has both: the
-    /// same operations in the same order, each multiply–add rounded once in both, so the same bits.
+    /// compiled for the x86-64 baseline, for AVX2 with FMA and for AVX-512 (the linear part in pairs,
+    /// [`crate::pair_lanes`]) and runs the widest build the CPU has: the same operations in the same order, each
+    /// multiply–add rounded once in all, so the same bits.
     pub fn advance(&self, motion: &mut Motion, a_ext: &LaneState, dt: f64, n: u64) -> bool {
         let mut finite = true;
         for k in 0..n {
@@ -260,13 +262,24 @@ impl Vehicle {
     #[inline(never)]
     fn substep(&self, motion: &mut Motion, a_ext: &LaneState, dt: f64, check: bool) -> bool {
         #[cfg(target_arch = "x86_64")]
-        if self.avx2
-            && let Some(o) = crate::lanes::Avx2::detect()
         {
-            // SAFETY: the licence `o` exists only where the CPU has AVX2 and FMA.
-            #[allow(unsafe_code)]
-            unsafe {
-                return self.substep_avx2(o, motion, a_ext, dt, check);
+            if self.isa == InstructionSet::Avx512
+                && let Some(w) = crate::pair_lanes::Avx512::detect()
+            {
+                // SAFETY: the licence `w` exists only where the CPU has AVX2, FMA and AVX-512F.
+                #[allow(unsafe_code)]
+                unsafe {
+                    return self.substep_avx512(w, motion, a_ext, dt, check);
+                }
+            }
+            if self.isa >= InstructionSet::Avx2
+                && let Some(o) = crate::lanes::Avx2::detect()
+            {
+                // SAFETY: the licence `o` exists only where the CPU has AVX2 and FMA.
+                #[allow(unsafe_code)]
+                unsafe {
+                    return self.substep_avx2(o, motion, a_ext, dt, check);
+                }
             }
         }
         self.substep_with(Portable, motion, a_ext, dt, check)
@@ -306,10 +319,63 @@ impl Vehicle {
         self.substep_with(o, m, a_ext, dt, check)
     }
 
-    /// The same vehicle with [`Self::advance`] on the x86-64 baseline build even where the CPU has AVX2 (for the test
-    /// that both builds give the same bits).
-    pub fn without_avx2(&self) -> Self {
-        Self { avx2: false, ..self.clone() }
+    /// [`Self::substep`] compiled for AVX-512, the linear part in pairs ([`crate::pair_lanes`]), the rest on AVX2
+    /// registers.
+    ///
+    /// # Safety
+    /// The CPU must have AVX2, FMA and AVX-512F (as the licence `w` proves).
+    #[cfg(target_arch = "x86_64")]
+    #[allow(unsafe_code)]
+    #[target_feature(enable = "avx2,fma,avx512f")]
+    unsafe fn substep_avx512(
+        &self,
+        w: crate::pair_lanes::Avx512,
+        m: &mut Motion,
+        a_ext: &LaneState,
+        dt: f64,
+        check: bool,
+    ) -> bool {
+        self.substep_in_pairs(w.avx2(), w, m, a_ext, dt, check)
+    }
+
+    /// [`Self::substep_with`] with the linear part in pairs, by the pair operations `w`.
+    #[inline(always)]
+    fn substep_in_pairs<O: LaneOps, W: PairOps>(
+        &self,
+        o: O,
+        w: W,
+        m: &mut Motion,
+        a_ext: &LaneState,
+        dt: f64,
+        check: bool,
+    ) -> bool {
+        verlet_substep_lanes(
+            o,
+            &mut m.q,
+            &mut m.v,
+            &mut m.a_internal,
+            a_ext,
+            dt,
+            #[inline(always)]
+            |q, v, a| {
+                let mut forces = [0.0; crate::nonlinear_part::MAX_ELEMENTS];
+                self.nonlinear.forces(o, q, v, &mut forces);
+                self.linear.write_accelerations_in_pairs(o, w, q, v, a);
+                self.nonlinear.add_accelerations(o, &forces, a);
+            },
+        );
+        !check || all_finite(o, &m.q, &m.v)
+    }
+
+    /// The same vehicle with [`Self::advance`] on the build `isa` even where the CPU has a wider one (for the tests
+    /// that every build gives the same bits); a build the CPU lacks falls back to the next narrower one it has.
+    pub fn with_instruction_set(&self, isa: InstructionSet) -> Self {
+        Self { isa, ..self.clone() }
+    }
+
+    /// The build [`Self::advance`] runs.
+    pub fn instruction_set(&self) -> InstructionSet {
+        self.isa
     }
 
     /// The accelerations the wheel–rail wrenches alone cause (they enter linearly), in the step's layout.
@@ -400,17 +466,6 @@ impl Motion {
     }
 }
 
-fn avx2_detected() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        crate::lanes::Avx2::detect().is_some()
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -438,5 +493,29 @@ mod tests {
         for b in Body::ALL {
             assert!((a[b.index()][2] + 9.81).abs() < 1e-12, "{b:?}");
         }
+    }
+
+    /// The portable form of the AVX-512 build (the linear part in pairs on plain arrays) gives the bits of the
+    /// four-lane step, on any CPU: a pose and rate off equilibrium in every slot, the nonlinear yaw dampers on.
+    #[test]
+    fn the_step_in_pairs_gives_the_bits_of_the_four_lane_step() {
+        let v = Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap();
+        let mut q = [[0.0; 6]; NUM_BODIES];
+        let mut rate = [[0.0; 6]; NUM_BODIES];
+        for (i, (x, y)) in q.as_flattened_mut().iter_mut().zip(rate.as_flattened_mut()).enumerate() {
+            *x = 1e-3 * (i as f64 * 0.7).sin();
+            *y = 1e-2 * (i as f64 * 1.3).cos();
+        }
+        let external = v.input_accelerations(&[[0.0, 1.5e4, 156_960.0, 1e3, 0.0, -2e3]; 4]);
+        let (mut four, mut pairs) = (v.motion(&q, &rate), v.motion(&q, &rate));
+        for _ in 0..500 {
+            assert!(v.substep_with(Portable, &mut four, &external, 1e-4, true));
+            assert!(v.substep_in_pairs(Portable, crate::pair_lanes::Portable, &mut pairs, &external, 1e-4, true));
+        }
+        let bits = |s: &LaneState| s.as_flattened().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&four.q), bits(&pairs.q));
+        assert_eq!(bits(&four.v), bits(&pairs.v));
+        assert_eq!(bits(&four.a_internal), bits(&pairs.a_internal));
+        assert_ne!(four.q, v.motion(&q, &rate).q, "the run moved");
     }
 }

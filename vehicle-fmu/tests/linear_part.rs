@@ -4,6 +4,7 @@
 
 use crh3_vehicle::dof::{Axis, Body, Dof, Pose};
 use crh3_vehicle::integrator::advance_verlet;
+use crh3_vehicle::lanes::InstructionSet;
 use crh3_vehicle::{Vehicle, VehicleParams};
 
 /// A fixed pseudo-random pose and rate of the sizes met in a run (centimetres, milliradians).
@@ -123,28 +124,28 @@ fn a_run_in_block_form_follows_the_element_form_run_to_rounding() {
     }
 }
 
-/// The step compiled for AVX2 and for the x86-64 baseline run the same operations in the same order. On a CPU
-/// without AVX2 both runs take the baseline build and the test says so.
+/// The step compiled for AVX-512, for AVX2 and for the x86-64 baseline runs the same operations in the same order.
+/// On a CPU without AVX-512 or AVX2 the runs take the widest build it has and the test says so.
 #[test]
-fn the_avx2_and_baseline_steps_give_the_same_bits() {
-    if !std::is_x86_feature_detected!("avx2") {
-        eprintln!("this CPU has no AVX2: both runs use the baseline build");
+fn the_avx512_avx2_and_baseline_steps_give_the_same_bits() {
+    let widest = InstructionSet::detect();
+    if widest < InstructionSet::Avx512 {
+        eprintln!("this CPU's widest build is {widest:?}: the wider runs use it");
     }
-    let fast = Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap();
-    let baseline = fast.without_avx2();
+    let vehicle = Vehicle::new(VehicleParams { yaw_damper_curve: 1, ..Default::default() }).unwrap();
     let start = sample(&mut 3);
     let wrenches = [[0.0, 1.5e4, 156_960.0, 1e3, 0.0, -2e3]; 4];
-    let external = fast.input_accelerations(&wrenches);
-    let run = |vehicle: &Vehicle| {
+    let external = vehicle.input_accelerations(&wrenches);
+    let bits = |p: &Pose| p.as_flattened().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    let run = |isa: InstructionSet| {
+        let vehicle = vehicle.with_instruction_set(isa);
         let mut motion = vehicle.motion(&start.0, &start.1);
         for _ in 0..2000 {
             assert!(vehicle.advance(&mut motion, &external, 1e-4, 1));
         }
-        (motion.pose(), motion.rate(), motion.internal_accelerations())
+        [motion.pose(), motion.rate(), motion.internal_accelerations()].map(|p| bits(&p))
     };
-    let (one, other) = (run(&fast), run(&baseline));
-    let bits = |p: &Pose| p.as_flattened().iter().map(|x| x.to_bits()).collect::<Vec<_>>();
-    assert_eq!(bits(&one.0), bits(&other.0));
-    assert_eq!(bits(&one.1), bits(&other.1));
-    assert_eq!(bits(&one.2), bits(&other.2));
+    let baseline = run(InstructionSet::Baseline);
+    assert_eq!(run(InstructionSet::Avx2), baseline, "AVX2 against the baseline");
+    assert_eq!(run(InstructionSet::Avx512), baseline, "AVX-512 against the baseline");
 }

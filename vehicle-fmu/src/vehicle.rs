@@ -380,13 +380,13 @@ impl Vehicle {
 
     /// The accelerations the wheel–rail wrenches alone cause (they enter linearly), in the step's layout.
     pub fn input_accelerations(&self, wr: &Wrenches) -> LaneState {
-        std::array::from_fn(|r| {
-            std::array::from_fn(|l| match lane_state::slot_of(r, l) {
-                // Wheelsets only, and not their prescribed x.
-                Some((body, c)) if body >= 3 && c > 0 => wr[body - 3][c] * self.inverse_mass[body][c],
-                _ => 0.0,
-            })
-        })
+        let mut a_ext = [[0.0; 4]; lane_state::REGISTERS];
+        for (k, wrench) in wr.iter().enumerate() {
+            for (c, &value) in wrench.iter().enumerate() {
+                self.set_input_acceleration(&mut a_ext, k, c, value);
+            }
+        }
+        a_ext
     }
 
     /// Update `a_ext` ([`Self::input_accelerations`]) for component `c` (Fx, Fy, Fz, Mx, My, Mz) of wheelset `k`'s

@@ -189,9 +189,23 @@ impl Vehicle {
     /// [`Self::internal_accelerations`] in the step's layout with the lane operations `o` ([`crate::lanes`]).
     #[inline(always)]
     fn internal_accelerations_with<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
+        self.internal_accelerations_by(o, q, v, a, |a| self.linear.write_accelerations(o, q, v, a));
+    }
+
+    /// [`Self::internal_accelerations_with`] with the linear part written into `a` by `linear`: the nonlinear forces
+    /// evaluated before it and applied after it.
+    #[inline(always)]
+    fn internal_accelerations_by<O: LaneOps>(
+        &self,
+        o: O,
+        q: &LaneState,
+        v: &LaneState,
+        a: &mut LaneState,
+        linear: impl FnOnce(&mut LaneState),
+    ) {
         let mut forces = [0.0; crate::nonlinear_part::MAX_ELEMENTS];
         self.nonlinear.forces(o, q, v, &mut forces);
-        self.linear.write_accelerations(o, q, v, a);
+        linear(a);
         self.nonlinear.add_accelerations(o, &forces, a);
     }
 
@@ -288,16 +302,29 @@ impl Vehicle {
     /// [`Self::substep`] with the lane operations `o`.
     #[inline(always)]
     fn substep_with<O: LaneOps>(&self, o: O, m: &mut Motion, a_ext: &LaneState, dt: f64, check: bool) -> bool {
-        verlet_substep_lanes(
+        self.substep_by(
             o,
-            &mut m.q,
-            &mut m.v,
-            &mut m.a_internal,
+            m,
             a_ext,
             dt,
+            check,
             #[inline(always)]
             |q, v, a| self.internal_accelerations_with(o, q, v, a),
-        );
+        )
+    }
+
+    /// [`Self::substep`] with the lane operations `o` and the internal accelerations evaluated by `internal`.
+    #[inline(always)]
+    fn substep_by<O: LaneOps>(
+        &self,
+        o: O,
+        m: &mut Motion,
+        a_ext: &LaneState,
+        dt: f64,
+        check: bool,
+        internal: impl FnOnce(&LaneState, &LaneState, &mut LaneState),
+    ) -> bool {
+        verlet_substep_lanes(o, &mut m.q, &mut m.v, &mut m.a_internal, a_ext, dt, internal);
         !check || all_finite(o, &m.q, &m.v)
     }
 
@@ -349,22 +376,17 @@ impl Vehicle {
         dt: f64,
         check: bool,
     ) -> bool {
-        verlet_substep_lanes(
+        self.substep_by(
             o,
-            &mut m.q,
-            &mut m.v,
-            &mut m.a_internal,
+            m,
             a_ext,
             dt,
+            check,
             #[inline(always)]
             |q, v, a| {
-                let mut forces = [0.0; crate::nonlinear_part::MAX_ELEMENTS];
-                self.nonlinear.forces(o, q, v, &mut forces);
-                self.linear.write_accelerations_in_pairs(o, w, q, v, a);
-                self.nonlinear.add_accelerations(o, &forces, a);
+                self.internal_accelerations_by(o, q, v, a, |a| self.linear.write_accelerations_in_pairs(o, w, q, v, a))
             },
-        );
-        !check || all_finite(o, &m.q, &m.v)
+        )
     }
 
     /// The same vehicle with [`Self::advance`] on the build `isa` even where the CPU has a wider one (for the tests

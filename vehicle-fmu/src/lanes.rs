@@ -118,30 +118,3 @@ mod avx2 {
         }
     }
 }
-
-/// The builds of the vehicle's step ([`crate::vehicle::Vehicle::advance`]), every one giving the same bits.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-pub enum InstructionSet {
-    /// The x86-64 baseline (or any other target): [`Portable`].
-    Baseline,
-    /// AVX2 with FMA: [`Avx2`].
-    Avx2,
-    /// AVX-512F besides them: the linear part in pairs ([`crate::pair_lanes::Avx512`]).
-    Avx512,
-}
-
-impl InstructionSet {
-    /// The widest build this CPU runs.
-    pub fn detect() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if crate::pair_lanes::Avx512::detect().is_some() {
-                return Self::Avx512;
-            }
-            if Avx2::detect().is_some() {
-                return Self::Avx2;
-            }
-        }
-        Self::Baseline
-    }
-}

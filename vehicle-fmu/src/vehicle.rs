@@ -19,7 +19,7 @@ use crate::dof::{Axis, Body, NUM_BODIES, Pose};
 use crate::error::VehicleError;
 use crate::integrator::{all_finite, verlet_substep_lanes};
 use crate::lane_state::{self, LaneState};
-use crate::lanes::{InstructionSet, LaneOps, Portable};
+use crate::lanes::{LaneOps, Portable};
 use crate::linear_part::LinearPart;
 use crate::nonlinear_part::NonlinearPart;
 use crate::pair_lanes::PairOps;
@@ -395,11 +395,6 @@ impl Vehicle {
         Self { isa, ..self.clone() }
     }
 
-    /// The build [`Self::advance`] runs.
-    pub fn instruction_set(&self) -> InstructionSet {
-        self.isa
-    }
-
     /// The accelerations the wheel–rail wrenches alone cause (they enter linearly), in the step's layout.
     pub fn input_accelerations(&self, wr: &Wrenches) -> LaneState {
         let mut a_ext = [[0.0; 4]; lane_state::REGISTERS];
@@ -485,6 +480,33 @@ impl Motion {
     /// The internal accelerations as a [`Pose`].
     pub fn internal_accelerations(&self) -> Pose {
         lane_state::to_pose(&self.a_internal)
+    }
+}
+
+/// The builds of the vehicle's step ([`crate::vehicle::Vehicle::advance`]), every one giving the same bits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum InstructionSet {
+    /// The x86-64 baseline (or any other target): [`crate::lanes::Portable`].
+    Baseline,
+    /// AVX2 with FMA: [`crate::lanes::Avx2`].
+    Avx2,
+    /// AVX-512F besides them: the linear part in pairs ([`crate::pair_lanes::Avx512`]).
+    Avx512,
+}
+
+impl InstructionSet {
+    /// The widest build this CPU runs.
+    pub fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if crate::pair_lanes::Avx512::detect().is_some() {
+                return Self::Avx512;
+            }
+            if crate::lanes::Avx2::detect().is_some() {
+                return Self::Avx2;
+            }
+        }
+        Self::Baseline
     }
 }
 

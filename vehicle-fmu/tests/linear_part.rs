@@ -4,7 +4,7 @@
 
 use crh3_vehicle::dof::{Axis, Body, Dof, Pose};
 use crh3_vehicle::integrator::advance_verlet;
-use crh3_vehicle::lanes::InstructionSet;
+use crh3_vehicle::vehicle::InstructionSet;
 use crh3_vehicle::{Vehicle, VehicleParams};
 
 /// A fixed pseudo-random pose and rate of the sizes met in a run (centimetres, milliradians).

@@ -86,7 +86,12 @@ impl Shared {
                         (built, initial)
                     }
                 };
-                TrackModel::new(built, &initial, start_time, RunControls::default())
+                TrackModel::new(
+                    built,
+                    &initial,
+                    start_time,
+                    RunControls { safety: params.substep_safety, ..RunControls::default() },
+                )
             })
             .map_err(error)?;
         let model = model.with_parallel(threads > 1);

@@ -101,6 +101,9 @@ fmi2_export::parameter_table! {
     irregularity_shortest: "irregularity.shortest_wavelength" ["m"] = 2.0, 0.01, 100.0;
     /// Longest wavelength of the band [m] (default 200, TB/T 3352-2014).
     irregularity_longest: "irregularity.longest_wavelength" ["m"] = 200.0, 0.1, 1e4;
+    /// Largest explicit substep as a share of the stable step 2/omega_max [1] (default 0.9, the margin every explicit
+    /// run of the solver keeps); lower it for a convergence study in the substep.
+    substep_safety: "solver.substep_safety" ["1"] = 0.9, 0.01, 0.99;
     extra {
         /// Model variant: 0 no frost, 1 Model-A (rail irregularity), 2 Model-B (irregularity and contact loss),
         /// 3 Model-C (the preloaded track), as the paper defines them (§2.2, [`track_solver::track::variants`]).

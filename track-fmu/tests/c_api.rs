@@ -87,6 +87,28 @@ fn wheels_pressed_into_the_rails_carry_load_and_the_wrench_is_their_sum() {
     assert!(work > 0.0 && real(&d, "track.substep") > 0.0);
 }
 
+/// `solver.substep_safety` sets the largest substep as a share of the stable step: the default 0.9 cuts a 1e-4 s
+/// step into 7 substeps on the coarse track (stable step 1.7534e-5 s, `docs/track-solver-performance.md`), 0.75 into
+/// 8; a value outside its range is refused by name and value.
+#[test]
+fn the_substep_safety_factor_sets_the_substep() {
+    let substep = |safety: Option<f64>| {
+        let d = Driver::<SlabTrackFmu>::instantiate("safety").unwrap();
+        short_track(&d).unwrap();
+        if let Some(s) = safety {
+            d.set(vr("solver.substep_safety"), &Value::Real(s)).unwrap();
+        }
+        d.initialise(0.0).unwrap();
+        drive(&d, 0.0, 1e-4).unwrap();
+        real(&d, "track.substep")
+    };
+    assert_eq!(substep(None), 1e-4 / 7.0);
+    assert_eq!(substep(Some(0.75)), 1e-4 / 8.0);
+    let d = Driver::<SlabTrackFmu>::instantiate("bad safety").unwrap();
+    let e = d.set(vr("solver.substep_safety"), &Value::Real(1.5)).unwrap_err();
+    assert!(e.contains("solver.substep_safety") && e.contains("1.5"), "{e}");
+}
+
 /// `fmi2GetFMUstate` → run → `fmi2SetFMUstate` → run again gives bitwise the same outputs; a serialised state restored
 /// in a fresh instance continues bitwise too; a corrupt or foreign one is refused.
 #[test]

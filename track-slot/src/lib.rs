@@ -287,12 +287,13 @@ impl ContactChoice {
             EitherGeometry::Linear(g.validated().map_err(|e| e.to_string())?)
         };
         let tread = if self.tread == 1 { Tread::Conical } else { Tread::Worn };
-        Ok(ContactModel {
+        ContactModel::new(
             geometry,
-            hertz: HertzLaw::new(tread, self.wheel_radius).map_err(|e| e.to_string())?,
-            material: Elastic::STEEL,
-            friction: Friction::new(self.friction).map_err(|e| e.to_string())?,
-        })
+            HertzLaw::new(tread, self.wheel_radius).map_err(|e| e.to_string())?,
+            Elastic::STEEL,
+            Friction::new(self.friction).map_err(|e| e.to_string())?,
+        )
+        .map_err(|e| e.to_string())
     }
 }
 

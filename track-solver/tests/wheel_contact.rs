@@ -32,12 +32,13 @@ fn track(plates: usize) -> (TrackModel, TrackState) {
 
 fn coupling() -> WheelRail<LinearGeometry> {
     WheelRail::new(
-        ContactModel {
-            geometry: LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
-            hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
-            material: Elastic::STEEL,
-            friction: Friction::new(0.3).unwrap(),
-        },
+        ContactModel::new(
+            LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
+            HertzLaw::new(Tread::Worn, 0.46).unwrap(),
+            Elastic::STEEL,
+            Friction::new(0.3).unwrap(),
+        )
+        .unwrap(),
         RailSurface::flat(),
     )
 }

@@ -12,12 +12,13 @@ use wheel_rail::hertz::{Elastic, HertzLaw, Tread};
 use wheel_rail::saturation::Friction;
 
 fn bench(c: &mut Criterion) {
-    let model = ContactModel {
-        geometry: LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
-        hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
-        material: Elastic::STEEL,
-        friction: Friction::new(0.3).unwrap(),
-    };
+    let model = ContactModel::new(
+        LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
+        HertzLaw::new(Tread::Worn, 0.46).unwrap(),
+        Elastic::STEEL,
+        Friction::new(0.3).unwrap(),
+    )
+    .unwrap();
     let delta = model.hertz.compression_at(78_480.0);
     let motion = WheelsetMotion {
         speed: 83.33,
@@ -45,12 +46,13 @@ fn bench(c: &mut Criterion) {
     let pair =
         ProfilePair::manchester_benchmark(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/profiles"))
             .unwrap();
-    let tabulated = ContactModel {
-        geometry: TabulatedGeometry::new(contact_table(&pair, 0.010, 0.0001).unwrap()).unwrap(),
-        hertz: model.hertz,
-        material: model.material,
-        friction: model.friction,
-    };
+    let tabulated = ContactModel::new(
+        TabulatedGeometry::new(contact_table(&pair, 0.010, 0.0001).unwrap()).unwrap(),
+        model.hertz,
+        model.material(),
+        model.friction,
+    )
+    .unwrap();
     group.bench_function("one_wheel_contact_s1002_uic60", |b| {
         b.iter(|| {
             tabulated

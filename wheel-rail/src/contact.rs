@@ -9,21 +9,25 @@
 use crate::creepage::{Creepages, Side, WheelsetMotion, creepages};
 use crate::error::WheelRailError;
 use crate::geometry::ContactGeometry;
-use crate::hertz::{Elastic, HertzLaw, NormalContact, Radii, ellipse};
-use crate::kalker::{CreepCoefficients, coefficients, shear_modulus};
+use crate::hertz::{Compliance, Elastic, HertzLaw, NormalContact, Radii};
+use crate::kalker::{CreepCoefficients, KalkerTable, shear_modulus};
 use crate::saturation::Friction;
 
 /// Everything needed to evaluate contacts, fixed for a run; `G` is the linearised geometry or real-profile tables.
+/// What depends on the material alone (the bodies' compliance, the shear modulus, Kalker's table at its Poisson's
+/// ratio) is worked out once in [`ContactModel::new`], not at every evaluation; the results are the same bits.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ContactModel<G: ContactGeometry> {
     /// Geometry.
     pub geometry: G,
     /// Normal law.
     pub hertz: HertzLaw,
-    /// Wheel and rail steel.
-    pub material: Elastic,
     /// Friction.
     pub friction: Friction,
+    material: Elastic,
+    compliance: Compliance,
+    shear: f64,
+    kalker: KalkerTable,
 }
 
 /// The result for one wheel.
@@ -40,6 +44,25 @@ pub struct WheelForces {
 }
 
 impl<G: ContactGeometry> ContactModel<G> {
+    /// The contact of wheels and rails of steel `material` (wheel and rail alike) with this geometry, normal law and
+    /// friction; the material is validated (Young's modulus > 0, Poisson's ratio in [0, 0.5)).
+    pub fn new(geometry: G, hertz: HertzLaw, material: Elastic, friction: Friction) -> Result<Self, WheelRailError> {
+        Ok(Self {
+            geometry,
+            hertz,
+            friction,
+            compliance: Compliance::of(&material, &material)?,
+            shear: shear_modulus(material.young, material.poisson),
+            kalker: KalkerTable::new(material.poisson)?,
+            material,
+        })
+    }
+
+    /// Wheel and rail material.
+    pub fn material(&self) -> Elastic {
+        self.material
+    }
+
     /// Evaluate wheel `side` at wheelset lateral displacement `y` [m] relative to the rail, elastic compression
     /// `compression` [m] and its rate [m/s], with wheelset `motion` and the rail's (lateral, vertical) velocity.
     #[inline]
@@ -64,14 +87,9 @@ impl<G: ContactGeometry> ContactModel<G> {
                 wheel_profile: g.wheel_profile_radius,
                 rail_profile: g.rail_profile_radius,
             };
-            let e = ellipse(n, &radii, &self.material, &self.material)?;
-            let c = coefficients(e.rolling, e.lateral, self.material.poisson)?;
-            let f = CreepCoefficients::new(
-                e.rolling,
-                e.lateral,
-                shear_modulus(self.material.young, self.material.poisson),
-                &c,
-            );
+            let e = self.compliance.ellipse(n, &radii)?;
+            let c = self.kalker.coefficients(e.rolling, e.lateral)?;
+            let f = CreepCoefficients::new(e.rolling, e.lateral, self.shear, &c);
             self.friction.saturate(f.forces(xi.longitudinal, xi.lateral, xi.spin), n)
         } else {
             (0.0, 0.0, 0.0)
@@ -89,12 +107,13 @@ mod tests {
     use crate::hertz::Tread;
 
     pub(crate) fn model() -> ContactModel<LinearGeometry> {
-        ContactModel {
-            geometry: LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
-            hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
-            material: Elastic::STEEL,
-            friction: Friction::new(0.3).unwrap(),
-        }
+        ContactModel::new(
+            LinearGeometry::crh3(0.15, 0.025, 0.008, 1.5e7).unwrap(),
+            HertzLaw::new(Tread::Worn, 0.46).unwrap(),
+            Elastic::STEEL,
+            Friction::new(0.3).unwrap(),
+        )
+        .unwrap()
     }
 
     #[test]
@@ -128,12 +147,13 @@ mod tests {
     fn real_profile_contacts_balance_for_the_centred_wheelset() {
         let rows =
             crate::contact_table::contact_table(&crate::contact_table::tests::benchmark_pair(), 0.005, 0.0005).unwrap();
-        let m = ContactModel {
-            geometry: crate::geometry::TabulatedGeometry::new(rows).unwrap(),
-            hertz: HertzLaw::new(Tread::Worn, 0.46).unwrap(),
-            material: Elastic::STEEL,
-            friction: Friction::new(0.3).unwrap(),
-        };
+        let m = ContactModel::new(
+            crate::geometry::TabulatedGeometry::new(rows).unwrap(),
+            HertzLaw::new(Tread::Worn, 0.46).unwrap(),
+            Elastic::STEEL,
+            Friction::new(0.3).unwrap(),
+        )
+        .unwrap();
         let delta = m.hertz.compression_at(78_480.0);
         let motion = WheelsetMotion { speed: 83.33, spin: 83.33 / 0.4599, ..Default::default() };
         let l = m.evaluate(Side::Left, 0.0, delta, 0.0, &motion, (0.0, 0.0)).unwrap();

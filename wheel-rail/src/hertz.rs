@@ -187,42 +187,58 @@ pub fn hertz_coefficients(theta: f64) -> Result<(f64, f64), WheelRailError> {
 
 /// The contact ellipse under normal force `force` [N].
 pub fn ellipse(force: f64, radii: &Radii, wheel: &Elastic, rail: &Elastic) -> Result<Ellipse, WheelRailError> {
-    positive("normal force [N]", force)?;
-    let rw = positive("wheel rolling radius [m]", radii.wheel_rolling)?;
-    let rr = positive("rail profile radius [m]", radii.rail_profile)?;
-    let wp = match radii.wheel_profile {
-        None => 0.0,
-        Some(r) if r.is_finite() && r != 0.0 => 1.0 / r,
-        Some(r) => {
+    let compliance = Compliance::of(wheel, rail)?;
+    compliance.ellipse(force, radii)
+}
+
+/// The two bodies' summed elastic compliance k_w + k_r, k = (1 − ν²)/(πE) [1/Pa], validated once for a contact
+/// evaluated at every fine step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compliance(f64);
+
+impl Compliance {
+    /// The compliance of a wheel and a rail.
+    pub fn of(wheel: &Elastic, rail: &Elastic) -> Result<Self, WheelRailError> {
+        Ok(Self(wheel.compliance()? + rail.compliance()?))
+    }
+
+    /// The contact ellipse of these bodies under normal force `force` [N] (the bits of [`ellipse`]).
+    pub fn ellipse(&self, force: f64, radii: &Radii) -> Result<Ellipse, WheelRailError> {
+        positive("normal force [N]", force)?;
+        let rw = positive("wheel rolling radius [m]", radii.wheel_rolling)?;
+        let rr = positive("rail profile radius [m]", radii.rail_profile)?;
+        let wp = match radii.wheel_profile {
+            None => 0.0,
+            Some(r) if r.is_finite() && r != 0.0 => 1.0 / r,
+            Some(r) => {
+                return Err(WheelRailError::InvalidParameter {
+                    name: "wheel profile radius [m]",
+                    value: r,
+                    range: "finite and ≠ 0",
+                });
+            }
+        };
+        let a_curv = 0.5 / rw;
+        let b_curv = 0.5 * (wp + 1.0 / rr);
+        if b_curv <= 0.0 {
             return Err(WheelRailError::InvalidParameter {
-                name: "wheel profile radius [m]",
-                value: r,
-                range: "finite and ≠ 0",
+                name: "transverse relative curvature [1/m]",
+                value: b_curv,
+                range: "> 0 (a concave wheel profile must be less curved than the rail crown)",
             });
         }
-    };
-    let a_curv = 0.5 / rw;
-    let b_curv = 0.5 * (wp + 1.0 / rr);
-    if b_curv <= 0.0 {
-        return Err(WheelRailError::InvalidParameter {
-            name: "transverse relative curvature [1/m]",
-            value: b_curv,
-            range: "> 0 (a concave wheel profile must be less curved than the rail crown)",
-        });
+        let theta = ((b_curv - a_curv).abs() / (a_curv + b_curv)).acos().to_degrees();
+        let (m, n) = hertz_coefficients(theta)?;
+        let c = (3.0 * std::f64::consts::PI * force * self.0 / (4.0 * (a_curv + b_curv))).cbrt();
+        // The larger semi-axis lies along the smaller relative curvature.
+        let (rolling, lateral) = if a_curv <= b_curv { (m * c, n * c) } else { (n * c, m * c) };
+        Ok(Ellipse {
+            rolling,
+            lateral,
+            theta,
+            peak_pressure: 3.0 * force / (2.0 * std::f64::consts::PI * rolling * lateral),
+        })
     }
-    let theta = ((b_curv - a_curv).abs() / (a_curv + b_curv)).acos().to_degrees();
-    let (m, n) = hertz_coefficients(theta)?;
-    let c = (3.0 * std::f64::consts::PI * force * (wheel.compliance()? + rail.compliance()?)
-        / (4.0 * (a_curv + b_curv)))
-        .cbrt();
-    // The larger semi-axis lies along the smaller relative curvature.
-    let (rolling, lateral) = if a_curv <= b_curv { (m * c, n * c) } else { (n * c, m * c) };
-    Ok(Ellipse {
-        rolling,
-        lateral,
-        theta,
-        peak_pressure: 3.0 * force / (2.0 * std::f64::consts::PI * rolling * lateral),
-    })
 }
 
 #[cfg(test)]

@@ -74,49 +74,71 @@ fn asymptotes(g: f64, nu: f64) -> [f64; 4] {
     ]
 }
 
-fn from_table(s: f64, nu: f64) -> [f64; 4] {
-    let i = TABLE.iter().position(|r| r.0 >= s - 1e-12).unwrap_or(TABLE.len() - 1).max(1);
-    let (s0, r0) = TABLE[i - 1];
-    let (s1, r1) = TABLE[i];
-    let w = ((s - s0) / (s1 - s0)).clamp(0.0, 1.0);
-    let mut out = [0.0; 4];
-    for k in 0..4 {
-        let (c0, c1) = (in_poisson(r0[k], nu), in_poisson(r1[k], nu));
-        out[k] = c0 + w * (c1 - c0);
-    }
-    out
+/// Kalker's table resolved at one Poisson's ratio: every row's four coefficients interpolated in ν once (the
+/// quadratic in 1/C of [`in_poisson`]), and the blend factors of the a ≪ b asymptotes at a/b = 0.1, so that a
+/// contact evaluated at every fine step only interpolates in the ratio. It gives the bits of [`coefficients`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct KalkerTable {
+    nu: f64,
+    rows: [(f64, [f64; 4]); 19],
+    blend: [f64; 4],
 }
 
-/// Kalker's coefficients for semi-axes `a` (rolling direction) and `b` (lateral) [m] and Poisson's ratio `nu`.
-pub fn coefficients(a: f64, b: f64, nu: f64) -> Result<KalkerCoefficients, WheelRailError> {
-    positive("contact semi-axis a [m]", a)?;
-    positive("contact semi-axis b [m]", b)?;
-    if !(0.0..=0.5).contains(&nu) {
-        return Err(WheelRailError::InvalidParameter { name: "Poisson's ratio", value: nu, range: "in [0, 0.5]" });
-    }
-    let g = a / b;
-    let s = if g <= 1.0 { g } else { 2.0 - 1.0 / g };
-    if s > 1.9 + 1e-12 {
-        return Err(WheelRailError::InvalidParameter {
-            name: "contact ellipse ratio a/b",
-            value: g,
-            range: "≤ 10 (b/a ≥ 0.1, the end of Kalker's table)",
-        });
-    }
-    let c = if s >= 0.1 {
-        from_table(s, nu)
-    } else {
-        // Blend the asymptote into the table value at a/b = 0.1: continuous there, exact as g → 0.
-        let (edge, far) = (from_table(0.1, nu), asymptotes(0.1, nu));
-        let here = asymptotes(g, nu);
-        let w = g / 0.1;
-        let mut out = [0.0; 4];
-        for k in 0..4 {
-            out[k] = here[k] * (1.0 + w * (edge[k] / far[k] - 1.0));
+impl KalkerTable {
+    /// The table at Poisson's ratio `nu` (in [0, 0.5]).
+    pub fn new(nu: f64) -> Result<Self, WheelRailError> {
+        if !(0.0..=0.5).contains(&nu) {
+            return Err(WheelRailError::InvalidParameter { name: "Poisson's ratio", value: nu, range: "in [0, 0.5]" });
         }
-        out
-    };
-    Ok(KalkerCoefficients { c11: c[0], c22: c[1], c23: c[2], c33: c[3] })
+        let rows = TABLE.map(|(s, r)| (s, r.map(|c| in_poisson(c, nu))));
+        let (edge, far) = (interpolate(&rows, 0.1), asymptotes(0.1, nu));
+        let blend = std::array::from_fn(|k| edge[k] / far[k] - 1.0);
+        Ok(Self { nu, rows, blend })
+    }
+
+    /// Poisson's ratio of the table.
+    pub fn poisson(&self) -> f64 {
+        self.nu
+    }
+
+    /// Kalker's coefficients for semi-axes `a` (rolling direction) and `b` (lateral) [m].
+    pub fn coefficients(&self, a: f64, b: f64) -> Result<KalkerCoefficients, WheelRailError> {
+        positive("contact semi-axis a [m]", a)?;
+        positive("contact semi-axis b [m]", b)?;
+        let g = a / b;
+        let s = if g <= 1.0 { g } else { 2.0 - 1.0 / g };
+        if s > 1.9 + 1e-12 {
+            return Err(WheelRailError::InvalidParameter {
+                name: "contact ellipse ratio a/b",
+                value: g,
+                range: "≤ 10 (b/a ≥ 0.1, the end of Kalker's table)",
+            });
+        }
+        let c = if s >= 0.1 {
+            interpolate(&self.rows, s)
+        } else {
+            // Blend the asymptote into the table value at a/b = 0.1: continuous there, exact as g → 0.
+            let here = asymptotes(g, self.nu);
+            let w = g / 0.1;
+            std::array::from_fn(|k| here[k] * (1.0 + w * self.blend[k]))
+        };
+        Ok(KalkerCoefficients { c11: c[0], c22: c[1], c23: c[2], c33: c[3] })
+    }
+}
+
+/// The rows of a resolved table interpolated linearly at the ratio coordinate `s`.
+fn interpolate(rows: &[(f64, [f64; 4]); 19], s: f64) -> [f64; 4] {
+    let i = rows.iter().position(|r| r.0 >= s - 1e-12).unwrap_or(rows.len() - 1).max(1);
+    let (s0, c0) = rows[i - 1];
+    let (s1, c1) = rows[i];
+    let w = ((s - s0) / (s1 - s0)).clamp(0.0, 1.0);
+    std::array::from_fn(|k| c0[k] + w * (c1[k] - c0[k]))
+}
+
+/// Kalker's coefficients for semi-axes `a` (rolling direction) and `b` (lateral) [m] and Poisson's ratio `nu`
+/// (resolves the table at `nu` for this one call: a contact evaluated repeatedly keeps a [`KalkerTable`]).
+pub fn coefficients(a: f64, b: f64, nu: f64) -> Result<KalkerCoefficients, WheelRailError> {
+    KalkerTable::new(nu)?.coefficients(a, b)
 }
 
 /// Kalker's creep coefficients of a contact.
@@ -195,6 +217,44 @@ mod tests {
         assert!(e.contains("a/b") && e.contains("20"), "{e}");
         assert!(coefficients(1.0, 1.0, 0.6).unwrap_err().to_string().contains("Poisson"));
         assert!(coefficients(-1.0, 1.0, 0.3).is_err());
+    }
+
+    /// The table resolved at ν gives the bits of the coefficients interpolated in ν at every call (the form before
+    /// the table was resolved once), over the whole ratio range, the a ≪ b blend included.
+    #[test]
+    fn the_resolved_table_gives_the_bits_of_the_per_call_interpolation() {
+        fn per_call(a: f64, b: f64, nu: f64) -> [f64; 4] {
+            let direct = |s: f64| -> [f64; 4] {
+                let i = TABLE.iter().position(|r| r.0 >= s - 1e-12).unwrap_or(TABLE.len() - 1).max(1);
+                let ((s0, r0), (s1, r1)) = (TABLE[i - 1], TABLE[i]);
+                let w = ((s - s0) / (s1 - s0)).clamp(0.0, 1.0);
+                std::array::from_fn(|k| {
+                    let (c0, c1) = (in_poisson(r0[k], nu), in_poisson(r1[k], nu));
+                    c0 + w * (c1 - c0)
+                })
+            };
+            let g = a / b;
+            let s = if g <= 1.0 { g } else { 2.0 - 1.0 / g };
+            if s >= 0.1 {
+                return direct(s);
+            }
+            let (edge, far, here) = (direct(0.1), asymptotes(0.1, nu), asymptotes(g, nu));
+            std::array::from_fn(|k| here[k] * (1.0 + g / 0.1 * (edge[k] / far[k] - 1.0)))
+        }
+        for nu in [0.0, 0.25, 0.3, 0.5] {
+            let table = KalkerTable::new(nu).unwrap();
+            for i in 0..=2000 {
+                let b = 1e-4 + (2e-2 - 1e-4) * i as f64 / 2000.0; // a/b from 10 to 0.05
+                let c = table.coefficients(1e-3, b).unwrap();
+                let want = per_call(1e-3, b, nu);
+                assert_eq!(
+                    [c.c11, c.c22, c.c23, c.c33].map(f64::to_bits),
+                    want.map(f64::to_bits),
+                    "ν {nu}, a/b {}",
+                    1e-3 / b
+                );
+            }
+        }
     }
 
     proptest::proptest! {

@@ -6,9 +6,9 @@
 //! Force on the wheel (track frame, x forward, y left, z up): F = N·n + Tx·e_x + Ty·t + flange force·e_y, with
 //! n = (0, −s·sin δ, cos δ) and t = (0, cos δ, s·sin δ) as in [`crate::creepage`]; the spin moment Mz acts about n.
 
-use crate::creepage::{Creepages, Side, WheelsetMotion, creepages};
+use crate::creepage::{Creepages, Side, WheelsetMotion, creepages_at};
 use crate::error::WheelRailError;
-use crate::geometry::ContactGeometry;
+use crate::geometry::{ContactGeometry, WheelGeometry};
 use crate::hertz::{Compliance, Elastic, HertzLaw, NormalContact, Radii};
 use crate::kalker::{CreepCoefficients, KalkerTable, shear_modulus};
 use crate::saturation::Friction;
@@ -41,6 +41,8 @@ pub struct WheelForces {
     pub creep: (f64, f64, f64),
     /// Force on the wheel in the track frame [N].
     pub force: [f64; 3],
+    /// The contact angle's (sin δ, cos δ) [1].
+    pub angle: (f64, f64),
 }
 
 impl<G: ContactGeometry> ContactModel<G> {
@@ -76,10 +78,26 @@ impl<G: ContactGeometry> ContactModel<G> {
         rail_velocity: (f64, f64),
     ) -> Result<WheelForces, WheelRailError> {
         let g = self.geometry.wheel(side, y);
+        self.evaluate_at(side, &g, compression, compression_rate, motion, rail_velocity)
+    }
+
+    /// [`Self::evaluate`] with the wheel's geometry `g` already looked up (`self.geometry.wheel(side, y)`), for a
+    /// caller that needs it too.
+    #[inline]
+    pub fn evaluate_at(
+        &self,
+        side: Side,
+        g: &WheelGeometry,
+        compression: f64,
+        compression_rate: f64,
+        motion: &WheelsetMotion,
+        rail_velocity: (f64, f64),
+    ) -> Result<WheelForces, WheelRailError> {
         let s = side.sign();
-        let (sin_d, cos_d) = g.point.contact_angle.sin_cos();
+        let angle = g.point.contact_angle.sin_cos();
+        let (sin_d, cos_d) = angle;
         let normal = self.hertz.evaluate(compression, compression_rate);
-        let xi = creepages(motion, &g.point, rail_velocity)?;
+        let xi = creepages_at(motion, &g.point, rail_velocity, angle)?;
         let n = normal.force();
         let creep = if n > 0.0 {
             let radii = Radii {
@@ -96,7 +114,7 @@ impl<G: ContactGeometry> ContactModel<G> {
         };
         let (tx, ty, _) = creep;
         let force = [tx, -s * sin_d * n + cos_d * ty + g.flange_force, cos_d * n + s * sin_d * ty];
-        Ok(WheelForces { normal, creepages: xi, creep, force })
+        Ok(WheelForces { normal, creepages: xi, creep, force, angle })
     }
 }
 

@@ -88,6 +88,17 @@ pub const CREEP_REFERENCE_SPEED: f64 = 0.1;
 /// The slip velocities are divided by max(V, [`CREEP_REFERENCE_SPEED`]).
 #[inline]
 pub fn creepages(m: &WheelsetMotion, c: &ContactPoint, rail_velocity: (f64, f64)) -> Result<Creepages, WheelRailError> {
+    creepages_at(m, c, rail_velocity, c.contact_angle.sin_cos())
+}
+
+/// [`creepages`] with the contact angle's (sin δ, cos δ) given, for a caller that needs them too.
+#[inline]
+pub fn creepages_at(
+    m: &WheelsetMotion,
+    c: &ContactPoint,
+    rail_velocity: (f64, f64),
+    (sin_d, cos_d): (f64, f64),
+) -> Result<Creepages, WheelRailError> {
     if !(m.speed.is_finite() && m.speed >= 0.0) {
         return Err(WheelRailError::InvalidParameter {
             name: "running speed for creepages [m/s]",
@@ -97,7 +108,6 @@ pub fn creepages(m: &WheelsetMotion, c: &ContactPoint, rail_velocity: (f64, f64)
     }
     let reference = m.speed.max(CREEP_REFERENCE_SPEED);
     let s = c.side.sign();
-    let (sin_d, cos_d) = c.contact_angle.sin_cos();
     let (yc, r) = (c.lateral_offset, c.rolling_radius);
     let wx = m.roll_rate - m.spin * m.yaw;
     let (wy, wz) = (m.spin, m.yaw_rate);

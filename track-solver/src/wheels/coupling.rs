@@ -122,11 +122,11 @@ impl<G: ContactGeometry> WheelRail<G> {
         };
         let r = self
             .contact
-            .evaluate(side, y_rel, delta, rate, &motion, (rp.velocity[1], rp.velocity[2]))
+            .evaluate_at(side, &g, delta, rate, &motion, (rp.velocity[1], rp.velocity[2]))
             .map_err(|e| e.to_string())?;
         let f = r.force;
         let arm = [x_c - k.x, y_c, -r_s];
-        let (sin_d, cos_d) = g.point.contact_angle.sin_cos();
+        let (sin_d, cos_d) = r.angle;
         let spin = r.creep.2;
         let s = side.sign();
         let wrench = [

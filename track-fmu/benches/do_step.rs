@@ -20,6 +20,9 @@ use track_solver::wheels::{IntervalContact, RailSurface, WheelRail, WheelsetKine
 const H: f64 = 1e-4;
 const SPEED: f64 = 83.33;
 const THREADS: usize = 2;
+/// Steps of one lap: after 0.8 s (wheelset 1 at 91.7 m of 124.74 m) both sides go back to their start state, so that
+/// however many iterations criterion asks for, the wheelsets stay on the track.
+const LAP: u32 = 8000;
 
 /// The facade's side: the same track, contact and pool as the FMU builds, and a step that moves the wheelsets.
 struct Facade {
@@ -27,6 +30,8 @@ struct Facade {
     coupling: WheelRail<wheel_rail::geometry::EitherGeometry>,
     pool: rayon::ThreadPool,
     state: track_solver::track::TrackState,
+    start: (track_solver::track::TrackState, [WheelsetKinematics; 4]),
+    steps: u32,
     work: Workspace,
     inputs: [WheelsetKinematics; 4],
 }
@@ -43,10 +48,16 @@ impl Facade {
         let coupling = WheelRail::new(p.contact().unwrap(), RailSurface::flat());
         let mut inputs = default_inputs();
         inputs.iter_mut().for_each(|k| k.z = -1e-4);
-        Self { model, coupling, pool, state, work: Workspace::default(), inputs }
+        let start = (state.clone(), inputs);
+        Self { model, coupling, pool, state, start, steps: 0, work: Workspace::default(), inputs }
     }
 
     fn step(&mut self) {
+        if self.steps == LAP {
+            (self.state, self.inputs) = self.start.clone();
+            self.steps = 0;
+        }
+        self.steps += 1;
         let t = self.state.time();
         let track = self.model.track();
         let mut contact = IntervalContact::new(&self.coupling, track, &self.inputs, t, H).unwrap();
@@ -60,8 +71,9 @@ impl Facade {
 /// The FMU's side: an initialised instance and a step that sets the wheelsets' positions as a master would.
 struct Fmu {
     driver: Driver<SlabTrackFmu>,
+    start: fmi2_export::testing::SavedState,
     x: Vec<(u32, f64)>,
-    t: f64,
+    steps: u32,
 }
 
 impl Fmu {
@@ -76,15 +88,21 @@ impl Fmu {
                 (vr(&format!("wheelset{k}.x")), default_inputs()[k - 1].x)
             })
             .collect();
-        Self { driver, x, t: 0.0 }
+        let start = driver.get_state().unwrap();
+        Self { driver, start, x, steps: 0 }
     }
 
     fn step(&mut self) {
-        for (vr, x) in &self.x {
-            self.driver.set(*vr, &Value::Real(*x + SPEED * self.t)).unwrap();
+        if self.steps == LAP {
+            self.driver.set_state(&self.start).unwrap();
+            self.steps = 0;
         }
-        self.driver.step(self.t, H).unwrap();
-        self.t += H;
+        let t = self.steps as f64 * H;
+        for (vr, x) in &self.x {
+            self.driver.set(*vr, &Value::Real(*x + SPEED * t)).unwrap();
+        }
+        self.driver.step(t, H).unwrap();
+        self.steps += 1;
     }
 }
 

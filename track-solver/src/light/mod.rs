@@ -1,8 +1,8 @@
 //! The light tracks: the vehicle slot's wheels on a pair of rigid rails, or on two Winkler-supported rails
 //! ([`winkler`]), with the same contact code as the FE slab track ([`crate::wheels`]) and the same rail geometry
-//! (irregularity, the heave as rail geometry). A hundred times cheaper per step than the coarse FE track and over a
-//! thousand times cheaper than the paper-class one (`docs/benchmarks.md`) — for ride and safety studies and as the
-//! cheap partner of a co-simulation master.
+//! (irregularity, the heave as rail geometry). A hundred times cheaper per step than the coarse FE track
+//! (`docs/benchmarks.md`) and over a thousand times cheaper than the paper-class one (`docs/coupled-runs.md`) — for
+//! ride and safety studies and as the cheap partner of a co-simulation master.
 //!
 //! Unknowns: none on rigid rails; on Winkler rails the vertical deflection w and its rate under each wheel, rail r of
 //! wheelset s at index r·S + s (S wheelsets), moving with the wheels. The stiffness between a rail's wheels is

@@ -76,7 +76,8 @@ fn asymptotes(g: f64, nu: f64) -> [f64; 4] {
 
 /// Kalker's table resolved at one Poisson's ratio: every row's four coefficients interpolated in ν once (the
 /// quadratic in 1/C of [`in_poisson`]), and the blend factors of the a ≪ b asymptotes at a/b = 0.1, so that a
-/// contact evaluated at every fine step only interpolates in the ratio. It gives the bits of [`coefficients`].
+/// contact evaluated at every fine step only interpolates in the ratio: the same bits as interpolating in ν at
+/// every call (a test compares the two).
 #[derive(Debug, Clone, PartialEq)]
 pub struct KalkerTable {
     nu: f64,
@@ -94,11 +95,6 @@ impl KalkerTable {
         let (edge, far) = (interpolate(&rows, 0.1), asymptotes(0.1, nu));
         let blend = std::array::from_fn(|k| edge[k] / far[k] - 1.0);
         Ok(Self { nu, rows, blend })
-    }
-
-    /// Poisson's ratio of the table.
-    pub fn poisson(&self) -> f64 {
-        self.nu
     }
 
     /// Kalker's coefficients for semi-axes `a` (rolling direction) and `b` (lateral) [m].

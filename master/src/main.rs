@@ -131,14 +131,9 @@ fn run_system(
         .stop_time
         .or(structure.default_experiment.stop_time)
         .ok_or_else(|| anyhow::anyhow!("the system has no default stop time: give --stop-time"))?;
-    let scratch = std::env::temp_dir().join(format!("master-{}", std::process::id()));
-    let mut sys = match System::load(structure, settings, &scratch) {
-        Ok(s) => s,
-        Err(e) => {
-            let _ = std::fs::remove_dir_all(&scratch);
-            return Err(e.into());
-        }
-    };
+    // The FMUs unpacked from the system's archive; removed when this returns, whichever way.
+    let scratch = tempfile::Builder::new().prefix("master-").tempdir()?;
+    let mut sys = System::load(structure, settings, scratch.path())?;
     let mut algo =
         master::algorithm::by_name(algorithm, &sys, settings.step_size, tolerance).map_err(|e| anyhow::anyhow!(e))?;
     let bar = indicatif::ProgressBar::new(0);
@@ -160,8 +155,8 @@ fn run_system(
     let controls = master::system::Controls { progress: &mut progress, stop: &interrupted };
     let outcome = master::system::run(&mut sys, algo.as_mut(), stop, settings.step_size, output, controls);
     bar.finish_and_clear();
-    drop(sys);
-    let _ = std::fs::remove_dir_all(&scratch);
+    drop(sys); // the FMUs unloaded before their files go
+    drop(scratch);
     Ok(outcome?)
 }
 

@@ -296,11 +296,9 @@ mod tests {
         ],
     };
 
-    fn scratch(name: &str) -> PathBuf {
-        let dir = std::env::temp_dir().join(format!("master-plot-{name}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        dir
+    /// A temporary directory, removed when it drops.
+    fn scratch(name: &str) -> tempfile::TempDir {
+        tempfile::Builder::new().prefix(&format!("master-plot-{name}-")).tempdir().unwrap()
     }
 
     fn table(unit: &str) -> Table {
@@ -311,7 +309,8 @@ mod tests {
 
     #[test]
     fn a_recorded_csv_reads_back_with_names_units_and_values() {
-        let dir = scratch("read");
+        let tmp = scratch("read");
+        let dir = tmp.path();
         let path = dir.join("r.csv");
         std::fs::write(&path, "time [s],a.F [N],a.flag [1]\n0,1.5,0\n0.0001,-2e-7,1\n").unwrap();
         let t = Table::read(&path).unwrap();
@@ -326,8 +325,9 @@ mod tests {
 
     #[test]
     fn a_figure_is_drawn_as_svg_and_png_from_the_columns_it_finds() {
-        let dir = scratch("draw");
-        let drawn = draw(&FIGURE, &table("N"), &dir).unwrap().unwrap();
+        let tmp = scratch("draw");
+        let dir = tmp.path();
+        let drawn = draw(&FIGURE, &table("N"), dir).unwrap().unwrap();
         let [svg, png] = drawn.files;
         // 100·(1 + sin(100 t)) kN over 0..49 ms: largest at t = 16 ms (100 t nearest π/2), smallest at 47 ms.
         assert_eq!(drawn.extremes.len(), 1);
@@ -369,11 +369,12 @@ mod tests {
 
     #[test]
     fn a_column_in_another_unit_is_refused_and_a_table_without_the_columns_draws_nothing() {
-        let dir = scratch("units");
-        let e = draw(&FIGURE, &table("kN"), &dir).unwrap_err().to_string();
+        let tmp = scratch("units");
+        let dir = tmp.path();
+        let e = draw(&FIGURE, &table("kN"), dir).unwrap_err().to_string();
         assert!(e.contains("column a.F has unit kN") && e.contains("needs N"), "{e}");
         let empty = Table { time: vec![0.0, 1.0], columns: vec![("c.F".into(), "N".into(), vec![0.0, 1.0])] };
-        assert!(draw(&FIGURE, &empty, &dir).unwrap().is_none());
-        assert!(std::fs::read_dir(&dir).unwrap().next().is_none(), "no file written");
+        assert!(draw(&FIGURE, &empty, dir).unwrap().is_none());
+        assert!(std::fs::read_dir(dir).unwrap().next().is_none(), "no file written");
     }
 }

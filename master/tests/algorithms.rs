@@ -187,14 +187,17 @@ fn system(clock_failure: Failure, fail_at: f64) -> System {
     System::from_members(&structure(), &settings, members).unwrap()
 }
 
-fn output(name: &str) -> PathBuf {
-    std::env::temp_dir().join(format!("master-algorithms-{}-{name}.csv", std::process::id()))
+/// The CSV path `name` in a temporary directory that is removed when the returned guard drops.
+fn output(name: &str) -> (tempfile::TempDir, PathBuf) {
+    let tmp = tempfile::Builder::new().prefix("master-algorithms-").tempdir().unwrap();
+    let path = tmp.path().join(format!("{name}.csv"));
+    (tmp, path)
 }
 
 fn go(system: &mut System, algorithm: &mut dyn Algorithm, stop: f64, name: &str) -> Result<Vec<Vec<f64>>, String> {
     let flag = AtomicBool::new(false);
     let mut none = |_: u64, _: u64| {};
-    let path = output(name);
+    let (_tmp, path) = output(name);
     let outcome = run(system, algorithm, stop, H, &path, Controls { progress: &mut none, stop: &flag });
     // A run refused before it starts writes no CSV.
     let rows = std::fs::read_to_string(&path)
@@ -365,7 +368,7 @@ fn the_variable_step_controls_the_coupling_error_with_rollback() {
         let mut v = VariableStep::new(&s, first, tolerance).unwrap();
         let flag = AtomicBool::new(false);
         let mut none = |_: u64, _: u64| {};
-        let path = output(name);
+        let (_tmp, path) = output(name);
         let summary = run(&mut s, &mut v, 1.0, first, &path, Controls { progress: &mut none, stop: &flag }).unwrap();
         let rows: Vec<Vec<f64>> = std::fs::read_to_string(&path)
             .unwrap()

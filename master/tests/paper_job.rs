@@ -13,8 +13,8 @@ fn root() -> PathBuf {
 fn the_paper_job_writes_the_csv_and_every_figure_and_says_where() {
     let system = root().join("dist/systems/model_c_coarse.ssp");
     assert!(system.exists(), "{} is missing: run `cargo xtask dist` first", system.display());
-    let out = std::env::temp_dir().join(format!("master-paper-job-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
+    let tmp = tempfile::Builder::new().prefix("master-paper-job-").tempdir().unwrap();
+    let out = tmp.path().join("out"); // not there yet: the job creates it
     let run = Command::new(env!("CARGO_BIN_EXE_master"))
         .args(["paper", system.to_str().unwrap(), "--stop-time", "0.003", "--output", out.to_str().unwrap()])
         .output()

@@ -83,11 +83,13 @@ const SSV: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 </ssv:ParameterSet>
 "#;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("master-ssp-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+/// A package directory `name` with its `resources` folder, inside a temporary directory that is removed when the
+/// returned guard drops (keep it for the test's length).
+fn scratch(name: &str) -> (tempfile::TempDir, PathBuf) {
+    let tmp = tempfile::Builder::new().prefix("master-ssp-").tempdir().unwrap();
+    let dir = tmp.path().join(name);
     std::fs::create_dir_all(dir.join("resources")).unwrap();
-    dir
+    (tmp, dir)
 }
 
 fn write_package(dir: &Path, ssd: &str) {
@@ -107,7 +109,7 @@ fn write_archive(path: &Path, ssd: &str) {
 
 #[test]
 fn a_directory_and_its_archive_read_as_the_same_system() {
-    let dir = scratch("both");
+    let (_tmp, dir) = scratch("both");
     write_package(&dir, SSD);
     let archive = dir.with_extension("ssp");
     write_archive(&archive, SSD);
@@ -146,7 +148,7 @@ fn a_directory_and_its_archive_read_as_the_same_system() {
 
 #[test]
 fn parameter_bindings_reach_their_components_in_order_with_prefixes() {
-    let dir = scratch("params");
+    let (_tmp, dir) = scratch("params");
     write_package(&dir, SSD);
     let s = SystemStructure::read(&dir).unwrap();
     let vehicle = s.parameters_of("vehicle");
@@ -185,14 +187,14 @@ fn what_cannot_be_run_is_refused_by_name() {
         (SSD.replace(r#"startConnector="speed_in" "#, ""), "without the required attribute startConnector"),
     ];
     for (i, (ssd, expected)) in cases.iter().enumerate() {
-        let dir = scratch(&format!("bad{i}"));
+        let (_tmp, dir) = scratch(&format!("bad{i}"));
         let archive = dir.with_extension("ssp");
         write_archive(&archive, ssd);
         let e = SystemStructure::read(&archive).unwrap_err().to_string();
         assert!(e.contains(expected), "case {i}: {e}");
         assert!(e.contains(".ssp!"), "case {i} names the package member: {e}");
     }
-    let missing = scratch("empty");
+    let (_tmp, missing) = scratch("empty");
     let e = SystemStructure::read(&missing).unwrap_err().to_string();
     assert!(e.contains("SystemStructure.ssd") && e.contains("unreadable"), "{e}");
     let not_zip = missing.join("resources/vehicle.ssp");
@@ -203,7 +205,7 @@ fn what_cannot_be_run_is_refused_by_name() {
 
 #[test]
 fn inspect_lists_components_parameters_and_connections() {
-    let dir = scratch("inspect");
+    let (_tmp, dir) = scratch("inspect");
     write_package(&dir, SSD);
     let text = master::inspect::system(&SystemStructure::read(&dir).unwrap());
     for expected in [
@@ -276,7 +278,7 @@ const NESTED: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 
 #[test]
 fn a_nested_system_is_flattened_with_its_connections_traced_and_transformations_composed() {
-    let dir = scratch("nested");
+    let (_tmp, dir) = scratch("nested");
     write_package(&dir, NESTED);
     let s = SystemStructure::read(&dir).unwrap();
     let names: Vec<&str> = s.components.iter().map(|c| c.name.as_str()).collect();
@@ -322,7 +324,7 @@ fn a_nested_system_is_flattened_with_its_connections_traced_and_transformations_
 
 #[test]
 fn a_subsystem_connector_fed_by_nothing_leaves_its_inputs_unconnected() {
-    let dir = scratch("dangling");
+    let (_tmp, dir) = scratch("dangling");
     let ssd = NESTED.replace(
         r#"<ssd:Connection startElement="track" startConnector="wheelset1.Fz" endElement="train" endConnector="Fz"/>"#,
         "",
@@ -367,7 +369,7 @@ fn broken_nested_wiring_is_refused_by_name() {
         ),
     ];
     for (i, (ssd, expected)) in cases.iter().enumerate() {
-        let dir = scratch(&format!("nested-bad{i}"));
+        let (_tmp, dir) = scratch(&format!("nested-bad{i}"));
         write_package(&dir, ssd);
         let e = SystemStructure::read(&dir).unwrap_err().to_string();
         assert!(e.contains(expected), "case {i}: {e}");

@@ -116,11 +116,11 @@ fn string_outputs_feed_string_inputs_and_are_recorded_as_text() {
   </ssd:System>
 </ssd:SystemStructureDescription>"#,
     );
-    let dir = structure.package.clone();
+    let dir = tempfile::Builder::new().prefix("master-test-strings-").tempdir().unwrap();
     let settings = RunSettings { record: vec!["a.label".into(), "b.echo".into()], ..Default::default() };
     let members = vec![("a".to_string(), Texts::boxed()), ("b".to_string(), Texts::boxed())];
     let mut system = System::from_members(&structure, &settings, members).unwrap();
-    let out = dir.join("texts.csv");
+    let out = dir.path().join("texts.csv");
     let flag = AtomicBool::new(false);
     let mut none = |_: u64, _: u64| {};
     run(

@@ -8,16 +8,17 @@
 use master::algorithm::{Algorithm, gauss_seidel::GaussSeidel, jacobi::Jacobi};
 use master::ssp::SystemStructure;
 use master::system::{Controls, RunSettings, System, run};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use system_tests::packaged_fmu;
 
 const H: f64 = 1e-3;
 
-/// A directory system of integrators `names`, connections (from, to) of `y` to `u`, stop time `stop`.
-fn system(tag: &str, names: &[&str], links: &[(&str, &str)], stop: f64) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("integrator-ring-{}-{tag}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+/// A directory system of integrators `names`, connections (from, to) of `y` to `u`, stop time `stop`, in a
+/// temporary directory that is removed when it drops.
+fn system(tag: &str, names: &[&str], links: &[(&str, &str)], stop: f64) -> tempfile::TempDir {
+    let tmp = tempfile::Builder::new().prefix(&format!("integrator-ring-{tag}-")).tempdir().unwrap();
+    let dir = tmp.path();
     std::fs::create_dir_all(dir.join("resources")).unwrap();
     std::fs::copy(packaged_fmu("Integrator"), dir.join("resources/Integrator.fmu")).unwrap();
     let components: String = names
@@ -46,7 +47,7 @@ fn system(tag: &str, names: &[&str], links: &[(&str, &str)], stop: f64) -> PathB
 "#
     );
     std::fs::write(dir.join("SystemStructure.ssd"), ssd).unwrap();
-    dir
+    tmp
 }
 
 /// Run the system under `algorithm` with parameter overrides; the recorded rows (time first).
@@ -70,9 +71,10 @@ fn rows(dir: &Path, parameters: &[(&str, &str)], algorithm: &str) -> Vec<Vec<f64
 
 #[test]
 fn an_integrator_fed_back_onto_itself_is_explicit_euler_of_exponential_decay() {
-    let dir = system("self", &["a"], &[("a", "a")], 0.5);
+    let tmp = system("self", &["a"], &[("a", "a")], 0.5);
+    let dir = tmp.path();
     let k = -2.0;
-    let rows = rows(&dir, &[("a.gain", "-2"), ("a.y0", "1")], "jacobi");
+    let rows = rows(dir, &[("a.gain", "-2"), ("a.y0", "1")], "jacobi");
     assert_eq!(rows.len(), 501, "the initial row and 500 steps");
     let mut y = 1.0f64;
     for (n, row) in rows.iter().enumerate() {
@@ -89,10 +91,11 @@ fn an_integrator_fed_back_onto_itself_is_explicit_euler_of_exponential_decay() {
 
 #[test]
 fn two_integrators_in_a_ring_are_explicit_euler_under_jacobi_and_symplectic_euler_under_gauss_seidel() {
-    let dir = system("ring", &["a", "b"], &[("b", "a"), ("a", "b")], 2.0);
+    let tmp = system("ring", &["a", "b"], &[("b", "a"), ("a", "b")], 2.0);
+    let dir = tmp.path();
     let parameters = [("a.gain", "-1"), ("a.y0", "1"), ("b.gain", "1"), ("b.y0", "0")];
-    let jacobi = rows(&dir, &parameters, "jacobi");
-    let gauss_seidel = rows(&dir, &parameters, "gauss-seidel");
+    let jacobi = rows(dir, &parameters, "jacobi");
+    let gauss_seidel = rows(dir, &parameters, "gauss-seidel");
     assert_eq!(jacobi.len(), 2001);
     for (n, (j, g)) in jacobi.iter().zip(&gauss_seidel).enumerate() {
         let (x, y) = (j[1], j[2]);
@@ -144,12 +147,13 @@ fn once_per_process_variant(path: &Path) {
 fn an_fmu_instantiated_once_per_process_gets_a_library_per_component() {
     use master::slave::LoadedFmu;
     assert!(LoadedFmu::open(&packaged_fmu("Integrator")).unwrap().shareable());
-    let dir = system("once", &["a", "b"], &[("b", "a"), ("a", "b")], 0.2);
+    let tmp = system("once", &["a", "b"], &[("b", "a"), ("a", "b")], 0.2);
+    let dir = tmp.path();
     let parameters = [("a.gain", "-1"), ("a.y0", "1"), ("b.gain", "1"), ("b.y0", "0")];
-    let shared = rows(&dir, &parameters, "gauss-seidel");
+    let shared = rows(dir, &parameters, "gauss-seidel");
     once_per_process_variant(&dir.join("resources/Integrator.fmu"));
     assert!(!LoadedFmu::open(&dir.join("resources/Integrator.fmu")).unwrap().shareable());
-    let copies = rows(&dir, &parameters, "gauss-seidel");
+    let copies = rows(dir, &parameters, "gauss-seidel");
     assert_eq!(shared.len(), 201);
     assert!(shared.iter().flatten().zip(copies.iter().flatten()).all(|(a, b)| a.to_bits() == b.to_bits()));
 }

@@ -71,11 +71,13 @@ fn quiet(stop: &AtomicBool) -> Controls<'_> {
     Controls { progress: Box::leak(Box::new(|_, _| {})), stop }
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("system-run-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+/// A package directory `name` with its `resources` folder, inside a temporary directory that is removed when the
+/// returned guard drops (keep it for the test's length).
+fn scratch(name: &str) -> (tempfile::TempDir, PathBuf) {
+    let tmp = tempfile::Builder::new().prefix("system-run-").tempdir().unwrap();
+    let dir = tmp.path().join(name);
     std::fs::create_dir_all(dir.join("resources")).unwrap();
-    dir
+    (tmp, dir)
 }
 
 fn package(dir: &Path, ssd: &str) {
@@ -170,7 +172,7 @@ fn parse(csv: &str) -> Vec<Vec<f64>> {
 
 #[test]
 fn the_system_run_is_a_hand_written_jacobi_loop_bit_for_bit_from_a_directory_or_an_archive() {
-    let dir = scratch("jacobi");
+    let (_tmp, dir) = scratch("jacobi");
     let text = ssd("");
     package(&dir, &text);
     let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
@@ -200,7 +202,7 @@ fn the_system_run_is_a_hand_written_jacobi_loop_bit_for_bit_from_a_directory_or_
 
 #[test]
 fn gauss_seidel_steps_the_vehicle_first_and_agrees_with_jacobi_to_the_coupling_error() {
-    let dir = scratch("gs");
+    let (_tmp, dir) = scratch("gs");
     package(&dir, &ssd(""));
     let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
     let jacobi = parse(&run_system(&dir, &settings, false, &dir.join("j.csv")));
@@ -216,7 +218,7 @@ fn gauss_seidel_steps_the_vehicle_first_and_agrees_with_jacobi_to_the_coupling_e
 
 #[test]
 fn parameter_bindings_and_overrides_arrive_and_bad_ones_are_named() {
-    let dir = scratch("params");
+    let (_tmp, dir) = scratch("params");
     // Rigid rails from the system file, then an override of the heave to zero from the command line.
     package(
         &dir,
@@ -256,7 +258,7 @@ fn parameter_bindings_and_overrides_arrive_and_bad_ones_are_named() {
 
 #[test]
 fn a_failing_component_is_named_with_the_time_and_the_rows_before_it_are_kept() {
-    let dir = scratch("fail");
+    let (_tmp, dir) = scratch("fail");
     package(&dir, &ssd(""));
     // A wheelset 1 placed past the end of the light track's rails: the first step fails in the track.
     let s = SystemStructure::read(&dir).unwrap();
@@ -279,7 +281,7 @@ fn a_failing_component_is_named_with_the_time_and_the_rows_before_it_are_kept() 
 
 #[test]
 fn a_connection_to_a_missing_variable_or_of_the_wrong_direction_is_refused() {
-    let dir = scratch("conn");
+    let (_tmp, dir) = scratch("conn");
     let text = ssd("").replace(
         r#"startConnector="wheelset1.x" endElement="track" endConnector="wheelset1.x""#,
         r#"startConnector="wheelset1.xx" endElement="track" endConnector="wheelset1.x""#,
@@ -312,7 +314,7 @@ fn inspect_shows_an_fmus_identity_capabilities_and_variables_with_units() {
 
 #[test]
 fn check_resolves_without_running_and_lists_the_inputs_left_at_their_start_values() {
-    let dir = scratch("check");
+    let (_tmp, dir) = scratch("check");
     let full = ssd("");
     package(&dir, &full);
     let archive = archive(&dir, &full);
@@ -342,7 +344,7 @@ fn check_resolves_without_running_and_lists_the_inputs_left_at_their_start_value
 
 #[test]
 fn an_interrupted_run_stops_after_the_current_step_keeps_its_rows_and_reports_progress() {
-    let dir = scratch("interrupt");
+    let (_tmp, dir) = scratch("interrupt");
     package(&dir, &ssd(""));
     let s = SystemStructure::read(&dir).unwrap();
     let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
@@ -368,7 +370,7 @@ fn an_interrupted_run_stops_after_the_current_step_keeps_its_rows_and_reports_pr
 
 #[test]
 fn the_run_summary_names_the_time_of_each_component() {
-    let dir = scratch("summary");
+    let (_tmp, dir) = scratch("summary");
     package(&dir, &ssd(""));
     let s = SystemStructure::read(&dir).unwrap();
     let settings = RunSettings { step_size: H, record: recorded(), ..Default::default() };
@@ -411,7 +413,7 @@ fn the_packaged_paper_systems_resolve_and_the_coarse_model_c_system_runs() {
         }
     }
     let s = SystemStructure::read(&systems.join("model_c_coarse.ssp")).unwrap();
-    let dir = scratch("model_c");
+    let (_tmp, dir) = scratch("model_c");
     let settings = RunSettings {
         step_size: H,
         record: vec!["track.wheelset1.Fz".into(), "track.positionA.z".into()],
@@ -446,7 +448,7 @@ fn model_c_coarse_with(stop: f64, h: f64, threads: &str, name: &str, algorithm: 
     };
     let systems = packaged_fmu("CRH3Vehicle").parent().unwrap().join("systems");
     let s = SystemStructure::read(&systems.join("model_c_coarse.ssp")).unwrap();
-    let dir = scratch(name);
+    let (_tmp, dir) = scratch(name);
     let settings = RunSettings {
         step_size: h,
         record: vec!["track.wheelset1.Fz".into(), "track.wheelset1.left.Fz_peak".into(), "track.positionA.z".into()],

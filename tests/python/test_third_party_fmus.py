@@ -200,7 +200,9 @@ def test_a_discard_or_a_fatal_names_the_component_and_the_time_and_keeps_the_row
 def test_an_fmu_that_crashes_the_process_leaves_the_rows_before_it(master, host_env, fmus, tmp_path):
     system = package(tmp_path / "crash", [("faulty", fmus["Faulty"])], [])
     out = tmp_path / "crash.csv"
-    r = run(master, host_env, system, "--step", str(H), "--stop-time", "0.05", "-p", "faulty.mode=2",
+    # A killed process cannot remove the FMUs it unpacked: let it unpack them under this test's directory.
+    env = {**host_env, "TMPDIR": str(tmp_path)}
+    r = run(master, env, system, "--step", str(H), "--stop-time", "0.05", "-p", "faulty.mode=2",
             "--output", str(out))
     assert r.returncode < 0 or r.returncode > 128, "killed by a signal"
     _, values = rows(out)

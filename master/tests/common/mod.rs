@@ -2,13 +2,10 @@
 
 use master::ssp::SystemStructure;
 
-/// The system `ssd` (the text of a `SystemStructure.ssd`), written into a directory of its own and read back; `name`
-/// tells the directories of parallel tests apart.
+/// The system `ssd` (the text of a `SystemStructure.ssd`), written into a temporary directory of its own (removed
+/// once read) and read back; `name` prefixes the directory.
 pub fn system(name: &str, ssd: &str) -> SystemStructure {
-    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-    let dir = std::env::temp_dir().join(format!("master-test-{name}-{}-{call}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("SystemStructure.ssd"), ssd).unwrap();
-    SystemStructure::read(&dir).unwrap()
+    let dir = tempfile::Builder::new().prefix(&format!("master-test-{name}-")).tempdir().unwrap();
+    std::fs::write(dir.path().join("SystemStructure.ssd"), ssd).unwrap();
+    SystemStructure::read(dir.path()).unwrap()
 }

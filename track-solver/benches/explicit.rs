@@ -9,7 +9,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::path::PathBuf;
 use track_solver::element::hex8::Stabilisation;
-use track_solver::integrator::{Checks, ExplicitState, Structure, stable_step};
+use track_solver::integrator::{Checks, ExplicitState, Setup, Structure, Workspace, stable_step};
 use track_solver::material::Elastic;
 use track_solver::mesh::Mesh;
 use track_solver::solid::{Kernel, Solid};
@@ -39,33 +39,61 @@ fn rest_state<S: Structure>(structure: &S) -> (ExplicitState, f64) {
     (ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap(), dt)
 }
 
+/// The degrees of freedom a benchmark's external loads may act on, and the one it loads (1 N down).
+struct Loads {
+    loaded: std::ops::Range<usize>,
+    dof: usize,
+}
+
+impl Loads {
+    /// Every degree of freedom may be loaded; degree of freedom 2 (node 0, vertical) is.
+    fn anywhere() -> Self {
+        Self { loaded: 0..usize::MAX, dof: 2 }
+    }
+
+    /// The track's rails may be loaded, as the track model's runs load them (`TrackModel::advance`); the first
+    /// rail's first node is.
+    fn rails(track: &SlabTrack) -> Self {
+        Self { loaded: track.rail_offset(0)..track.dofs(), dof: track.rail_offset(0) + 2 }
+    }
+}
+
+/// [`STEPS`] steps of `structure` in one call per iteration, its external loads as `loads` says.
+fn steps<S: Structure + Sync>(
+    structure: &S,
+    setup: &Setup,
+    state: &mut ExplicitState,
+    work: &mut Workspace,
+    dof: usize,
+) {
+    let (start, dt) = (state.time(), state.dt);
+    let interval = (start, start + STEPS as f64 * dt, dt);
+    state
+        .advance_interval(structure, setup, &[], work, interval, STEPS, CHECKS, |_, f| {
+            f[dof] = -1.0; // f arrives zeroed
+        })
+        .unwrap()
+}
+
 fn run<S: Structure + Sync>(
     c: &mut Criterion,
     id: &str,
     structure: &S,
-    elements: usize,
-    model_bytes: f64,
+    (elements, model_bytes): (usize, f64),
     threads: usize,
+    loads: &Loads,
 ) {
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
     let n = structure.dofs();
     let (mut state, dt) = rest_state(structure);
+    let setup = Setup::of(structure).unwrap().with_loaded_dofs(loads.loaded.start..loads.loaded.end.min(n)).unwrap();
+    let mut work = Workspace::default();
     let bytes = (model_bytes + STATE_BYTES_PER_DOF * n as f64) / elements as f64;
     sidecar(id, (elements as u64 * STEPS) as f64, bytes, dt);
     let (group, name) = id.split_once('/').unwrap_or(("track", id));
     let mut g = c.benchmark_group(group);
     g.sample_size(10).measurement_time(std::time::Duration::from_secs(10));
-    g.bench_function(name, |b| {
-        b.iter(|| {
-            pool.install(|| {
-                state
-                    .advance(structure, STEPS, CHECKS, |_, f| {
-                        f[2] = -1.0; // f arrives zeroed
-                    })
-                    .unwrap()
-            })
-        })
-    });
+    g.bench_function(name, |b| b.iter(|| pool.install(|| steps(structure, &setup, &mut state, &mut work, loads.dof))));
     g.finish();
 }
 
@@ -80,7 +108,7 @@ fn block(c: &mut Criterion) {
     let mut solid = Solid::new(&mesh, &concrete, Stabilisation::AssumedStrain).unwrap();
     let bytes = solid_bytes(&solid);
     let elements = solid.connectivity.len();
-    run(c, "track/hex8_element_cycle_block_1e5", &solid, elements, bytes, 1);
+    run(c, "track/hex8_element_cycle_block_1e5", &solid, (elements, bytes), 1, &Loads::anywhere());
     // The element loop alone (no node update), under a displacement field that strains every element.
     let u: Vec<[f64; 3]> =
         (0..solid.nodes()).map(|i| std::array::from_fn(|k| 1e-7 * ((i * 7919 + k * 131) % 1000) as f64)).collect();
@@ -90,9 +118,9 @@ fn block(c: &mut Criterion) {
         .sample_size(10)
         .bench_function("hex8_forces_block_1e5", |b| b.iter(|| (0..STEPS).for_each(|_| solid.forces(&u, &mut f))));
     solid.kernel = Kernel::Avx2;
-    run(c, "track/hex8_element_cycle_block_1e5_avx2", &solid, elements, bytes, 1);
+    run(c, "track/hex8_element_cycle_block_1e5_avx2", &solid, (elements, bytes), 1, &Loads::anywhere());
     solid.kernel = Kernel::Scalar;
-    run(c, "track/hex8_element_cycle_block_1e5_scalar", &solid, elements, bytes, 1);
+    run(c, "track/hex8_element_cycle_block_1e5_scalar", &solid, (elements, bytes), 1, &Loads::anywhere());
 }
 
 fn track(c: &mut Criterion) {
@@ -100,9 +128,10 @@ fn track(c: &mut Criterion) {
     let elements = track.solid.connectivity.len();
     println!("paper-class track: {elements} hex8, {} dofs, {} shapes", track.dofs(), track.solid.shapes.len());
     let bytes = solid_bytes(&track.solid) + (track.isolation.len() + track.support.len()) as f64 * (24.0 + 32.0);
+    let loads = Loads::rails(&track);
     for threads in [1, 2] {
         track.solid.parallel = threads > 1;
-        run(c, &format!("track/paper_class_step_{threads}_threads"), &track, elements, bytes, threads);
+        run(c, &format!("track/paper_class_step_{threads}_threads"), &track, (elements, bytes), threads, &loads);
     }
     interleaved_pairs(&mut track);
 }
@@ -118,10 +147,13 @@ const PAIRS: usize = 24;
 fn interleaved_pairs(track: &mut SlabTrack) {
     let pools = [1, 2].map(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build().unwrap());
     let mut states = [0, 1].map(|_| rest_state(&*track).0);
+    let loads = Loads::rails(track);
+    let setup = Setup::of(&*track).unwrap().with_loaded_dofs(loads.loaded.clone()).unwrap();
+    let mut works = [0, 1].map(|_| Workspace::default());
     let mut time = |track: &mut SlabTrack, k: usize| {
         track.solid.parallel = k == 1;
         let start = std::time::Instant::now();
-        pools[k].install(|| states[k].advance(&*track, STEPS, CHECKS, |_, f| f[2] = -1.0).unwrap());
+        pools[k].install(|| steps(&*track, &setup, &mut states[k], &mut works[k], loads.dof));
         start.elapsed().as_secs_f64()
     };
     time(track, 0);

@@ -43,6 +43,25 @@ pub enum TrackError {
         /// Why.
         why: String,
     },
+    /// An external load on a degree of freedom the run declared unloaded
+    /// ([`crate::integrator::Setup::with_loaded_dofs`]), found at a check step: the load was applied at `time` or
+    /// at most a check interval before.
+    #[error(
+        "external load {value} on degree of freedom {dof} by t = {time} s (step {step}), outside the degrees of \
+freedom {loaded:?} the run loads"
+    )]
+    UnloadedDof {
+        /// Degree of freedom.
+        dof: usize,
+        /// The load [N or N·m].
+        value: f64,
+        /// Time of the step that found it [s].
+        time: f64,
+        /// That step.
+        step: u64,
+        /// The loaded degrees of freedom.
+        loaded: std::ops::Range<usize>,
+    },
     /// An element whose geometry is unusable.
     #[error("element {element}: {why}")]
     BadElement {

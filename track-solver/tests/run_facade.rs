@@ -2,7 +2,7 @@
 //! bitwise, variable intervals with a closed energy account, states that continue bitwise after a clone or a
 //! serialised round trip, and bad input refused.
 
-use track_solver::integrator::{Checks, ExplicitState};
+use track_solver::integrator::{Checks, ExplicitState, Structure};
 use track_solver::rail::RailLoad;
 use track_solver::track::run::{RunControls, Workspace};
 use track_solver::track::statics::Equilibrium;
@@ -205,4 +205,33 @@ fn bad_intervals_and_foreign_states_are_refused() {
             .to_string();
     assert!(e.contains("heave must lie inside the model"), "{e}");
     let _ = Checks::default();
+}
+
+/// The facade's loads act on the rails (its node update skips the concrete's external forces): a load on a concrete
+/// node is refused with its degree of freedom and value, at the end of the call that applied it even when no check
+/// step falls inside, and a load on the rails is not.
+#[test]
+fn a_load_on_the_concrete_is_refused_by_degree_of_freedom() {
+    let (model, mut state) = no_frost();
+    let mut work = Workspace::default();
+    let rails = model.track().rail_offset(0)..model.track().dofs();
+    let on_rail = rails.start + 2;
+    model.advance(&mut state, &mut work, 1e-4, |_, f| f[on_rail] -= 1e3).unwrap();
+    let concrete = 3 * 7 + 2; // node 7, vertical
+    assert!(concrete < rails.start);
+    let mut once = true;
+    let e = model
+        .advance(&mut state, &mut work, 1e-4, |_, f| {
+            if std::mem::take(&mut once) {
+                f[concrete] -= 250.0;
+            }
+        })
+        .unwrap_err();
+    assert!(
+        matches!(e, track_solver::TrackError::UnloadedDof { dof, value, ref loaded, .. }
+            if dof == concrete && value == -250.0 && *loaded == rails),
+        "{e:?}"
+    );
+    let text = e.to_string();
+    assert!(text.contains("degree of freedom 23") && text.contains("-250"), "{text}");
 }

@@ -19,7 +19,9 @@
 //! A step is one call of [`Structure::forces_and_update`] after the external forces: by default all forces, then
 //! the node update ([`NodeUpdate`]) in fixed chunks; the hex8 solid and the slab track instead update each node inside
 //! their element loop once its forces are complete. The inverse masses and force vectors are kept in the state from
-//! one call to the next.
+//! one call to the next. A set-up may name the degrees of freedom the external loads act on
+//! ([`Setup::with_loaded_dofs`]; the slab track's runs load its rails only): the update then neither reads nor clears
+//! the others' external forces, which stay zero (checked at every check step and at the end of each call).
 
 use crate::error::TrackError;
 
@@ -293,12 +295,14 @@ impl Clone for Workspace {
 }
 
 /// The per-structure set-up of a step, computed once ([`Setup::of`]): inverse masses with zeros on the fixed degrees
-/// of freedom, the fixed degrees of freedom and the grounded dashpots, each checked.
+/// of freedom, the fixed degrees of freedom and the grounded dashpots, each checked; and the degrees of freedom the
+/// external loads may act on ([`Setup::with_loaded_dofs`]).
 #[derive(Debug, Clone)]
 pub struct Setup {
     inverse: Vec<f64>,
     fixed: Vec<usize>,
     dashpots: Vec<(usize, f64)>,
+    loaded: std::ops::Range<usize>,
 }
 
 impl Setup {
@@ -333,12 +337,41 @@ impl Setup {
                 range: "a degree of freedom of the structure and a finite coefficient ≥ 0",
             });
         }
-        Ok(Self { inverse, fixed, dashpots })
+        Ok(Self { inverse, fixed, dashpots, loaded: 0..n })
+    }
+
+    /// The set-up with the external-load closure of [`ExplicitState::advance_interval`] loading only the degrees of
+    /// freedom `loaded` (all of them by default): the node update then neither reads nor clears the external forces
+    /// of the others, which are zero — on a track loaded through its rails, the whole concrete's (the update reads,
+    /// writes and keeps in cache one vector less; the results are bit for bit the same). A load outside them is an
+    /// error ([`TrackError::UnloadedDof`]), found at the next check step or at the end of the call.
+    pub fn with_loaded_dofs(mut self, loaded: std::ops::Range<usize>) -> Result<Self, TrackError> {
+        if loaded.start > loaded.end || loaded.end > self.dofs() {
+            return Err(TrackError::InvalidParameter {
+                name: "end of the loaded degrees of freedom",
+                value: loaded.end as f64,
+                range: "at least their start and at most the structure's number of degrees of freedom",
+            });
+        }
+        self.loaded = loaded;
+        Ok(self)
+    }
+
+    /// The degrees of freedom the external loads may act on ([`Self::with_loaded_dofs`]).
+    pub fn loaded_dofs(&self) -> std::ops::Range<usize> {
+        self.loaded.clone()
     }
 
     /// Number of degrees of freedom.
     pub fn dofs(&self) -> usize {
         self.inverse.len()
+    }
+
+    /// The first external load outside [`Self::loaded_dofs`] in `f` (the external forces after a step's update,
+    /// which has cleared the loaded ones): its degree of freedom and value.
+    fn load_outside(&self, f: &[f64]) -> Option<(usize, f64)> {
+        let outside = (0..self.loaded.start).chain(self.loaded.end..f.len());
+        outside.map(|d| (d, f[d])).find(|&(_, x)| x != 0.0)
     }
 }
 
@@ -648,6 +681,7 @@ impl ExplicitState {
                 fi: f_int,
                 w: inverse,
                 steady,
+                loaded: setup.loaded.clone(),
             };
             let step = structure.forces_and_update(slices, &mut self.history, &update, account);
             let mut stored = match step.elastic {
@@ -684,6 +718,17 @@ impl ExplicitState {
             self.last_dt = dt;
             if self.step.is_multiple_of(interval) {
                 self.check(initial, checks)?;
+            }
+            if (self.step.is_multiple_of(interval) || last)
+                && let Some((dof, value)) = setup.load_outside(f_ext)
+            {
+                return Err(TrackError::UnloadedDof {
+                    dof,
+                    value,
+                    time: t,
+                    step: self.step - 1,
+                    loaded: setup.loaded_dofs(),
+                });
             }
         }
         Ok(())

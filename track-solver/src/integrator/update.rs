@@ -12,9 +12,10 @@
 pub(super) const CHUNK: usize = 8192;
 
 /// The vectors of one step's node update over a range of degrees of freedom: displacement, velocity, acceleration
-/// (written on the last step of a call only), external forces (zeroed once read, ready for the next step), internal
-/// forces (the elastic, friction and damping forces: zeroed once read, so a structure may accumulate into them),
-/// inverse masses and the steady load (empty if there is none).
+/// (written on the last step of a call only), external forces (zeroed once read, ready for the next step; a range
+/// outside the step's loaded degrees of freedom, [`super::Setup::with_loaded_dofs`], neither reads nor writes them,
+/// which are zero), internal forces (the elastic, friction and damping forces: zeroed once read, so a structure may
+/// accumulate into them), inverse masses and the steady load (empty if there is none).
 pub struct UpdateSlices<'a> {
     pub(super) u: &'a mut [f64],
     pub(super) v: &'a mut [f64],
@@ -23,12 +24,14 @@ pub struct UpdateSlices<'a> {
     pub(super) fi: &'a mut [f64],
     pub(super) w: &'a [f64],
     pub(super) steady: &'a [f64],
+    /// The degrees of freedom (of this range, from 0) that external forces may load.
+    pub(super) loaded: std::ops::Range<usize>,
 }
 
 impl<'a> UpdateSlices<'a> {
     /// No degrees of freedom.
     pub fn empty() -> Self {
-        Self { u: &mut [], v: &mut [], acc: &mut [], fe: &mut [], fi: &mut [], w: &[], steady: &[] }
+        Self { u: &mut [], v: &mut [], acc: &mut [], fe: &mut [], fi: &mut [], w: &[], steady: &[], loaded: 0..0 }
     }
 
     /// Number of degrees of freedom.
@@ -50,9 +53,11 @@ impl<'a> UpdateSlices<'a> {
         let (i0, i1) = self.fi.split_at_mut(k);
         let (w0, w1) = self.w.split_at(k);
         let (s0, s1) = if self.steady.is_empty() { (self.steady, self.steady) } else { self.steady.split_at(k) };
+        let l = &self.loaded;
+        let (l0, l1) = (l.start.min(k)..l.end.min(k), l.start.max(k) - k..l.end.max(k) - k);
         (
-            Self { u: u0, v: v0, acc: a0, fe: e0, fi: i0, w: w0, steady: s0 },
-            Self { u: u1, v: v1, acc: a1, fe: e1, fi: i1, w: w1, steady: s1 },
+            Self { u: u0, v: v0, acc: a0, fe: e0, fi: i0, w: w0, steady: s0, loaded: l0 },
+            Self { u: u1, v: v1, acc: a1, fe: e1, fi: i1, w: w1, steady: s1, loaded: l1 },
         )
     }
 
@@ -210,17 +215,29 @@ impl Pass {
     /// [`Self::update_any`] with the mass damping's choice made.
     #[inline(always)]
     fn update_with_damping<const DAMPED: bool>(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
+        // A range without loaded degrees of freedom leaves its external forces (all zero) alone.
+        if s.loaded.is_empty() {
+            self.update_with_loads::<false, DAMPED>(s)
+        } else {
+            self.update_with_loads::<true, DAMPED>(s)
+        }
+    }
+
+    /// [`Self::update_with_damping`] with the external forces' choice made (`EXTERNAL`: read them; otherwise they
+    /// are all zero and neither read nor written).
+    #[inline(always)]
+    fn update_with_loads<const EXTERNAL: bool, const DAMPED: bool>(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
         let (state, forces, steady) =
             (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
         match (!steady.is_empty(), self.account, self.last) {
-            (false, false, false) => self.update::<false, false, false, DAMPED>(state, forces, steady),
-            (false, false, true) => self.update::<false, false, true, DAMPED>(state, forces, steady),
-            (false, true, false) => self.update::<false, true, false, DAMPED>(state, forces, steady),
-            (false, true, true) => self.update::<false, true, true, DAMPED>(state, forces, steady),
-            (true, false, false) => self.update::<true, false, false, DAMPED>(state, forces, steady),
-            (true, false, true) => self.update::<true, false, true, DAMPED>(state, forces, steady),
-            (true, true, false) => self.update::<true, true, false, DAMPED>(state, forces, steady),
-            (true, true, true) => self.update::<true, true, true, DAMPED>(state, forces, steady),
+            (false, false, false) => self.update::<false, false, false, EXTERNAL, DAMPED>(state, forces, steady),
+            (false, false, true) => self.update::<false, false, true, EXTERNAL, DAMPED>(state, forces, steady),
+            (false, true, false) => self.update::<false, true, false, EXTERNAL, DAMPED>(state, forces, steady),
+            (false, true, true) => self.update::<false, true, true, EXTERNAL, DAMPED>(state, forces, steady),
+            (true, false, false) => self.update::<true, false, false, EXTERNAL, DAMPED>(state, forces, steady),
+            (true, false, true) => self.update::<true, false, true, EXTERNAL, DAMPED>(state, forces, steady),
+            (true, true, false) => self.update::<true, true, false, EXTERNAL, DAMPED>(state, forces, steady),
+            (true, true, true) => self.update::<true, true, true, EXTERNAL, DAMPED>(state, forces, steady),
         }
     }
 
@@ -230,7 +247,7 @@ impl Pass {
     /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
     /// remainder as a shorter group.
     #[inline(always)]
-    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const DAMPED: bool>(
+    fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const EXTERNAL: bool, const DAMPED: bool>(
         &self,
         ((u, v), acc): StateChunk<'_>,
         ((fe, fi), w): ForceChunk<'_>,
@@ -241,7 +258,7 @@ impl Pass {
         let mut sums: LaneSums = [[0.0; LANES]; 4];
         let (u4, u_rest) = u.split_at_mut(whole);
         let (v4, v_rest) = v[..len].split_at_mut(whole);
-        let (fe4, fe_rest) = fe[..len].split_at_mut(whole);
+        let (fe4, fe_rest) = if EXTERNAL { fe[..len].split_at_mut(whole) } else { (&mut [][..], &mut [][..]) };
         let (fi4, fi_rest) = fi[..len].split_at_mut(whole);
         let (w4, w_rest) = w[..len].split_at(whole);
         let none: &[f64] = &[];
@@ -251,13 +268,15 @@ impl Pass {
             (u4.as_chunks_mut::<LANES>().0, v4.as_chunks_mut::<LANES>().0, fe4.as_chunks_mut::<LANES>().0);
         let (fi4, w4, s4) = (fi4.as_chunks_mut::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
         let a4 = a4.as_chunks_mut::<LANES>().0;
+        let mut no_loads = [0.0; LANES];
         for k in 0..u4.len() {
             let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
             let acc = if LAST { Some(&mut a4[k]) } else { None };
-            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(
+            let fe = if EXTERNAL { &mut fe4[k] } else { &mut no_loads };
+            self.group::<STEADY, ACCOUNT, LAST, EXTERNAL, DAMPED>(
                 &mut u4[k],
                 &mut v4[k],
-                &mut fe4[k],
+                fe,
                 &mut fi4[k],
                 &w4[k],
                 steady,
@@ -269,11 +288,12 @@ impl Pass {
         let rest = len - whole;
         if rest > 0 {
             let pad = |x: &[f64]| -> [f64; LANES] { std::array::from_fn(|l| if l < rest { x[l] } else { 0.0 }) };
-            let (mut u, mut v, mut fe) = (pad(u_rest), pad(v_rest), pad(fe_rest));
+            let (mut u, mut v) = (pad(u_rest), pad(v_rest));
+            let mut fe = if EXTERNAL { pad(fe_rest) } else { [0.0; LANES] };
             let (mut fi, w) = (pad(fi_rest), pad(w_rest));
             let steady = if STEADY { pad(s_rest) } else { [0.0; LANES] };
             let mut a = [0.0; LANES];
-            self.group::<STEADY, ACCOUNT, LAST, DAMPED>(
+            self.group::<STEADY, ACCOUNT, LAST, EXTERNAL, DAMPED>(
                 &mut u,
                 &mut v,
                 &mut fe,
@@ -286,7 +306,9 @@ impl Pass {
             for l in 0..rest {
                 u_rest[l] = u[l];
                 v_rest[l] = v[l];
-                fe_rest[l] = fe[l];
+                if EXTERNAL {
+                    fe_rest[l] = fe[l];
+                }
                 fi_rest[l] = fi[l];
                 if LAST {
                     a_rest[l] = a[l];
@@ -296,10 +318,12 @@ impl Pass {
         sums
     }
 
-    /// One group of [`LANES`] degrees of freedom, lane l adding to the sums' lane l.
+    /// One group of [`LANES`] degrees of freedom, lane l adding to the sums' lane l. Without `EXTERNAL` the
+    /// external forces `fe` are zero and neither read nor written: F = 0 + steady load, the same bits as with the
+    /// zeros read (0 + x is not x when x is −0, so the addition stays).
     #[inline(always)]
     #[allow(clippy::too_many_arguments)] // the state and force lanes of one group, as the update splits them
-    fn group<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const DAMPED: bool>(
+    fn group<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const EXTERNAL: bool, const DAMPED: bool>(
         &self,
         u: &mut [f64; LANES],
         v: &mut [f64; LANES],
@@ -310,7 +334,8 @@ impl Pass {
         acc: Option<&mut [f64; LANES]>,
         sums: &mut LaneSums,
     ) {
-        let f: [f64; LANES] = std::array::from_fn(|l| if STEADY { fe[l] + steady[l] } else { fe[l] });
+        let fe_l = |l: usize| if EXTERNAL { fe[l] } else { 0.0 };
+        let f: [f64; LANES] = std::array::from_fn(|l| if STEADY { fe_l(l) + steady[l] } else { fe_l(l) });
         let old = *v;
         let a: [f64; LANES] = std::array::from_fn(|l| {
             if DAMPED { (f[l] - fi[l]) * w[l] - self.alpha * old[l] } else { (f[l] - fi[l]) * w[l] }
@@ -328,7 +353,9 @@ impl Pass {
                     sums[3][l] += m * old[l] * old[l];
                 }
             }
-            fe[l] = 0.0;
+            if EXTERNAL {
+                fe[l] = 0.0;
+            }
             fi[l] = 0.0;
             v[l] = new[l];
             u[l] += self.dt * new[l];

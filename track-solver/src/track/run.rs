@@ -22,7 +22,8 @@
 //!
 //! The external-load closure sees the time and the state (u_n, u̇_{n−½}) at every substep ([`Moment`]), which is
 //! what a wheel–rail contact evaluated at the fine step needs; it adds its loads to a zeroed vector, on top of
-//! gravity.
+//! gravity. It loads the rails only (a load on the concrete is an error, [`TrackError::UnloadedDof`]), so the node
+//! update skips the concrete's external forces ([`Setup::with_loaded_dofs`]).
 
 use wheel_rail::heave::HeaveShape;
 
@@ -136,7 +137,7 @@ impl TrackModel {
         }
         initial.apply_surface(&mut track);
         let stable = stable_step(&track);
-        let setup = Setup::of(&track)?;
+        let setup = rail_loaded_setup(&track)?;
         let gravity = track.gravity_loads();
         let mut explicit = ExplicitState::new(initial.displacement.clone(), vec![0.0; n], start_time, stable)?;
         explicit.history.clone_from(&initial.history);
@@ -178,7 +179,7 @@ impl TrackModel {
             variant,
             rail_irregularity: std::array::from_fn(|r| vec![0.0; track.rails[r].nodes()]),
             gravity: track.gravity_loads(),
-            setup: Setup::of(&track)?,
+            setup: rail_loaded_setup(&track)?,
             stable_step: stable_step(&track),
             controls,
             track,
@@ -285,7 +286,8 @@ impl TrackModel {
     }
 
     /// Advance `state` over the communication interval `h` [s] (module documentation). `loads` adds the external
-    /// loads at each substep (beside gravity) into a zeroed vector, seeing the time and the state. On failure the
+    /// loads at each substep (beside gravity) into a zeroed vector, seeing the time and the state; it may load the
+    /// rails' degrees of freedom only ([`TrackError::UnloadedDof`] otherwise). On failure the
     /// state is where the failing substep left it and the error names the time, the step and the place.
     pub fn advance(
         &self,
@@ -316,6 +318,11 @@ impl TrackModel {
         state.clock.finish(&i);
         Ok(Advanced { substeps: i.substeps, dt: i.dt, time: i.end })
     }
+}
+
+/// The step's set-up of `track` with its external loads on the rails alone (module documentation).
+fn rail_loaded_setup(track: &SlabTrack) -> Result<Setup, TrackError> {
+    Setup::of(track)?.with_loaded_dofs(track.rail_offset(0)..track.dofs())
 }
 
 impl TrackState {

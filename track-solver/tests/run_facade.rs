@@ -208,8 +208,7 @@ fn bad_intervals_and_foreign_states_are_refused() {
 }
 
 /// The facade's loads act on the rails (its node update skips the concrete's external forces): a load on a concrete
-/// node is refused with its degree of freedom and value, at the end of the call that applied it even when no check
-/// step falls inside, and a load on the rails is not.
+/// node is refused with its degree of freedom and value at the next check step, and a load on the rails is not.
 #[test]
 fn a_load_on_the_concrete_is_refused_by_degree_of_freedom() {
     let (model, mut state) = no_frost();
@@ -220,16 +219,23 @@ fn a_load_on_the_concrete_is_refused_by_degree_of_freedom() {
     let concrete = 3 * 7 + 2; // node 7, vertical
     assert!(concrete < rails.start);
     let mut once = true;
-    let e = model
-        .advance(&mut state, &mut work, 1e-4, |_, f| {
+    let interval = RunControls::default().checks.check_interval;
+    let mut failure = None;
+    for _ in 0..interval {
+        let bad = |_: &track_solver::integrator::Moment<'_>, f: &mut [f64]| {
             if std::mem::take(&mut once) {
                 f[concrete] -= 250.0;
             }
-        })
-        .unwrap_err();
+        };
+        if let Err(e) = model.advance(&mut state, &mut work, 1e-4, bad) {
+            failure = Some(e);
+            break;
+        }
+    }
+    let e = failure.expect("the load on the concrete is found");
     assert!(
-        matches!(e, track_solver::TrackError::UnloadedDof { dof, value, ref loaded, .. }
-            if dof == concrete && value == -250.0 && *loaded == rails),
+        matches!(e, track_solver::TrackError::UnloadedDof { dof, value, ref loaded, step, .. }
+            if dof == concrete && value == -250.0 && *loaded == rails && step < 2 * interval),
         "{e:?}"
     );
     let text = e.to_string();

@@ -21,7 +21,7 @@
 //! their element loop once its forces are complete. The inverse masses and force vectors are kept in the state from
 //! one call to the next. A set-up may name the degrees of freedom the external loads act on
 //! ([`Setup::with_loaded_dofs`]; the slab track's runs load its rails only): the update then neither reads nor clears
-//! the others' external forces, which stay zero (checked at every check step and at the end of each call).
+//! the others' external forces, which stay zero (checked at every check step).
 
 use crate::error::TrackError;
 
@@ -344,7 +344,8 @@ impl Setup {
     /// freedom `loaded` (all of them by default): the node update then neither reads nor clears the external forces
     /// of the others, which are zero — on a track loaded through its rails, the whole concrete's (the update reads,
     /// writes and keeps in cache one vector less; the results are bit for bit the same). A load outside them is an
-    /// error ([`TrackError::UnloadedDof`]), found at the next check step or at the end of the call.
+    /// error ([`TrackError::UnloadedDof`]), found at the next check step (in debug builds also at the end of the
+    /// call).
     pub fn with_loaded_dofs(mut self, loaded: std::ops::Range<usize>) -> Result<Self, TrackError> {
         if loaded.start > loaded.end || loaded.end > self.dofs() {
             return Err(TrackError::InvalidParameter {
@@ -719,7 +720,9 @@ impl ExplicitState {
             if self.step.is_multiple_of(interval) {
                 self.check(initial, checks)?;
             }
-            if (self.step.is_multiple_of(interval) || last)
+            // A scan of the unloaded forces costs a pass over memory (1.4% of a paper-class step if it ran at the end
+            // of every 7-substep call), so it runs at the check steps, and in debug builds at every call's end too.
+            if (self.step.is_multiple_of(interval) || (cfg!(debug_assertions) && last))
                 && let Some((dof, value)) = setup.load_outside(f_ext)
             {
                 return Err(TrackError::UnloadedDof {

@@ -78,13 +78,14 @@ def steps(s, vrs, outputs, first, count, h=1e-4):
     return np.array(rows)
 
 
-def test_saved_states_continue_bitwise_in_a_fresh_instance(fmu):
+def test_saved_states_continue_bitwise_in_a_fresh_instance(fmu, tmp_path):
     md = read_model_description(fmu)
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     outputs = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
 
     def slave(name):
-        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="LightTrack", instanceName=name)
+        s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu, unzipdir=tmp_path / name), modelIdentifier="LightTrack",
+                      instanceName=name)
         s.instantiate()
         s.setupExperiment(startTime=0.0)
         s.enterInitializationMode()

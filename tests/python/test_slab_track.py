@@ -70,9 +70,11 @@ def test_the_track_runs_alone_for_0_2_s_with_prescribed_kinematics(fmu):
     assert result["energy.external_work"][-1] > 0
 
 
-def slave(fmu, name):
+def slave(fmu, name, unzipdir):
+    """An initialised instance `name` of the short track, its FMU unpacked under `unzipdir`/`name`."""
     md = read_model_description(fmu)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="SlabTrack", instanceName=name)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu, unzipdir=unzipdir / name), modelIdentifier="SlabTrack",
+                  instanceName=name)
     s.instantiate()
     vrs = {v.name: v.valueReference for v in md.modelVariables}
     s.setReal([vrs[n] for n in ["track.length", "heave.crest"]], [SHORT["track.length"], SHORT["heave.crest"]])
@@ -95,8 +97,8 @@ def steps(s, vrs, outputs, first, count, h=1e-4):
     return np.array(rows)
 
 
-def test_saved_states_continue_bitwise_in_the_same_and_in_a_fresh_instance(fmu):
-    s, vrs, outputs = slave(fmu, "first")
+def test_saved_states_continue_bitwise_in_the_same_and_in_a_fresh_instance(fmu, tmp_path):
+    s, vrs, outputs = slave(fmu, "first", tmp_path)
     steps(s, vrs, outputs, 0, 10)
     state = s.getFMUstate()
     serialized = s.serializeFMUstate(state)
@@ -104,7 +106,7 @@ def test_saved_states_continue_bitwise_in_the_same_and_in_a_fresh_instance(fmu):
     s.setFMUstate(state)
     again = steps(s, vrs, outputs, 10, 10)
     assert np.array_equal(first, again)
-    fresh, _, _ = slave(fmu, "fresh")
+    fresh, _, _ = slave(fmu, "fresh", tmp_path)
     fresh.setFMUstate(fresh.deSerializeFMUstate(serialized))
     continued = steps(fresh, vrs, outputs, 10, 10)
     assert np.array_equal(first, continued)

@@ -75,7 +75,7 @@ def test_a_vertical_force_step_excites_the_car_body(fmu):
     assert result["wheelset1.z"][-1] > 0  # lifted, free of any rail in this stand-alone run
 
 
-def test_the_feedthrough_fmpy_sees_is_the_declared_one(fmu):
+def test_the_feedthrough_fmpy_sees_is_the_declared_one(fmu, tmp_path):
     """Raising wheelset1.Fz by 1e4 N without a step moves wheelset1.az by 1e4 N / 2400 kg, and <Outputs> says so."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
@@ -83,7 +83,8 @@ def test_the_feedthrough_fmpy_sees_is_the_declared_one(fmu):
     md = read_model_description(fmu)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     declared = {u.variable.name: {d.name for d in u.dependencies} for u in md.outputs}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu), modelIdentifier="CRH3Vehicle", instanceName="probe")
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(fmu, unzipdir=tmp_path / "unzipped"),
+                      modelIdentifier="CRH3Vehicle", instanceName="probe")
     slave.instantiate()
     slave.setupExperiment(startTime=0.0)
     slave.enterInitializationMode()

@@ -46,15 +46,20 @@ struct Loads {
 }
 
 impl Loads {
-    /// Every degree of freedom may be loaded; degree of freedom 2 (node 0, vertical) is.
-    fn anywhere() -> Self {
-        Self { loaded: 0..usize::MAX, dof: 2 }
+    /// Every degree of freedom of `structure` may be loaded; degree of freedom 2 (node 0, vertical) is.
+    fn anywhere<S: Structure>(structure: &S) -> Self {
+        Self { loaded: 0..structure.dofs(), dof: 2 }
     }
 
     /// The track's rails may be loaded, as the track model's runs load them (`TrackModel::advance`); the first
     /// rail's first node is.
     fn rails(track: &SlabTrack) -> Self {
-        Self { loaded: track.rail_offset(0)..track.dofs(), dof: track.rail_offset(0) + 2 }
+        Self { loaded: track.rail_dofs(), dof: track.rail_offset(0) + 2 }
+    }
+
+    /// The step's set-up of `structure` with these loaded degrees of freedom.
+    fn setup<S: Structure>(&self, structure: &S) -> Setup {
+        Setup::of(structure).unwrap().with_loaded_dofs(self.loaded.clone()).unwrap()
     }
 }
 
@@ -86,7 +91,7 @@ fn run<S: Structure + Sync>(
     let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
     let n = structure.dofs();
     let (mut state, dt) = rest_state(structure);
-    let setup = Setup::of(structure).unwrap().with_loaded_dofs(loads.loaded.start..loads.loaded.end.min(n)).unwrap();
+    let setup = loads.setup(structure);
     let mut work = Workspace::default();
     let bytes = (model_bytes + STATE_BYTES_PER_DOF * n as f64) / elements as f64;
     sidecar(id, (elements as u64 * STEPS) as f64, bytes, dt);
@@ -108,7 +113,7 @@ fn block(c: &mut Criterion) {
     let mut solid = Solid::new(&mesh, &concrete, Stabilisation::AssumedStrain).unwrap();
     let bytes = solid_bytes(&solid);
     let elements = solid.connectivity.len();
-    run(c, "track/hex8_element_cycle_block_1e5", &solid, (elements, bytes), 1, &Loads::anywhere());
+    run(c, "track/hex8_element_cycle_block_1e5", &solid, (elements, bytes), 1, &Loads::anywhere(&solid));
     // The element loop alone (no node update), under a displacement field that strains every element.
     let u: Vec<[f64; 3]> =
         (0..solid.nodes()).map(|i| std::array::from_fn(|k| 1e-7 * ((i * 7919 + k * 131) % 1000) as f64)).collect();
@@ -118,9 +123,9 @@ fn block(c: &mut Criterion) {
         .sample_size(10)
         .bench_function("hex8_forces_block_1e5", |b| b.iter(|| (0..STEPS).for_each(|_| solid.forces(&u, &mut f))));
     solid.kernel = Kernel::Avx2;
-    run(c, "track/hex8_element_cycle_block_1e5_avx2", &solid, (elements, bytes), 1, &Loads::anywhere());
+    run(c, "track/hex8_element_cycle_block_1e5_avx2", &solid, (elements, bytes), 1, &Loads::anywhere(&solid));
     solid.kernel = Kernel::Scalar;
-    run(c, "track/hex8_element_cycle_block_1e5_scalar", &solid, (elements, bytes), 1, &Loads::anywhere());
+    run(c, "track/hex8_element_cycle_block_1e5_scalar", &solid, (elements, bytes), 1, &Loads::anywhere(&solid));
 }
 
 fn track(c: &mut Criterion) {
@@ -148,7 +153,7 @@ fn interleaved_pairs(track: &mut SlabTrack) {
     let pools = [1, 2].map(|t| rayon::ThreadPoolBuilder::new().num_threads(t).build().unwrap());
     let mut states = [0, 1].map(|_| rest_state(&*track).0);
     let loads = Loads::rails(track);
-    let setup = Setup::of(&*track).unwrap().with_loaded_dofs(loads.loaded.clone()).unwrap();
+    let setup = loads.setup(&*track);
     let mut works = [0, 1].map(|_| Workspace::default());
     let mut time = |track: &mut SlabTrack, k: usize| {
         track.solid.parallel = k == 1;

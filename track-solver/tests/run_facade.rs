@@ -2,7 +2,7 @@
 //! bitwise, variable intervals with a closed energy account, states that continue bitwise after a clone or a
 //! serialised round trip, and bad input refused.
 
-use track_solver::integrator::{Checks, ExplicitState, Structure};
+use track_solver::integrator::{Checks, ExplicitState};
 use track_solver::rail::RailLoad;
 use track_solver::track::run::{RunControls, Workspace};
 use track_solver::track::statics::Equilibrium;
@@ -213,7 +213,7 @@ fn bad_intervals_and_foreign_states_are_refused() {
 fn a_load_on_the_concrete_is_refused_by_degree_of_freedom() {
     let (model, mut state) = no_frost();
     let mut work = Workspace::default();
-    let rails = model.track().rail_offset(0)..model.track().dofs();
+    let rails = model.track().rail_dofs();
     let on_rail = rails.start + 2;
     model.advance(&mut state, &mut work, 1e-4, |_, f| f[on_rail] -= 1e3).unwrap();
     let concrete = 3 * 7 + 2; // node 7, vertical

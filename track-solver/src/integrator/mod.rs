@@ -358,17 +358,12 @@ impl Setup {
         Ok(self)
     }
 
-    /// The degrees of freedom the external loads may act on ([`Self::with_loaded_dofs`]).
-    pub fn loaded_dofs(&self) -> std::ops::Range<usize> {
-        self.loaded.clone()
-    }
-
     /// Number of degrees of freedom.
     pub fn dofs(&self) -> usize {
         self.inverse.len()
     }
 
-    /// The first external load outside [`Self::loaded_dofs`] in `f` (the external forces after a step's update,
+    /// The first external load outside the loaded degrees of freedom ([`Self::with_loaded_dofs`]) in `f` (the external forces after a step's update,
     /// which has cleared the loaded ones): its degree of freedom and value.
     fn load_outside(&self, f: &[f64]) -> Option<(usize, f64)> {
         let outside = (0..self.loaded.start).chain(self.loaded.end..f.len());
@@ -717,12 +712,13 @@ impl ExplicitState {
                 *self.initial_energy.get_or_insert(kinetic + stored.strain + stored.hourglass + stored.contact);
             self.step += 1;
             self.last_dt = dt;
-            if self.step.is_multiple_of(interval) {
+            let check_step = self.step.is_multiple_of(interval);
+            if check_step {
                 self.check(initial, checks)?;
             }
             // A scan of the unloaded forces costs a pass over memory (1.4% of a paper-class step if it ran at the end
             // of every 7-substep call), so it runs at the check steps, and in debug builds at every call's end too.
-            if (self.step.is_multiple_of(interval) || (cfg!(debug_assertions) && last))
+            if (check_step || (cfg!(debug_assertions) && last))
                 && let Some((dof, value)) = setup.load_outside(f_ext)
             {
                 return Err(TrackError::UnloadedDof {
@@ -730,7 +726,7 @@ impl ExplicitState {
                     value,
                     time: t,
                     step: self.step - 1,
-                    loaded: setup.loaded_dofs(),
+                    loaded: setup.loaded.clone(),
                 });
             }
         }

@@ -265,6 +265,11 @@ impl SlabTrack {
         3 * self.solid.nodes() + r * RAIL_DOFS * self.rails[0].nodes()
     }
 
+    /// The rails' degrees of freedom (both rails, after the concrete's).
+    pub fn rail_dofs(&self) -> std::ops::Range<usize> {
+        self.rail_offset(0)..self.masses.len()
+    }
+
     /// Number of elements (hex8 and rail).
     pub fn element_count(&self) -> (usize, usize) {
         (self.solid.connectivity.len(), 2 * (self.rails[0].nodes() - 1))

@@ -322,7 +322,7 @@ impl TrackModel {
 
 /// The step's set-up of `track` with its external loads on the rails alone (module documentation).
 fn rail_loaded_setup(track: &SlabTrack) -> Result<Setup, TrackError> {
-    Setup::of(track)?.with_loaded_dofs(track.rail_offset(0)..track.dofs())
+    Setup::of(track)?.with_loaded_dofs(track.rail_dofs())
 }
 
 impl TrackState {

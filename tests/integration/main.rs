@@ -5,4 +5,5 @@
 mod fmi_import;
 mod integrator_ring;
 mod modal;
+mod simd_inlined;
 mod system_run;

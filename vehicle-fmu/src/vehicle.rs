@@ -189,7 +189,14 @@ impl Vehicle {
     /// [`Self::internal_accelerations`] in the step's layout with the lane operations `o` ([`crate::lanes`]).
     #[inline(always)]
     fn internal_accelerations_with<O: LaneOps>(&self, o: O, q: &LaneState, v: &LaneState, a: &mut LaneState) {
-        self.internal_accelerations_by(o, q, v, a, |a| self.linear.write_accelerations(o, q, v, a));
+        self.internal_accelerations_by(
+            o,
+            q,
+            v,
+            a,
+            #[inline(always)]
+            |a| self.linear.write_accelerations(o, q, v, a),
+        );
     }
 
     /// [`Self::internal_accelerations_with`] with the linear part written into `a` by `linear`: the nonlinear forces
@@ -384,7 +391,14 @@ impl Vehicle {
             check,
             #[inline(always)]
             |q, v, a| {
-                self.internal_accelerations_by(o, q, v, a, |a| self.linear.write_accelerations_in_pairs(o, w, q, v, a))
+                self.internal_accelerations_by(
+                    o,
+                    q,
+                    v,
+                    a,
+                    #[inline(always)]
+                    |a| self.linear.write_accelerations_in_pairs(o, w, q, v, a),
+                )
             },
         )
     }

@@ -310,7 +310,9 @@ fn check_arrays<T>(vr: *const fmi2ValueReference, nvr: usize, values: *const T) 
     Ok(())
 }
 
-/// Whether `v` may be set in `state`, with the reason when not.
+/// Whether `v` may be set in `state`, with the reason when not (inlined into the set calls' loops; the refusal is
+/// out of line).
+#[inline]
 fn check_settable(v: &Variable, state: State) -> Result<(), Failure> {
     let ok = match state {
         State::Instantiated => v.settable_when_instantiated(),
@@ -318,16 +320,19 @@ fn check_settable(v: &Variable, state: State) -> Result<(), Failure> {
         State::StepComplete => v.settable_between_steps(),
         _ => false,
     };
-    if ok {
-        Ok(())
-    } else {
-        reject(format!(
-            "{} (causality {}, variability {}) cannot be set in state {state:?}",
-            v.name,
-            v.causality.as_str(),
-            v.variability.as_str()
-        ))
-    }
+    if ok { Ok(()) } else { refuse_setting(v, state) }
+}
+
+/// Why [`check_settable`] refuses to set `v` in `state`.
+#[cold]
+#[inline(never)]
+fn refuse_setting(v: &Variable, state: State) -> Result<(), Failure> {
+    reject(format!(
+        "{} (causality {}, variability {}) cannot be set in state {state:?}",
+        v.name,
+        v.causality.as_str(),
+        v.variability.as_str()
+    ))
 }
 
 /// `fmi2GetReal`.

@@ -142,10 +142,25 @@ impl<M: CoSimulation> Instance<M> {
         self.log(FMI2_ERROR, Category::Error, message);
     }
 
-    /// The table entry for `vr`, checked to exist and to have type `ty`.
+    /// The table entry for `vr`, checked to exist and to have type `ty`. Inlined into every get and set call's loop
+    /// over its values (a call of its own cost a third of a `fmi2GetReal` value); the refusal is out of line.
+    #[inline]
     pub(crate) fn variable(&self, vr: fmi2ValueReference, ty: BaseType) -> Result<&'static Variable, Failure> {
         match M::variables().get(vr as usize) {
             Some(v) if v.kind.base_type() == ty => Ok(v),
+            found => Self::refuse_variable(vr, ty, found),
+        }
+    }
+
+    /// Why [`Self::variable`] refuses `vr`: unknown, or `found` of another type than `ty`.
+    #[cold]
+    #[inline(never)]
+    fn refuse_variable(
+        vr: fmi2ValueReference,
+        ty: BaseType,
+        found: Option<&'static Variable>,
+    ) -> Result<&'static Variable, Failure> {
+        match found {
             Some(v) => {
                 reject(format!("value reference {vr} ({}) is of type {:?}, not {ty:?}", v.name, v.kind.base_type()))
             }

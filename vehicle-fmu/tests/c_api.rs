@@ -219,6 +219,10 @@ fn null_pointers_and_unknown_value_references_are_errors() {
         let int_vr = vr("secondary.yaw_damper_curve");
         assert_eq!(fmu::fmi2GetReal(i.c, &int_vr, 1, &mut x), FMI2_ERROR);
         assert!(i.last_error().contains("Integer"), "{}", i.last_error());
+        let fixed = vr("carbody.mass");
+        assert_eq!(fmu::fmi2SetReal(i.c, &fixed, 1, &50_000.0), FMI2_ERROR);
+        let why = i.last_error();
+        assert!(why.contains("carbody.mass") && why.contains("cannot be set in state StepComplete"), "{why}");
         assert_eq!(fmu::fmi2DoStep(std::ptr::null_mut(), 0.0, 1e-3, FMI2_TRUE), FMI2_ERROR);
         assert_eq!(fmu::fmi2GetFMUstate(i.c, std::ptr::null_mut()), FMI2_ERROR);
         assert_eq!(fmu::fmi2SetFMUstate(i.c, std::ptr::null_mut()), FMI2_ERROR);

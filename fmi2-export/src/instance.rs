@@ -143,7 +143,7 @@ impl<M: CoSimulation> Instance<M> {
     }
 
     /// The table entry for `vr`, checked to exist and to have type `ty`. Inlined into every get and set call's loop
-    /// over its values (a call of its own cost a third of a `fmi2GetReal` value); the refusal is out of line.
+    /// over its values; the refusal is out of line.
     #[inline]
     pub(crate) fn variable(&self, vr: fmi2ValueReference, ty: BaseType) -> Result<&'static Variable, Failure> {
         match M::variables().get(vr as usize) {

@@ -194,6 +194,8 @@ impl Vehicle {
             q,
             v,
             a,
+            // A closure is compiled without its caller's target features unless inlined into it, and its vector
+            // intrinsics would then be calls (`tests/integration/simd_inlined.rs` checks they are not).
             #[inline(always)]
             |a| self.linear.write_accelerations(o, q, v, a),
         );
@@ -396,6 +398,7 @@ impl Vehicle {
                     q,
                     v,
                     a,
+                    // Inlined for the caller's target features, as in `internal_accelerations_with`.
                     #[inline(always)]
                     |a| self.linear.write_accelerations_in_pairs(o, w, q, v, a),
                 )

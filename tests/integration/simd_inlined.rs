@@ -2,9 +2,9 @@
 //!
 //! An intrinsic (`core::arch`'s `_mm256_fmadd_pd`, …) is inlined only into code compiled with its target feature. A
 //! closure written in a generic function and called from a `#[target_feature]` function is compiled without the
-//! feature unless it is inlined first, so each of its vector operations becomes a call: the vehicle's AVX2 step once
-//! took 9234 instructions instead of 1041 that way (`docs/vehicle-step.md`). Such a call leaves the intrinsic as a
-//! function of its own in the library, which is what this test looks for. The crates with hand-written SIMD paths
+//! feature unless it is inlined first, so each of its vector operations becomes a call (what that cost the vehicle's
+//! step: `docs/vehicle-step.md`). Such a call leaves the intrinsic as a function of its own in the library, which is
+//! what this test looks for. The crates with hand-written SIMD paths
 //! (vehicle, track solver, wheel–rail) are optimised in every profile, so the FMUs of the test build show it too.
 //! SSE intrinsics are not checked: dependencies call some out of line in unoptimised builds, and no SIMD path of
 //! ours uses them.

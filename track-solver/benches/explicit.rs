@@ -63,7 +63,7 @@ impl Loads {
     }
 }
 
-/// [`STEPS`] steps of `structure` in one call per iteration, its external loads as `loads` says.
+/// [`STEPS`] steps of `structure` in one call with the set-up `setup`, 1 N down on degree of freedom `dof`.
 fn steps<S: Structure + Sync>(
     structure: &S,
     setup: &Setup,

@@ -39,27 +39,30 @@ fn rest_state<S: Structure>(structure: &S) -> (ExplicitState, f64) {
     (ExplicitState::new(vec![0.0; n], vec![0.0; n], 0.0, dt).unwrap(), dt)
 }
 
-/// The degrees of freedom a benchmark's external loads may act on, and the one it loads (1 N down).
+/// The degrees of freedom a benchmark's external loads may act on, the one it loads (1 N down), and the steady
+/// load its set-up carries (empty: none).
 struct Loads {
     loaded: std::ops::Range<usize>,
     dof: usize,
+    steady: Vec<f64>,
 }
 
 impl Loads {
     /// Every degree of freedom of `structure` may be loaded; degree of freedom 2 (node 0, vertical) is.
     fn anywhere<S: Structure>(structure: &S) -> Self {
-        Self { loaded: 0..structure.dofs(), dof: 2 }
+        Self { loaded: 0..structure.dofs(), dof: 2, steady: Vec::new() }
     }
 
     /// The track's rails may be loaded, as the track model's runs load them (`TrackModel::advance`); the first
-    /// rail's first node is.
+    /// rail's first node is; gravity is the set-up's steady load, as in the track model.
     fn rails(track: &SlabTrack) -> Self {
-        Self { loaded: track.rail_dofs(), dof: track.rail_offset(0) + 2 }
+        Self { loaded: track.rail_dofs(), dof: track.rail_offset(0) + 2, steady: track.gravity_loads() }
     }
 
-    /// The step's set-up of `structure` with these loaded degrees of freedom.
+    /// The step's set-up of `structure` with these loaded degrees of freedom and steady load.
     fn setup<S: Structure>(&self, structure: &S) -> Setup {
-        Setup::of(structure).unwrap().with_loaded_dofs(self.loaded.clone()).unwrap()
+        let setup = Setup::of(structure).unwrap().with_loaded_dofs(self.loaded.clone()).unwrap();
+        if self.steady.is_empty() { setup } else { setup.with_steady_load(self.steady.clone()).unwrap() }
     }
 }
 
@@ -132,7 +135,12 @@ fn track(c: &mut Criterion) {
     let mut track = SlabTrack::new(&TrackParameters::paper_class()).unwrap();
     let elements = track.solid.connectivity.len();
     println!("paper-class track: {elements} hex8, {} dofs, {} shapes", track.dofs(), track.solid.shapes.len());
-    let bytes = solid_bytes(&track.solid) + (track.isolation.len() + track.support.len()) as f64 * (24.0 + 32.0);
+    // Besides the solid and the contacts: the set-up's steady load (gravity, per degree of freedom) and its node
+    // table (inverse mass and gravity per concrete node).
+    let bytes = solid_bytes(&track.solid)
+        + (track.isolation.len() + track.support.len()) as f64 * (24.0 + 32.0)
+        + 8.0 * track.dofs() as f64
+        + 16.0 * track.solid.nodes() as f64;
     let loads = Loads::rails(&track);
     for threads in [1, 2] {
         track.solid.parallel = threads > 1;

@@ -26,7 +26,9 @@
 use crate::error::TrackError;
 
 mod busy;
+mod setup;
 mod update;
+pub use setup::Setup;
 use update::{CHUNK, Pass};
 pub use update::{NodeUpdate, UpdateSlices, UpdateSums};
 
@@ -294,83 +296,6 @@ impl Clone for Workspace {
     }
 }
 
-/// The per-structure set-up of a step, computed once ([`Setup::of`]): inverse masses with zeros on the fixed degrees
-/// of freedom, the fixed degrees of freedom and the grounded dashpots, each checked; and the degrees of freedom the
-/// external loads may act on ([`Setup::with_loaded_dofs`]).
-#[derive(Debug, Clone)]
-pub struct Setup {
-    inverse: Vec<f64>,
-    fixed: Vec<usize>,
-    dashpots: Vec<(usize, f64)>,
-    loaded: std::ops::Range<usize>,
-}
-
-impl Setup {
-    /// The set-up of `structure`.
-    pub fn of<S: Structure>(structure: &S) -> Result<Self, TrackError> {
-        let n = structure.dofs();
-        let mut inverse = Vec::new();
-        structure.inverse_masses(&mut inverse);
-        if inverse.len() != n {
-            return Err(TrackError::InvalidParameter {
-                name: "number of masses",
-                value: inverse.len() as f64,
-                range: "the structure's number of degrees of freedom",
-            });
-        }
-        let fixed = structure.fixed_dofs();
-        if let Some(&d) = fixed.iter().find(|&&d| d >= n) {
-            return Err(TrackError::InvalidParameter {
-                name: "fixed degree of freedom",
-                value: d as f64,
-                range: "a degree of freedom of the structure",
-            });
-        }
-        for &d in &fixed {
-            inverse[d] = 0.0;
-        }
-        let dashpots = structure.grounded_dashpots();
-        if let Some(&(d, c)) = dashpots.iter().find(|&&(d, c)| d >= n || !(c.is_finite() && c >= 0.0)) {
-            return Err(TrackError::InvalidParameter {
-                name: "grounded dashpot (degree of freedom, coefficient)",
-                value: if d >= n { d as f64 } else { c },
-                range: "a degree of freedom of the structure and a finite coefficient ≥ 0",
-            });
-        }
-        Ok(Self { inverse, fixed, dashpots, loaded: 0..n })
-    }
-
-    /// The set-up with the external-load closure of [`ExplicitState::advance_interval`] loading only the degrees of
-    /// freedom `loaded` (all of them by default): the node update then neither reads nor clears the external forces
-    /// of the others, which are zero — on a track loaded through its rails, the whole concrete's (the update reads,
-    /// writes and keeps in cache one vector less; the results are bit for bit the same). A load outside them is an
-    /// error ([`TrackError::UnloadedDof`]), found at the next check step (in debug builds also at the end of the
-    /// call).
-    pub fn with_loaded_dofs(mut self, loaded: std::ops::Range<usize>) -> Result<Self, TrackError> {
-        if loaded.start > loaded.end || loaded.end > self.dofs() {
-            return Err(TrackError::InvalidParameter {
-                name: "end of the loaded degrees of freedom",
-                value: loaded.end as f64,
-                range: "at least their start and at most the structure's number of degrees of freedom",
-            });
-        }
-        self.loaded = loaded;
-        Ok(self)
-    }
-
-    /// Number of degrees of freedom.
-    pub fn dofs(&self) -> usize {
-        self.inverse.len()
-    }
-
-    /// The first external load outside the loaded degrees of freedom ([`Self::with_loaded_dofs`]) in `f` (the external forces after a step's update,
-    /// which has cleared the loaded ones): its degree of freedom and value.
-    fn load_outside(&self, f: &[f64]) -> Option<(usize, f64)> {
-        let outside = (0..self.loaded.start).chain(self.loaded.end..f.len());
-        outside.map(|d| (d, f[d])).find(|&(_, x)| x != 0.0)
-    }
-}
-
 /// What the external-load closure of an advance sees at the start of each step: the time t_n and the state
 /// (u_n, u̇_{n−½}) — the rails' displacement and velocity a wheel–rail contact needs at every step.
 #[derive(Debug, Clone, Copy)]
@@ -594,6 +519,13 @@ impl ExplicitState {
                 range: "0 or the structure's number of degrees of freedom",
             });
         }
+        if !steady.is_empty() && !setup.steady.is_empty() {
+            return Err(TrackError::InvalidParameter {
+                name: "steady load length (the set-up carries one already)",
+                value: steady.len() as f64,
+                range: "0 with a set-up that carries its steady load (Setup::with_steady_load)",
+            });
+        }
         // Fixed degrees of freedom hold their velocity at zero (their inverse mass is zero in the set-up).
         for &d in &setup.fixed {
             self.velocity[d] = 0.0;
@@ -634,6 +566,13 @@ impl ExplicitState {
     ) -> Result<(), TrackError> {
         let n = structure.dofs();
         let (inverse, f_int, f_ext) = (&setup.inverse, &mut work.internal, &mut work.external);
+        // The steady load is the set-up's or the caller's (`run` refuses both); the node table serves the update only
+        // with the steady load it was made for.
+        let (steady, table): (&[f64], (&[f64], &[f64])) = match (steady.is_empty(), setup.steady.is_empty()) {
+            (true, false) => (&setup.steady, (&setup.nodes.inverse, &setup.nodes.steady_z)),
+            (true, true) => (&[], (&setup.nodes.inverse, &[])),
+            (false, _) => (steady, (&[], &[])),
+        };
         let dashpots = &setup.dashpots;
         if self.history.len() != structure.history_len() {
             self.history = vec![0.0; structure.history_len()];
@@ -677,6 +616,8 @@ impl ExplicitState {
                 fi: f_int,
                 w: inverse,
                 steady,
+                node_w: table.0,
+                node_steady: table.1,
                 loaded: setup.loaded.clone(),
             };
             let step = structure.forces_and_update(slices, &mut self.history, &update, account);

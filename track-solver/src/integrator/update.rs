@@ -15,7 +15,9 @@ pub(super) const CHUNK: usize = 8192;
 /// (written on the last step of a call only), external forces (zeroed once read, ready for the next step; a range
 /// outside the step's loaded degrees of freedom, [`super::Setup::with_loaded_dofs`], neither reads nor writes them,
 /// which are zero), internal forces (the elastic, friction and damping forces: zeroed once read, so a structure may
-/// accumulate into them), inverse masses and the steady load (empty if there is none).
+/// accumulate into them), inverse masses and the steady load (empty if there is none) — and the set-up's node table
+/// for the range's leading nodes (`super::setup`), which the update reads instead of the last two where it covers a
+/// whole group of four nodes.
 pub struct UpdateSlices<'a> {
     pub(super) u: &'a mut [f64],
     pub(super) v: &'a mut [f64],
@@ -24,6 +26,12 @@ pub struct UpdateSlices<'a> {
     pub(super) fi: &'a mut [f64],
     pub(super) w: &'a [f64],
     pub(super) steady: &'a [f64],
+    /// The inverse mass of each of the range's first `node_w.len()` nodes (degrees of freedom 3k, 3k+1, 3k+2): the
+    /// entries of `w` there, once per node.
+    pub(super) node_w: &'a [f64],
+    /// Their steady load's vertical component (the entries 3k+2 of `steady`, whose 3k and 3k+1 are +0.0); as long
+    /// as `node_w` when `steady` is not empty, empty otherwise.
+    pub(super) node_steady: &'a [f64],
     /// The degrees of freedom (of this range, from 0) that external forces may load.
     pub(super) loaded: std::ops::Range<usize>,
 }
@@ -31,7 +39,18 @@ pub struct UpdateSlices<'a> {
 impl<'a> UpdateSlices<'a> {
     /// No degrees of freedom.
     pub fn empty() -> Self {
-        Self { u: &mut [], v: &mut [], acc: &mut [], fe: &mut [], fi: &mut [], w: &[], steady: &[], loaded: 0..0 }
+        Self {
+            u: &mut [],
+            v: &mut [],
+            acc: &mut [],
+            fe: &mut [],
+            fi: &mut [],
+            w: &[],
+            steady: &[],
+            node_w: &[],
+            node_steady: &[],
+            loaded: 0..0,
+        }
     }
 
     /// Number of degrees of freedom.
@@ -55,9 +74,37 @@ impl<'a> UpdateSlices<'a> {
         let (s0, s1) = if self.steady.is_empty() { (self.steady, self.steady) } else { self.steady.split_at(k) };
         let l = &self.loaded;
         let (l0, l1) = (l.start.min(k)..l.end.min(k), l.start.max(k) - k..l.end.max(k) - k);
+        // The node table's nodes below k go first; the rest only if k is a node boundary (a part that begins inside
+        // a node reads the per-degree-of-freedom vectors, which hold the same values).
+        let nodes = (k / 3).min(self.node_w.len());
+        let (nw0, nw1) = self.node_w.split_at(nodes);
+        let (ns0, ns1) = self.node_steady.split_at(nodes.min(self.node_steady.len()));
+        let (nw1, ns1) = if k.is_multiple_of(3) { (nw1, ns1) } else { (&[][..], &[][..]) };
         (
-            Self { u: u0, v: v0, acc: a0, fe: e0, fi: i0, w: w0, steady: s0, loaded: l0 },
-            Self { u: u1, v: v1, acc: a1, fe: e1, fi: i1, w: w1, steady: s1, loaded: l1 },
+            Self {
+                u: u0,
+                v: v0,
+                acc: a0,
+                fe: e0,
+                fi: i0,
+                w: w0,
+                steady: s0,
+                node_w: nw0,
+                node_steady: ns0,
+                loaded: l0,
+            },
+            Self {
+                u: u1,
+                v: v1,
+                acc: a1,
+                fe: e1,
+                fi: i1,
+                w: w1,
+                steady: s1,
+                node_w: nw1,
+                node_steady: ns1,
+                loaded: l1,
+            },
         )
     }
 
@@ -172,6 +219,9 @@ type StateChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a mut [f64]);
 /// One chunk of what the update reads: external and internal forces, inverse masses.
 type ForceChunk<'a> = ((&'a mut [f64], &'a mut [f64]), &'a [f64]);
 
+/// The node table of a chunk's leading nodes: inverse masses, steady vertical loads (empty without a steady load).
+type NodeChunk<'a> = (&'a [f64], &'a [f64]);
+
 /// What one step's node update needs besides the vectors.
 #[derive(Clone, Copy)]
 pub(super) struct Pass {
@@ -227,9 +277,9 @@ impl Pass {
     /// are all zero and neither read nor written).
     #[inline(always)]
     fn update_with_loads<const EXTERNAL: bool, const DAMPED: bool>(&self, s: &mut UpdateSlices<'_>) -> LaneSums {
-        let (state, forces, steady) =
-            (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w), s.steady);
-        match (!steady.is_empty(), self.account, self.last) {
+        let (state, forces) = (((&mut *s.u, &mut *s.v), &mut *s.acc), ((&mut *s.fe, &mut *s.fi), s.w));
+        let steady = (s.steady, (s.node_w, s.node_steady));
+        match (!s.steady.is_empty(), self.account, self.last) {
             (false, false, false) => self.update::<false, false, false, EXTERNAL, DAMPED>(state, forces, steady),
             (false, false, true) => self.update::<false, false, true, EXTERNAL, DAMPED>(state, forces, steady),
             (false, true, false) => self.update::<false, true, false, EXTERNAL, DAMPED>(state, forces, steady),
@@ -245,13 +295,15 @@ impl Pass {
     /// the external and internal forces zeroed once read (in the same pass, so the internal forces are not streamed
     /// a second time) —
     /// four degrees of freedom at a time as fixed-size arrays (which the compiler keeps in vector registers), the
-    /// remainder as a shorter group.
+    /// remainder as a shorter group. `steady` is the steady load per degree of freedom and the node table (inverse
+    /// masses, steady vertical loads) of the leading nodes: every four nodes of it are three groups whose inverse
+    /// masses and steady loads come from the table, the same values in the same lanes.
     #[inline(always)]
     fn update<const STEADY: bool, const ACCOUNT: bool, const LAST: bool, const EXTERNAL: bool, const DAMPED: bool>(
         &self,
         ((u, v), acc): StateChunk<'_>,
         ((fe, fi), w): ForceChunk<'_>,
-        steady: &[f64],
+        (steady, (node_w, node_steady)): (&[f64], NodeChunk<'_>),
     ) -> LaneSums {
         let len = u.len();
         let whole = len / LANES * LANES;
@@ -269,7 +321,38 @@ impl Pass {
         let (fi4, w4, s4) = (fi4.as_chunks_mut::<LANES>().0, w4.as_chunks::<LANES>().0, s4.as_chunks::<LANES>().0);
         let a4 = a4.as_chunks_mut::<LANES>().0;
         let mut no_loads = [0.0; LANES];
-        for k in 0..u4.len() {
+        // Groups of four nodes from the node table: twelve degrees of freedom, three groups.
+        debug_assert!(!STEADY || node_steady.len() == node_w.len(), "node table without the steady load");
+        let quads = (node_w.len() / 4).min(u4.len() / 3);
+        let nw = node_w[..4 * quads].as_chunks::<4>().0;
+        let ns = if STEADY { node_steady[..4 * quads].as_chunks::<4>().0 } else { &[] };
+        let u12 = u4[..3 * quads].as_chunks_mut::<3>().0;
+        let v12 = v4[..3 * quads].as_chunks_mut::<3>().0;
+        let fi12 = fi4[..3 * quads].as_chunks_mut::<3>().0;
+        for (q, (((u3, v3), fi3), n)) in u12.iter_mut().zip(v12.iter_mut()).zip(fi12.iter_mut()).zip(nw).enumerate() {
+            let lanes_w = [[n[0], n[0], n[0], n[1]], [n[1], n[1], n[2], n[2]], [n[2], n[3], n[3], n[3]]];
+            let lanes_s = if STEADY {
+                let g = &ns[q];
+                [[0.0, 0.0, g[0], 0.0], [0.0, g[1], 0.0, 0.0], [g[2], 0.0, 0.0, g[3]]]
+            } else {
+                [[0.0; LANES]; 3]
+            };
+            for i in 0..3 {
+                let acc = if LAST { Some(&mut a4[3 * q + i]) } else { None };
+                let fe = if EXTERNAL { &mut fe4[3 * q + i] } else { &mut no_loads };
+                self.group::<STEADY, ACCOUNT, LAST, EXTERNAL, DAMPED>(
+                    &mut u3[i],
+                    &mut v3[i],
+                    fe,
+                    &mut fi3[i],
+                    &lanes_w[i],
+                    &lanes_s[i],
+                    acc,
+                    &mut sums,
+                );
+            }
+        }
+        for k in 3 * quads..u4.len() {
             let steady = if STEADY { &s4[k] } else { &[0.0; LANES] };
             let acc = if LAST { Some(&mut a4[k]) } else { None };
             let fe = if EXTERNAL { &mut fe4[k] } else { &mut no_loads };

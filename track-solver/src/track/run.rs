@@ -3,9 +3,10 @@
 //! not the instance).
 //!
 //! - [`TrackModel`]: the mesh, links and parameters ([`SlabTrack`]), the variant's subgrade surface and rail
-//!   irregularity (fixed while a variant runs: the preload is what moves the surface), the steady gravity load and
-//!   the step's set-up (inverse masses, fixed degrees of freedom, rail-end dashpots), all computed once. Shared by
-//!   reference: nothing in it changes while it runs.
+//!   irregularity (fixed while a variant runs: the preload is what moves the surface), and the step's set-up
+//!   (inverse masses, fixed degrees of freedom, rail-end dashpots, gravity as the steady load, the concrete's node
+//!   table: [`crate::integrator::Setup`]), all computed once. Shared by reference: nothing in it changes while it
+//!   runs.
 //! - [`TrackState`]: everything that evolves — displacements, velocities, friction history, the energy account and
 //!   the clock. `Clone` and serialisable, nothing else; a clone or a deserialised copy continues bitwise.
 //! - [`Workspace`]: the force vectors a call reuses; never saved, never cloned.
@@ -72,7 +73,6 @@ pub struct TrackModel {
     track: SlabTrack,
     variant: Variant,
     rail_irregularity: [Vec<f64>; 2],
-    gravity: Vec<f64>,
     setup: Setup,
     stable_step: f64,
     controls: RunControls,
@@ -138,13 +138,11 @@ impl TrackModel {
         initial.apply_surface(&mut track);
         let stable = stable_step(&track);
         let setup = rail_loaded_setup(&track)?;
-        let gravity = track.gravity_loads();
         let mut explicit = ExplicitState::new(initial.displacement.clone(), vec![0.0; n], start_time, stable)?;
         explicit.history.clone_from(&initial.history);
         let model = Self {
             variant: initial.variant,
             rail_irregularity: initial.rail_irregularity.clone(),
-            gravity,
             setup,
             stable_step: stable,
             controls,
@@ -178,7 +176,6 @@ impl TrackModel {
         let model = Self {
             variant,
             rail_irregularity: std::array::from_fn(|r| vec![0.0; track.rails[r].nodes()]),
-            gravity: track.gravity_loads(),
             setup: rail_loaded_setup(&track)?,
             stable_step: stable_step(&track),
             controls,
@@ -308,7 +305,7 @@ impl TrackModel {
         state.explicit.advance_interval(
             &self.track,
             &self.setup,
-            &self.gravity,
+            &[],
             &mut work.explicit,
             interval,
             i.substeps,
@@ -320,9 +317,10 @@ impl TrackModel {
     }
 }
 
-/// The step's set-up of `track` with its external loads on the rails alone (module documentation).
+/// The step's set-up of `track` with its external loads on the rails alone (module documentation) and gravity as
+/// its steady load.
 fn rail_loaded_setup(track: &SlabTrack) -> Result<Setup, TrackError> {
-    Setup::of(track)?.with_loaded_dofs(track.rail_dofs())
+    Setup::of(track)?.with_loaded_dofs(track.rail_dofs())?.with_steady_load(track.gravity_loads())
 }
 
 impl TrackState {

@@ -95,7 +95,7 @@ const PER_ELEMENT: &[(&str, &str, &str)] = &[
     ),
     (
         "track/paper_class_step_1_threads",
-        "10 explicit steps of the paper-class slab track (≈ 0.1 m, 124.7 m): concrete, rails, fasteners, grooves, contacts, friction, dampers; one call with the step's set-up computed once and the loads on the rails, as the track model runs it",
+        "10 explicit steps of the paper-class slab track (≈ 0.1 m, 124.7 m): concrete, rails, fasteners, grooves, contacts, friction, dampers; one call with the step's set-up computed once (gravity its steady load, the concrete's node table) and the loads on the rails, as the track model runs it",
         "(per element-cycle, all of the track's work included)",
     ),
     (

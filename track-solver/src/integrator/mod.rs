@@ -439,11 +439,14 @@ impl ExplicitState {
         checks: Checks,
         mut external: impl FnMut(&Moment<'_>, &mut [f64]),
     ) -> Result<(), TrackError> {
-        let setup = Setup::of(structure)?;
-        let steady = std::mem::take(&mut self.steady_load);
+        // The state's steady load goes into the set-up, so the node table serves it (handed to the run as an
+        // argument, it would leave the table unused).
+        let mut setup = Setup::of(structure)?;
+        if !self.steady_load.is_empty() {
+            setup = setup.with_steady_load(self.steady_load.clone())?;
+        }
         let mut work = std::mem::take(&mut self.work);
-        let result = self.run(structure, &setup, &steady, steps, checks, &mut external, &mut work);
-        self.steady_load = steady;
+        let result = self.run(structure, &setup, &[], steps, checks, &mut external, &mut work);
         self.work = work;
         result
     }

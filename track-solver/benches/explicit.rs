@@ -106,8 +106,7 @@ fn run<S: Structure + Sync>(
 }
 
 fn solid_bytes(s: &Solid) -> f64 {
-    (s.connectivity.len() * (32 + 4) + s.nodes() * (24 + 8)) as f64
-        + s.shapes.len() as f64 * std::mem::size_of::<track_solver::element::hex8::Hex8>() as f64
+    (s.element_data_bytes() + s.nodes() * (24 + 8)) as f64
 }
 
 fn block(c: &mut Criterion) {
@@ -115,7 +114,7 @@ fn block(c: &mut Criterion) {
     let mesh = Mesh::block([0.0; 3], [10.0, 5.0, 2.0], [100, 50, 20]).unwrap();
     let mut solid = Solid::new(&mesh, &concrete, Stabilisation::AssumedStrain).unwrap();
     let bytes = solid_bytes(&solid);
-    let elements = solid.connectivity.len();
+    let elements = solid.connectivity().len();
     run(c, "track/hex8_element_cycle_block_1e5", &solid, (elements, bytes), 1, &Loads::anywhere(&solid));
     // The element loop alone (no node update), under a displacement field that strains every element.
     let u: Vec<[f64; 3]> =
@@ -133,8 +132,8 @@ fn block(c: &mut Criterion) {
 
 fn track(c: &mut Criterion) {
     let mut track = SlabTrack::new(&TrackParameters::paper_class()).unwrap();
-    let elements = track.solid.connectivity.len();
-    println!("paper-class track: {elements} hex8, {} dofs, {} shapes", track.dofs(), track.solid.shapes.len());
+    let elements = track.solid.connectivity().len();
+    println!("paper-class track: {elements} hex8, {} dofs, {} shapes", track.dofs(), track.solid.shapes().len());
     // Besides the solid and the contacts: the set-up's steady load (gravity, per degree of freedom) and its node
     // table (inverse mass and gravity per concrete node).
     let bytes = solid_bytes(&track.solid)

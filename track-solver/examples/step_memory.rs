@@ -40,7 +40,7 @@ fn main() {
     };
     println!(
         "{length} m, {} hex8, {n} degrees of freedom, node table {} nodes, {threads} threads, gravity {}",
-        track.solid.connectivity.len(),
+        track.solid.connectivity().len(),
         if per_call { 0 } else { setup.table_nodes() },
         if per_call { "per call" } else { "in the set-up" }
     );

@@ -5,7 +5,9 @@
 //! element (36 B) — the precomputed data (about 1.5 kB per shape) stays in cache.
 //!
 //! The element loop runs block by block ([`Block`]); inside a block, runs of four consecutive box elements of one
-//! shape go through the box kernel together ([`crate::element::box_batch`]); other elements one at a time. Where the
+//! shape go through the box kernel together ([`crate::element::box_batch`]); other elements one at a time. Each
+//! block's walk (which elements go together, and how their values move) is its batch plan, made once when the solid
+//! is built ([`crate::element::batch_plan`]): the step reads no connectivity where a row batch goes. Where the
 //! CPU has AVX2 (detected at run time, [`Kernel`]) the kernel runs on 256-bit registers, one batch per register
 //! (`element::row_avx2::Avx2`), and a row batch's 15 numbers per edge line are moved in and out of them
 //! with AVX2 shuffles; where it also has AVX-512VL, the same code is compiled with its 32 vector registers, and runs
@@ -25,15 +27,16 @@
 //! L_e/c_d with L_e = V/A_max (the element volume over its largest face area, LS-DYNA's choice) and c_d the
 //! dilatational speed; the exact limit of the assembled model, 2/ω_max, comes from power iteration on M⁻¹K.
 
+use crate::element::batch_plan::{Run, plan};
 pub use crate::element::box_batch::BATCH_LANES;
-use crate::element::box_batch::{BatchOps, gather_any_in, row_lines, scatter_any_in};
+use crate::element::box_batch::{BatchOps, Lines, gather_any_in, scatter_any_in};
 use crate::element::box_kernel::{BoxShape, Portable, box_forces};
 pub use crate::element::hex8::InternalEnergy;
 use crate::element::hex8::{Hex8, Stabilisation};
 #[cfg(target_arch = "x86_64")]
 use crate::element::row_avx2::Avx2;
 #[cfg(target_arch = "x86_64")]
-use crate::element::row_avx512::{Avx512, WIDE_LANES};
+use crate::element::row_avx512::Avx512;
 use crate::error::TrackError;
 use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Structure, UpdateSlices, UpdateSums};
 use crate::material::Elastic;
@@ -44,19 +47,14 @@ use crate::mesh::Mesh;
 pub struct Solid {
     /// Node coordinates [m].
     pub coordinates: Vec<[f64; 3]>,
-    /// Precomputed element shapes.
-    pub shapes: Vec<Hex8>,
-    /// Element connectivity.
-    pub connectivity: Vec<[u32; 8]>,
-    /// Shape of each element (index into `shapes`).
-    pub shape_of: Vec<u32>,
+    shapes: Vec<Hex8>,
+    connectivity: Vec<[u32; 8]>,
+    shape_of: Vec<u32>,
     /// Lumped nodal mass [kg].
     pub mass: Vec<f64>,
     /// Fixed degrees of freedom (node, direction).
     pub fixed: Vec<(usize, usize)>,
-    /// Independent blocks: contiguous element ranges whose contiguous node ranges no other block touches (a slab
-    /// unit, a foundation plate), found from the mesh order.
-    pub blocks: Vec<Block>,
+    blocks: Vec<Block>,
     /// Compute the blocks in parallel on the current rayon pool (false: one thread). Each block is summed in the
     /// same order either way, so the forces are bitwise identical for any number of threads.
     pub parallel: bool,
@@ -134,6 +132,8 @@ pub struct Block {
     /// before e are done, every node below n has all its element forces (n is the lowest node of the elements from
     /// e on). One every [`CHECKPOINT_ELEMENTS`] elements.
     pub complete: Vec<(usize, usize)>,
+    /// The element loop's walk through the block ([`crate::element::batch_plan`]).
+    runs: Vec<Run>,
 }
 
 /// Elements between the fused update's checkpoints: the update then runs on a few hundred nodes at a time, whose
@@ -142,7 +142,8 @@ pub const CHECKPOINT_ELEMENTS: usize = 256;
 
 /// Split elements into blocks: a boundary lies after element e where every node of elements ≤ e is below every node
 /// of elements > e.
-fn blocks_of(connectivity: &[[u32; 8]]) -> Vec<Block> {
+/// Each block's batch plan is made from `shape_of` and `shapes` ([`crate::element::batch_plan`]).
+fn blocks_of(connectivity: &[[u32; 8]], shape_of: &[u32], shapes: &[Hex8]) -> Vec<Block> {
     let n = connectivity.len();
     if n == 0 {
         return Vec::new();
@@ -161,7 +162,8 @@ fn blocks_of(connectivity: &[[u32; 8]]) -> Vec<Block> {
         if hi < suffix_min[e + 1] {
             let complete =
                 (start + CHECKPOINT_ELEMENTS..e + 1).step_by(CHECKPOINT_ELEMENTS).map(|c| (c, suffix_min[c])).collect();
-            blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1, complete });
+            let runs = plan(connectivity, shape_of, shapes, start..e + 1);
+            blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1, complete, runs });
             start = e + 1;
             lo = usize::MAX;
             hi = 0;
@@ -190,12 +192,10 @@ impl Solid {
                 range: "equal to the number of elements",
             });
         }
-        if mesh.nodes.len() > u32::MAX as usize {
-            return Err(TrackError::InvalidParameter {
-                name: "number of nodes",
-                value: mesh.nodes.len() as f64,
-                range: "≤ 2³² − 1",
-            });
+        for (name, count) in [("number of nodes", mesh.nodes.len()), ("number of elements", mesh.elements.len())] {
+            if count > u32::MAX as usize {
+                return Err(TrackError::InvalidParameter { name, value: count as f64, range: "≤ 2³² − 1" });
+            }
         }
         let mut mass = vec![0.0; mesh.nodes.len()];
         let mut shapes = Vec::new();
@@ -230,7 +230,7 @@ impl Solid {
             connectivity.push(nodes.map(|n| n as u32));
             shape_of.push(shape);
         }
-        let blocks = blocks_of(&connectivity);
+        let blocks = blocks_of(&connectivity, &shape_of, &shapes);
         Ok(Self {
             coordinates: mesh.nodes.clone(),
             shapes,
@@ -248,6 +248,47 @@ impl Solid {
     /// Number of nodes.
     pub fn nodes(&self) -> usize {
         self.coordinates.len()
+    }
+
+    /// Number of elements.
+    pub fn elements(&self) -> usize {
+        self.connectivity.len()
+    }
+
+    /// Element connectivity: the eight nodes of each element.
+    pub fn connectivity(&self) -> &[[u32; 8]] {
+        &self.connectivity
+    }
+
+    /// The precomputed element shapes (elements of equal shape and material share one).
+    pub fn shapes(&self) -> &[Hex8] {
+        &self.shapes
+    }
+
+    /// Each element's shape: an index into [`Self::shapes`].
+    pub fn shape_of(&self) -> &[u32] {
+        &self.shape_of
+    }
+
+    /// The element data one pass of the element loop reads [B]: the batch plans' runs, the connectivity (and shape
+    /// index) of the elements the runs do not describe in full (general batches, single elements), and the shapes.
+    pub fn element_data_bytes(&self) -> usize {
+        let runs = self.blocks.iter().flat_map(|b| &b.runs);
+        let connectivity: usize = runs
+            .clone()
+            .map(|r| match r {
+                Run::Wide { .. } | Run::Row { .. } => 0,
+                Run::Any { .. } => BATCH_LANES * size_of::<[u32; 8]>(),
+                Run::Single { .. } => size_of::<[u32; 8]>() + size_of::<u32>(),
+            })
+            .sum();
+        runs.count() * size_of::<Run>() + connectivity + self.shapes.len() * size_of::<Hex8>()
+    }
+
+    /// Independent blocks: contiguous element ranges whose contiguous node ranges no other block touches (a slab
+    /// unit, a foundation plate), found from the mesh order.
+    pub fn blocks(&self) -> &[Block] {
+        &self.blocks
     }
 
     /// The conservative element estimate of the stable step, min L_e/c_d [s].
@@ -388,12 +429,12 @@ impl Solid {
         self.block_body::<ENERGY, true, true, true>(b, target)
     }
 
-    /// One block's element forces added to `target`, element by element in order (with `BATCH`, runs of
-    /// [`BATCH_LANES`] consecutive elements of one box shape through the box kernel together,
-    /// [`crate::element::box_batch`]); a fused target updates the nodes at each checkpoint the loop passes and the
-    /// rest of the block at the end. `AVX2` (set only where the CPU has it) moves the row batches' values with AVX2
-    /// shuffles ([`crate::element::row_avx2`]); `WIDE` (set only where the CPU has AVX-512F) first tries a row of
-    /// [`WIDE_LANES`] box elements in AVX-512 ([`crate::element::row_avx512`]).
+    /// One block's element forces added to `target`, element by element in order (with `BATCH`, run by run of the
+    /// block's batch plan, [`crate::element::batch_plan`]); a fused target updates the nodes at each checkpoint the
+    /// loop passes and the rest of the block at the end. `AVX2` (set only where the CPU has it) runs the batches in
+    /// AVX2 and moves the row batches' values with AVX2 shuffles ([`crate::element::row_avx2`]); `WIDE` (set only
+    /// where the CPU has AVX-512F) runs a wide row in AVX-512 ([`crate::element::row_avx512`]), where the others take
+    /// its two halves.
     #[inline(always)]
     fn block_body<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(
         &self,
@@ -404,64 +445,94 @@ impl Solid {
         let mut sums = UpdateSums::default();
         let mut e = b.elements.start;
         let mut next = 0;
-        while e < b.elements.end {
-            let (u, f, base) = target.views();
-            e = self.element_step::<ENERGY, BATCH, AVX2, WIDE>(e, b.elements.end, u, f, base, &mut energy);
-            while next < b.complete.len() && e >= b.complete[next].0 {
-                sums = sums.then(target.update_below(b.complete[next].1));
-                next += 1;
+        if BATCH {
+            for &run in &b.runs {
+                let (u, f, base) = target.views();
+                self.run_forces::<ENERGY, AVX2, WIDE>(run, (u, f, base), &mut energy);
+                e += run.elements();
+                sums = sums.then(pass_checkpoints(b, e, &mut next, &mut target));
+            }
+        } else {
+            while e < b.elements.end {
+                let (u, f, base) = target.views();
+                self.element_forces::<ENERGY>(e, (u, f, base), &mut energy);
+                e += 1;
+                sums = sums.then(pass_checkpoints(b, e, &mut next, &mut target));
             }
         }
         (energy, sums.then(target.update_below(b.nodes.end)))
     }
 
-    /// The forces of the wide row batch of [`WIDE_LANES`] elements from `e` (if `WIDE`, they are all left before
-    /// `end`, share a box shape and form a row), else of the batch of [`BATCH_LANES`] elements from `e` (if `BATCH`,
-    /// they are all left before `end` and share a box shape), or else of element `e` alone, added to `f` (node n at
-    /// `f[n − base]`, its displacement at `u[n − base]`); returns the next element.
+    /// The forces of the elements of `run` added to `f` (node n at `f[n − base]`, its displacement at `u[n − base]`),
+    /// in AVX2 if `AVX2`, a wide row in AVX-512 if `WIDE` (see [`Self::block_body`]).
     #[inline(always)]
-    fn element_step<const ENERGY: bool, const BATCH: bool, const AVX2: bool, const WIDE: bool>(
+    fn run_forces<const ENERGY: bool, const AVX2: bool, const WIDE: bool>(
+        &self,
+        run: Run,
+        target: (&[[f64; 3]], &mut [[f64; 3]], usize),
+        energy: &mut InternalEnergy,
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if AVX2 {
+            // SAFETY: `AVX2` is set only by `block_body_avx2` and `block_body_avx512`, which run only where the CPU has AVX2.
+            let o = unsafe { Avx2::new_unchecked() };
+            return self.run_in::<_, ENERGY, WIDE>(o, run, target, energy);
+        }
+        self.run_in::<_, ENERGY, false>(Portable::<BATCH_LANES>, run, target, energy)
+    }
+
+    /// [`Self::run_forces`] with the batches in the lane operations `o`.
+    #[inline(always)]
+    fn run_in<O: BatchOps, const ENERGY: bool, const WIDE: bool>(
+        &self,
+        o: O,
+        run: Run,
+        (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
+        energy: &mut InternalEnergy,
+    ) {
+        match run {
+            Run::Wide { shape, lines } => {
+                let shape = self.box_shape(shape);
+                let lines = lines.map(|n| n as usize);
+                #[cfg(target_arch = "x86_64")]
+                if WIDE {
+                    // SAFETY: `WIDE` is set only by `block_body_avx512`, which runs only where the CPU has AVX-512F.
+                    let wide = unsafe { Avx512::new_unchecked() };
+                    wide_row_forces::<ENERGY>(wide, &shape, lines, (u, f, base), energy);
+                    return;
+                }
+                for half in [0, BATCH_LANES] {
+                    row_batch_forces::<O, ENERGY>(o, &shape, lines.map(|n| n + half), (u, &mut *f, base), energy);
+                }
+            }
+            Run::Row { shape, lines } => {
+                let lines = lines.map(|n| n as usize);
+                row_batch_forces::<O, ENERGY>(o, &self.box_shape(shape), lines, (u, f, base), energy);
+            }
+            Run::Any { shape, element } => {
+                let e = element as usize;
+                let nodes = self.connectivity[e..e + BATCH_LANES].try_into().expect("a batch of elements");
+                any_batch_forces::<O, ENERGY>(o, &self.box_shape(shape), nodes, (u, f, base), energy);
+            }
+            Run::Single { element } => self.element_forces::<ENERGY>(element as usize, (u, f, base), energy),
+        }
+    }
+
+    /// The box shape `shape` of a batch plan's run (the plan holds box shapes only).
+    #[inline(always)]
+    fn box_shape(&self, shape: u32) -> BoxShape<'_> {
+        self.shapes[shape as usize].box_shape().expect("a batch plan's runs are of box shapes")
+    }
+
+    /// The forces of element `e` alone added to `f` (node n at `f[n − base]`, its displacement at `u[n − base]`).
+    #[inline(always)]
+    fn element_forces<const ENERGY: bool>(
         &self,
         e: usize,
-        end: usize,
-        u: &[[f64; 3]],
-        f: &mut [[f64; 3]],
-        base: usize,
+        (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
         energy: &mut InternalEnergy,
-    ) -> usize {
+    ) {
         let shape = &self.shapes[self.shape_of[e] as usize];
-        #[cfg(target_arch = "x86_64")]
-        if WIDE
-            && e + WIDE_LANES <= end
-            && self.shape_of[e..e + WIDE_LANES].iter().all(|&s| s == self.shape_of[e])
-            && let Some(box_shape) = shape.box_shape()
-            && let Some(lines) = row_lines::<WIDE_LANES>(
-                self.connectivity[e..e + WIDE_LANES].try_into().expect("a wide batch of elements"),
-            )
-        {
-            // SAFETY: `WIDE` is set only by `block_body_avx512`, which runs only where the CPU has AVX-512F.
-            let o = unsafe { Avx512::new_unchecked() };
-            wide_row_forces::<ENERGY>(o, &box_shape, lines, (u, f, base), energy);
-            return e + WIDE_LANES;
-        }
-        let batch = BATCH_LANES;
-        if BATCH
-            && e + batch <= end
-            && self.shape_of[e..e + batch].iter().all(|&s| s == self.shape_of[e])
-            && let Some(box_shape) = shape.box_shape()
-        {
-            let nodes: &[[u32; 8]; BATCH_LANES] =
-                self.connectivity[e..e + batch].try_into().expect("a batch of elements");
-            #[cfg(target_arch = "x86_64")]
-            if AVX2 {
-                // SAFETY: `AVX2` is set only by `block_body_avx2` and `block_body_avx512`, which run only where the CPU has AVX2.
-                let o = unsafe { Avx2::new_unchecked() };
-                batch_forces::<_, ENERGY>(o, &box_shape, nodes, (u, f, base), energy);
-                return e + batch;
-            }
-            batch_forces::<_, ENERGY>(Portable::<BATCH_LANES>, &box_shape, nodes, (u, f, base), energy);
-            return e + batch;
-        }
         let nodes = &self.connectivity[e];
         let ue = nodes.map(|n| u[n as usize - base]);
         let r = if ENERGY {
@@ -478,7 +549,6 @@ impl Solid {
             t[1] += r[i][1];
             t[2] += r[i][2];
         }
-        e + 1
     }
 
     /// The exact stable step of the assembled, undamped model, 2/ω_max [s] ([`crate::integrator::stable_step`]).
@@ -487,31 +557,51 @@ impl Solid {
     }
 }
 
-/// The forces of a batch of [`BATCH_LANES`] box elements of one shape (`nodes`) in the lane operations `o`, added to
-/// `f` (node n at `f[n − base]`, its displacement at `u[n − base]`): a row batch moved line by line, any other batch
-/// node by node; with `ENERGY` the batch's energies added to `energy` (the lanes summed pairwise first, so the
-/// account adds one number per batch and quantity).
+/// Once the elements before `e` are done: the fused update of `target` run at block `b`'s checkpoints from `next`
+/// on that `e` has passed ([`Block::complete`]), `next` moved past them; the update's sums.
 #[inline(always)]
-fn batch_forces<O: BatchOps, const ENERGY: bool>(
+fn pass_checkpoints(b: &Block, e: usize, next: &mut usize, target: &mut BlockTarget<'_, '_>) -> UpdateSums {
+    let mut sums = UpdateSums::default();
+    while *next < b.complete.len() && e >= b.complete[*next].0 {
+        sums = sums.then(target.update_below(b.complete[*next].1));
+        *next += 1;
+    }
+    sums
+}
+
+/// The forces of a row batch of [`BATCH_LANES`] box elements of one shape (edge lines `lines`,
+/// [`crate::element::box_batch::row_lines`]) in the lane operations `o`, moved line by line, added to `f` (node n
+/// at `f[n − base]`, its displacement at `u[n − base]`); with `ENERGY` the batch's energies added to `energy` (the
+/// lanes summed pairwise first, so the account adds one number per batch and quantity).
+#[inline(always)]
+fn row_batch_forces<O: BatchOps, const ENERGY: bool>(
+    o: O,
+    shape: &BoxShape<'_>,
+    lines: Lines,
+    (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
+    energy: &mut InternalEnergy,
+) {
+    let (r, [strain, hourglass]) = box_forces::<O, ENERGY>(o, shape, o.gather_row(u, base, lines));
+    if ENERGY {
+        add_batch_energies(energy, &o.store_lanes(strain), &o.store_lanes(hourglass));
+    }
+    o.scatter_row(f, base, lines, &r);
+}
+
+/// [`row_batch_forces`] of any [`BATCH_LANES`] box elements of one shape (`nodes`), moved node by node.
+#[inline(always)]
+fn any_batch_forces<O: BatchOps, const ENERGY: bool>(
     o: O,
     shape: &BoxShape<'_>,
     nodes: &[[u32; 8]; BATCH_LANES],
     (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
     energy: &mut InternalEnergy,
 ) {
-    let lines = row_lines(nodes);
-    let w = match lines {
-        Some(lines) => o.gather_row(u, base, lines),
-        None => gather_any_in(o, u, base, nodes),
-    };
-    let (r, [strain, hourglass]) = box_forces::<O, ENERGY>(o, shape, w);
+    let (r, [strain, hourglass]) = box_forces::<O, ENERGY>(o, shape, gather_any_in(o, u, base, nodes));
     if ENERGY {
         add_batch_energies(energy, &o.store_lanes(strain), &o.store_lanes(hourglass));
     }
-    match lines {
-        Some(lines) => o.scatter_row(f, base, lines, &r),
-        None => scatter_any_in(o, f, base, nodes, &r),
-    }
+    scatter_any_in(o, f, base, nodes, &r);
 }
 
 /// A four-element batch's strain and hourglass energies (one per lane) added to `energy`, the lanes summed pairwise
@@ -530,7 +620,7 @@ fn add_batch_energies(energy: &mut InternalEnergy, s: &[f64; BATCH_LANES], h: &[
 fn wide_row_forces<const ENERGY: bool>(
     o: Avx512,
     shape: &BoxShape<'_>,
-    lines: crate::element::box_batch::Lines,
+    lines: Lines,
     (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
     energy: &mut InternalEnergy,
 ) {

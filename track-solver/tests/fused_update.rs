@@ -75,11 +75,11 @@ fn the_fused_solid_update_is_bitwise_the_plain_one() {
         Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
     solid.fixed =
         (0..solid.nodes()).filter(|&i| solid.coordinates[i][0] < 1e-9).flat_map(|i| [(i, 0), (i, 1), (i, 2)]).collect();
-    assert_eq!(solid.blocks.len(), 1);
+    assert_eq!(solid.blocks().len(), 1);
     assert!(
-        solid.blocks[0].complete.len() >= 3,
+        solid.blocks()[0].complete.len() >= 3,
         "the block has {} checkpoints ({} elements each)",
-        solid.blocks[0].complete.len(),
+        solid.blocks()[0].complete.len(),
         CHECKPOINT_ELEMENTS
     );
     let n = solid.dofs();

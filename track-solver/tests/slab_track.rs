@@ -14,11 +14,11 @@ fn short_track(plates: usize) -> SlabTrack {
 fn gravity_is_carried_by_the_subgrade() {
     let track = short_track(2);
     let (hex, beams) = track.element_count();
-    println!("{} hex8, {} rail elements, {} dofs, {} shapes", hex, beams, track.dofs(), track.solid.shapes.len());
+    println!("{} hex8, {} rail elements, {} dofs, {} shapes", hex, beams, track.dofs(), track.solid.shapes().len());
     for parameters in [TrackParameters::default(), TrackParameters::paper_class()] {
         let t = SlabTrack::new(&parameters).unwrap();
         assert!(
-            t.solid.shapes.iter().all(|h| h.box_scale.is_some()),
+            t.solid.shapes().iter().all(|h| h.box_scale.is_some()),
             "every element shape of the track runs the box kernel"
         );
     }
@@ -332,7 +332,7 @@ fn moving_wheel_loads_keep_the_energy_balance() {
 fn two_threads_are_bitwise_identical_to_one() {
     use track_solver::integrator::{Checks, ExplicitState};
     let mut track = short_track(2);
-    assert_eq!(track.solid.blocks.len(), 4 + 2, "one block per slab unit and per plate");
+    assert_eq!(track.solid.blocks().len(), 4 + 2, "one block per slab unit and per plate");
     let n = track.dofs();
     let dt = 0.9 * track_solver::integrator::stable_step(&track);
     let gravity = track.gravity_loads();

@@ -1,5 +1,6 @@
 //! Finite elements of the track model.
 
+pub(crate) mod batch_plan;
 pub mod box_batch;
 pub mod box_kernel;
 pub mod hex8;

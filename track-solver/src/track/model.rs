@@ -237,7 +237,7 @@ impl SlabTrack {
             masses.extend(rail.masses());
         }
         let (nisolation, nsupport) = (isolation.len(), support.len());
-        let plan = StepPlan::new(&isolation, &support, &component, &solid.blocks)?;
+        let plan = StepPlan::new(&isolation, &support, &component, solid.blocks())?;
         Ok(Self {
             parameters: p.clone(),
             layout,
@@ -272,7 +272,7 @@ impl SlabTrack {
 
     /// Number of elements (hex8 and rail).
     pub fn element_count(&self) -> (usize, usize) {
-        (self.solid.connectivity.len(), 2 * (self.rails[0].nodes() - 1))
+        (self.solid.connectivity().len(), 2 * (self.rails[0].nodes() - 1))
     }
 
     /// Set the subgrade surface to `elevation(x)` [m] (the heave).

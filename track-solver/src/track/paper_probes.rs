@@ -98,9 +98,9 @@ impl PaperProbes {
 fn plate_element_at(track: &SlabTrack, x: f64) -> Option<usize> {
     let top = track.parameters.plate.depth;
     let solid = &track.solid;
-    (0..solid.connectivity.len())
+    (0..solid.connectivity().len())
         .filter(|&e| {
-            let nodes = solid.connectivity[e];
+            let nodes = solid.connectivity()[e];
             let c6 = solid.coordinates[nodes[6] as usize];
             matches!(track.component[nodes[0] as usize], Component::Plate(_))
                 && c6[1].abs() < 1e-9
@@ -108,7 +108,7 @@ fn plate_element_at(track: &SlabTrack, x: f64) -> Option<usize> {
         })
         .min_by(|&a, &b| {
             let centre = |e: usize| {
-                let n = solid.connectivity[e];
+                let n = solid.connectivity()[e];
                 0.5 * (solid.coordinates[n[0] as usize][0] + solid.coordinates[n[6] as usize][0])
             };
             (centre(a) - x).abs().total_cmp(&(centre(b) - x).abs())

@@ -372,7 +372,7 @@ impl SlabTrack {
         let top = self.parameters.plate.depth;
         let (u3, _) = u[..3 * self.solid.nodes()].as_chunks::<3>();
         let mut plate = Vec::new();
-        for (e, nodes) in self.solid.connectivity.iter().enumerate() {
+        for (e, nodes) in self.solid.connectivity().iter().enumerate() {
             let n0 = nodes[0] as usize;
             if !matches!(self.component[n0], Component::Plate(_)) {
                 continue;

@@ -138,7 +138,7 @@ impl StaticSolver {
         let limit = track.parameters.memory_limit.unwrap_or_else(super::model::available_memory);
         check_memory(
             "estimated static-solve assembly memory [B] (mesh too fine)",
-            track.solid.connectivity.len() as f64 * 300.0 * 24.0,
+            track.solid.connectivity().len() as f64 * 300.0 * 24.0,
             limit,
         )?;
         let mut indices = Vec::new();
@@ -146,7 +146,7 @@ impl StaticSolver {
         // Concrete: each shape's 24×24 matrix from its linear force function, then every element of that shape.
         let shapes: Vec<[[f64; 24]; 24]> = track
             .solid
-            .shapes
+            .shapes()
             .iter()
             .map(|h| {
                 let mut k = [[0.0; 24]; 24];
@@ -161,7 +161,7 @@ impl StaticSolver {
                 k
             })
             .collect();
-        for (nodes, &shape) in track.solid.connectivity.iter().zip(&track.solid.shape_of) {
+        for (nodes, &shape) in track.solid.connectivity().iter().zip(track.solid.shape_of()) {
             let k = &shapes[shape as usize];
             for i in 0..24 {
                 let r = 3 * nodes[i / 3] as usize + i % 3;

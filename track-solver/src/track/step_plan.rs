@@ -230,7 +230,7 @@ mod tests {
     #[test]
     fn plate_units_cover_every_block_once() {
         let track = SlabTrack::new(&TrackParameters::default()).unwrap();
-        let (blocks, groups) = (&track.solid.blocks, &track.plan.contact_groups);
+        let (blocks, groups) = (track.solid.blocks(), &track.plan.contact_groups);
         let units = units_of(blocks, groups).unwrap();
         assert_eq!(units.len(), track.layout.plates.len());
         let mut seen = vec![0; blocks.len()];

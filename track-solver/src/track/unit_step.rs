@@ -55,7 +55,7 @@ impl SlabTrack {
         let (per_unit, by_block) = if self.solid.parallel {
             UnitTeam::new(self, r, work).run::<ENERGY>(update)
         } else {
-            let mut by_block = vec![BlockResult::default(); self.solid.blocks.len()];
+            let mut by_block = vec![BlockResult::default(); self.solid.blocks().len()];
             let mut per_unit = Vec::with_capacity(work.len());
             for w in work {
                 let (contacts, blocks) = self.unit_contacts(r, w);
@@ -89,7 +89,7 @@ impl SlabTrack {
         let mut blocks = Vec::with_capacity(unit.upper_blocks.len() + 1);
         let mut rest = upper;
         for b in unit.upper_blocks.clone() {
-            let (mine, tail) = rest.split_at(3 * self.solid.blocks[b].nodes.len());
+            let (mine, tail) = rest.split_at(3 * self.solid.blocks()[b].nodes.len());
             blocks.push((b, mine));
             rest = tail;
         }

@@ -93,7 +93,7 @@ impl<'t, 's, 'a> UnitTeam<'t, 's, 'a> {
             relaxation,
             contacts: work.iter().map(|_| Mutex::new(ContactStep::default())).collect(),
             slots: work.into_iter().map(|w| Mutex::new(Slot::Unit(w))).collect(),
-            blocks: (0..track.solid.blocks.len()).map(|_| Mutex::new(BlockResult::default())).collect(),
+            blocks: (0..track.solid.blocks().len()).map(|_| Mutex::new(BlockResult::default())).collect(),
             order: &track.plan.block_order,
             next: AtomicUsize::new(0),
             contacts_done: AtomicUsize::new(0),

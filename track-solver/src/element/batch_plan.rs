@@ -1,0 +1,171 @@
+//! A block's batch plan: the element loop's walk through the block's elements, found once from the connectivity.
+//!
+//! The element loop takes, from element e on (greedily, in element order):
+//! - a **wide row** of [`WIDE_ROW`] consecutive box elements of one shape along x (a structured layer's row,
+//!   [`super::box_batch::row_lines`]), if every one of them is left in the block;
+//! - else a **batch** of [`BATCH_LANES`] box elements of one shape, moved line by line where they form a row, node by
+//!   node otherwise;
+//! - else the **single** element e.
+//!
+//! None of this depends on the displacements, so each block's walk is a list of [`Run`]s made when the solid is
+//! built: a wide row is then 24 bytes for eight elements instead of their 8 × (32 + 4) bytes of connectivity and shape
+//! index, which the step no longer reads — nor does it test the 64 node pairs that make a row, every step.
+//!
+//! A kernel without wide rows (no AVX-512) takes a wide row as its two halves, each a row batch whose lines start
+//! four nodes apart: the same batches, in the same order, as that kernel's own greedy walk finds (a wide row's first
+//! and last four elements are each a row of four).
+
+use super::box_batch::{BATCH_LANES, row_lines};
+use super::hex8::Hex8;
+
+/// Elements of a wide row (the AVX-512 kernel's [`super::row_avx512::WIDE_LANES`]).
+pub(crate) const WIDE_ROW: usize = 2 * BATCH_LANES;
+
+/// One step of a block's element loop.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Run {
+    /// [`WIDE_ROW`] consecutive box elements of shape `shape` along x: the first node of each of their four edge lines.
+    Wide { shape: u32, lines: [u32; 4] },
+    /// [`BATCH_LANES`] consecutive box elements of shape `shape` along x: their edge lines' first nodes.
+    Row { shape: u32, lines: [u32; 4] },
+    /// [`BATCH_LANES`] box elements of shape `shape` from `element` on, not a row.
+    Any { shape: u32, element: u32 },
+    /// Element `element` alone.
+    Single { element: u32 },
+}
+
+impl Run {
+    /// Elements the run covers.
+    pub(crate) fn elements(self) -> usize {
+        match self {
+            Self::Wide { .. } => WIDE_ROW,
+            Self::Row { .. } | Self::Any { .. } => BATCH_LANES,
+            Self::Single { .. } => 1,
+        }
+    }
+}
+
+/// The runs of the elements `elements` (element e: nodes `connectivity[e]`, shape `shapes[shape_of[e]]`).
+pub(crate) fn plan(
+    connectivity: &[[u32; 8]],
+    shape_of: &[u32],
+    shapes: &[Hex8],
+    elements: std::ops::Range<usize>,
+) -> Vec<Run> {
+    let fits = |e: usize, n: usize| {
+        e + n <= elements.end
+            && shape_of[e..e + n].iter().all(|&s| s == shape_of[e])
+            && shapes[shape_of[e] as usize].box_scale.is_some()
+    };
+    let line_nodes = |lines: [usize; 4]| lines.map(|n| n as u32);
+    let mut runs = Vec::new();
+    let mut e = elements.start;
+    while e < elements.end {
+        let run = if fits(e, WIDE_ROW)
+            && let Some(lines) = row_lines::<WIDE_ROW>(connectivity[e..e + WIDE_ROW].try_into().expect("a wide row"))
+        {
+            Run::Wide { shape: shape_of[e], lines: line_nodes(lines) }
+        } else if fits(e, BATCH_LANES) {
+            match row_lines::<BATCH_LANES>(connectivity[e..e + BATCH_LANES].try_into().expect("a batch")) {
+                Some(lines) => Run::Row { shape: shape_of[e], lines: line_nodes(lines) },
+                None => Run::Any { shape: shape_of[e], element: e as u32 },
+            }
+        } else {
+            Run::Single { element: e as u32 }
+        };
+        e += run.elements();
+        runs.push(run);
+    }
+    runs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::element::hex8::Stabilisation;
+    use crate::material::Elastic;
+    use crate::mesh::Mesh;
+    use crate::solid::Solid;
+
+    /// A block of `divisions` elements of 0.3 m, its element data.
+    fn solid(divisions: [usize; 3]) -> Solid {
+        let size = divisions.map(|n| 0.3 * n as f64);
+        let mesh = Mesh::block([0.0; 3], size, divisions).unwrap();
+        Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap()
+    }
+
+    fn plan_of(s: &Solid, shape_of: &[u32]) -> Vec<Run> {
+        plan(s.connectivity(), shape_of, s.shapes(), 0..s.elements())
+    }
+
+    fn lines_of(s: &Solid, e: usize) -> [u32; 4] {
+        let n = s.connectivity()[e];
+        [n[0], n[3], n[4], n[7]]
+    }
+
+    #[test]
+    fn a_row_of_21_boxes_is_two_wide_rows_a_row_batch_and_one_element() {
+        let s = solid([21, 1, 1]);
+        let runs = plan_of(&s, s.shape_of());
+        let row = |e| lines_of(&s, e);
+        assert_eq!(
+            runs,
+            [
+                Run::Wide { shape: 0, lines: row(0) },
+                Run::Wide { shape: 0, lines: row(8) },
+                Run::Row { shape: 0, lines: row(16) },
+                Run::Single { element: 20 },
+            ]
+        );
+        assert_eq!(row(8), row(0).map(|n| n + 8), "a wide row's lines are its nodes' lines");
+        // A kernel without wide rows takes each half as the row batch its own walk would find there.
+        for e in [0, 4, 8, 12] {
+            let batch = s.connectivity()[e..e + BATCH_LANES].try_into().unwrap();
+            assert_eq!(row_lines::<BATCH_LANES>(batch), Some(row(e).map(|n| n as usize)));
+        }
+    }
+
+    #[test]
+    fn an_element_of_another_shape_splits_the_rows_around_it() {
+        let mut s = solid([21, 1, 1]);
+        // Two copies of the same box under different indices: element 10 of shape 1.
+        let mut shapes = s.shapes().to_vec();
+        shapes.push(shapes[0].clone());
+        let mut shape_of = s.shape_of().to_vec();
+        shape_of[10] = 1;
+        let runs = plan(s.connectivity(), &shape_of, &shapes, 0..21);
+        let row = |e| lines_of(&s, e);
+        assert_eq!(
+            runs,
+            [
+                Run::Wide { shape: 0, lines: row(0) },
+                Run::Single { element: 8 },
+                Run::Single { element: 9 },
+                Run::Single { element: 10 },
+                Run::Wide { shape: 0, lines: row(11) },
+                Run::Single { element: 19 },
+                Run::Single { element: 20 },
+            ]
+        );
+        // A range that ends inside a row takes what fits.
+        s = solid([6, 1, 1]);
+        assert_eq!(
+            plan(s.connectivity(), s.shape_of(), s.shapes(), 1..6),
+            [Run::Row { shape: 0, lines: lines_of(&s, 1) }, Run::Single { element: 5 }]
+        );
+    }
+
+    #[test]
+    fn boxes_along_y_are_general_batches_and_distorted_elements_single() {
+        let s = solid([1, 5, 1]);
+        assert_eq!(plan_of(&s, s.shape_of()), [Run::Any { shape: 0, element: 0 }, Run::Single { element: 4 }]);
+        // Eight elements of one sheared shape: a row, but no boxes.
+        let mut mesh = Mesh::block([0.0; 3], [2.4, 0.3, 0.3], [8, 1, 1]).unwrap();
+        mesh.nodes.iter_mut().filter(|p| p[2] > 0.29).for_each(|p| p[0] += 0.05);
+        let bent =
+            Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
+        assert_eq!(bent.shapes().len(), 1);
+        let runs = plan_of(&bent, bent.shape_of());
+        assert_eq!(runs, (0..8).map(|element| Run::Single { element }).collect::<Vec<_>>());
+    }
+}

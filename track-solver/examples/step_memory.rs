@@ -39,8 +39,11 @@ fn main() {
         (rails.with_steady_load(track.gravity_loads()).unwrap(), Vec::new())
     };
     println!(
-        "{length} m, {} hex8, {n} degrees of freedom, node table {} nodes, {threads} threads, gravity {}",
-        track.solid.connectivity().len(),
+        "{length} m, {} hex8, {n} degrees of freedom, {} isolation pairs, {} support nodes, node table {} nodes, \
+         {threads} threads, gravity {}",
+        track.solid.elements(),
+        track.isolation.len(),
+        track.support.len(),
         if per_call { 0 } else { setup.table_nodes() },
         if per_call { "per call" } else { "in the set-up" }
     );

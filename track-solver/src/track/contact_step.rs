@@ -112,51 +112,52 @@ impl SlabTrack {
         let mut out = ContactStep::default();
         for (i, h) in group.isolation.clone().zip(iso_h.chunks_exact_mut(HISTORY)) {
             let q = &self.isolation[i];
-            let g = upper.u(q.upper, 2) - lower.u(q.lower, 2) + self.isolation_gap[i];
+            let (up, low) = (upper.node(q.upper), lower.node(q.lower));
+            let g = up.u[2] - low.u[2] + self.isolation_gap[i];
             let closed = g < 0.0;
             let mut normal = 0.0;
             if closed {
                 let p = penalty(self.isolation_stiffness(i), g);
-                upper.add(q.upper, 2, p.force);
-                lower.add(q.lower, 2, -p.force);
+                up.f[2] += p.force;
+                low.f[2] += -p.force;
                 out.normal += p.energy;
                 normal = p.normal;
             }
-            let s = [upper.u(q.upper, 0) - lower.u(q.lower, 0), upper.u(q.upper, 1) - lower.u(q.lower, 1)];
+            let s = [up.u[0] - low.u[0], up.u[1] - low.u[1]];
             let (t, e, d) = self.isolation_friction(i, h, normal, s);
             for c in 0..2 {
-                upper.add(q.upper, c, t[c]);
-                lower.add(q.lower, c, -t[c]);
+                up.f[c] += t[c];
+                low.f[c] += -t[c];
             }
             out.friction.stored += e;
             out.friction.dissipated += d;
             if r.contact_damping > 0.0 && closed {
                 let c = self.isolation_dashpot(r, i);
-                let rate = upper.v(q.upper, 2) - lower.v(q.lower, 2);
-                upper.add(q.upper, 2, c * rate);
-                lower.add(q.lower, 2, -c * rate);
+                let rate = up.v[2] - low.v[2];
+                up.f[2] += c * rate;
+                low.f[2] += -(c * rate);
                 out.power += c * rate * rate;
             }
         }
         for (i, h) in group.support.clone().zip(sub_h.chunks_exact_mut(HISTORY)) {
-            let node = self.support[i].node;
-            let g = lower.u(node, 2) - self.surface[i];
+            let node = lower.node(self.support[i].node);
+            let g = node.u[2] - self.surface[i];
             let closed = g < 0.0;
             let mut normal = 0.0;
             if closed {
                 let p = penalty(self.support_stiffness(i), g);
-                lower.add(node, 2, p.force);
+                node.f[2] += p.force;
                 out.normal += p.energy;
                 normal = p.normal;
             }
-            let (t, e, lost) = self.support_friction(i, h, normal, [lower.u(node, 0), lower.u(node, 1)]);
-            lower.add(node, 0, t[0]);
-            lower.add(node, 1, t[1]);
+            let (t, e, lost) = self.support_friction(i, h, normal, [node.u[0], node.u[1]]);
+            node.f[0] += t[0];
+            node.f[1] += t[1];
             out.friction.stored += e;
             out.friction.dissipated += lost;
             if closed {
-                let (force, power) = self.support_dashpot(r, i, lower.v(node, 2));
-                lower.add(node, 2, force);
+                let (force, power) = self.support_dashpot(r, i, node.v[2]);
+                node.f[2] += force;
                 out.power += power;
             }
         }
@@ -174,19 +175,22 @@ pub(crate) struct Side<'a> {
 }
 
 impl Side<'_> {
-    /// Displacement component `c` of node `node` [m].
+    /// Node `node`'s displacement [m], velocity [m/s] and internal forces [N] (three components each; one bounds
+    /// check for the three).
     #[inline]
-    fn u(&self, node: usize, c: usize) -> f64 {
-        self.u[3 * (node - self.first) + c]
+    fn node(&mut self, node: usize) -> NodeValues<'_> {
+        let k = 3 * (node - self.first);
+        NodeValues {
+            u: self.u[k..k + 3].try_into().expect("three components"),
+            v: self.v[k..k + 3].try_into().expect("three components"),
+            f: (&mut self.f[k..k + 3]).try_into().expect("three components"),
+        }
     }
-    /// Velocity component `c` of node `node` [m/s].
-    #[inline]
-    fn v(&self, node: usize, c: usize) -> f64 {
-        self.v[3 * (node - self.first) + c]
-    }
-    /// Add `x` to force component `c` of node `node` [N].
-    #[inline]
-    fn add(&mut self, node: usize, c: usize, x: f64) {
-        self.f[3 * (node - self.first) + c] += x;
-    }
+}
+
+/// One node of a [`Side`]: what a contact reads and adds to.
+struct NodeValues<'a> {
+    u: &'a [f64; 3],
+    v: &'a [f64; 3],
+    f: &'a mut [f64; 3],
 }

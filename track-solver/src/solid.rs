@@ -27,7 +27,7 @@
 //! L_e/c_d with L_e = V/A_max (the element volume over its largest face area, LS-DYNA's choice) and c_d the
 //! dilatational speed; the exact limit of the assembled model, 2/ω_max, comes from power iteration on M⁻¹K.
 
-use crate::element::batch_plan::{Run, plan};
+use crate::element::batch_plan::{BatchPlan, Run};
 pub use crate::element::box_batch::BATCH_LANES;
 use crate::element::box_batch::{BatchOps, Lines, gather_any_in, scatter_any_in};
 use crate::element::box_kernel::{BoxShape, Portable, box_forces};
@@ -133,7 +133,7 @@ pub struct Block {
     /// e on). One every [`CHECKPOINT_ELEMENTS`] elements.
     pub complete: Vec<(usize, usize)>,
     /// The element loop's walk through the block ([`crate::element::batch_plan`]).
-    runs: Vec<Run>,
+    plan: BatchPlan,
 }
 
 /// Elements between the fused update's checkpoints: the update then runs on a few hundred nodes at a time, whose
@@ -162,8 +162,8 @@ fn blocks_of(connectivity: &[[u32; 8]], shape_of: &[u32], shapes: &[Hex8]) -> Ve
         if hi < suffix_min[e + 1] {
             let complete =
                 (start + CHECKPOINT_ELEMENTS..e + 1).step_by(CHECKPOINT_ELEMENTS).map(|c| (c, suffix_min[c])).collect();
-            let runs = plan(connectivity, shape_of, shapes, start..e + 1);
-            blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1, complete, runs });
+            let plan = BatchPlan::new(connectivity, shape_of, shapes, start..e + 1);
+            blocks.push(Block { nodes: lo..hi + 1, elements: start..e + 1, complete, plan });
             start = e + 1;
             lo = usize::MAX;
             hi = 0;
@@ -270,19 +270,10 @@ impl Solid {
         &self.shape_of
     }
 
-    /// The element data one pass of the element loop reads [B]: the batch plans' runs, the connectivity (and shape
-    /// index) of the elements the runs do not describe in full (general batches, single elements), and the shapes.
+    /// The element data one pass of the element loop reads [B]: the blocks' batch plans (runs, and the nodes of the
+    /// elements outside row batches) and the shapes.
     pub fn element_data_bytes(&self) -> usize {
-        let runs = self.blocks.iter().flat_map(|b| &b.runs);
-        let connectivity: usize = runs
-            .clone()
-            .map(|r| match r {
-                Run::Wide { .. } | Run::Row { .. } => 0,
-                Run::Any { .. } => BATCH_LANES * size_of::<[u32; 8]>(),
-                Run::Single { .. } => size_of::<[u32; 8]>() + size_of::<u32>(),
-            })
-            .sum();
-        runs.count() * size_of::<Run>() + connectivity + self.shapes.len() * size_of::<Hex8>()
+        self.blocks.iter().map(|b| b.plan.bytes()).sum::<usize>() + self.shapes.len() * size_of::<Hex8>()
     }
 
     /// Independent blocks: contiguous element ranges whose contiguous node ranges no other block touches (a slab
@@ -446,16 +437,20 @@ impl Solid {
         let mut e = b.elements.start;
         let mut next = 0;
         if BATCH {
-            for &run in &b.runs {
+            let mut general = &b.plan.general[..];
+            for &run in &b.plan.runs {
                 let (u, f, base) = target.views();
-                self.run_forces::<ENERGY, AVX2, WIDE>(run, (u, f, base), &mut energy);
+                let nodes;
+                (nodes, general) = general.split_at(run.general());
+                self.run_forces::<ENERGY, AVX2, WIDE>(run, nodes, (u, f, base), &mut energy);
                 e += run.elements();
                 sums = sums.then(pass_checkpoints(b, e, &mut next, &mut target));
             }
         } else {
             while e < b.elements.end {
                 let (u, f, base) = target.views();
-                self.element_forces::<ENERGY>(e, (u, f, base), &mut energy);
+                let shape = &self.shapes[self.shape_of[e] as usize];
+                element_forces::<ENERGY>(shape, &self.connectivity[e], (u, f, base), &mut energy);
                 e += 1;
                 sums = sums.then(pass_checkpoints(b, e, &mut next, &mut target));
             }
@@ -463,12 +458,14 @@ impl Solid {
         (energy, sums.then(target.update_below(b.nodes.end)))
     }
 
-    /// The forces of the elements of `run` added to `f` (node n at `f[n − base]`, its displacement at `u[n − base]`),
-    /// in AVX2 if `AVX2`, a wide row in AVX-512 if `WIDE` (see [`Self::block_body`]).
+    /// The forces of the elements of `run` (a general batch's or a single element's nodes in `nodes`) added to `f`
+    /// (node n at `f[n − base]`, its displacement at `u[n − base]`), in AVX2 if `AVX2`, a wide row in AVX-512 if
+    /// `WIDE` (see [`Self::block_body`]).
     #[inline(always)]
     fn run_forces<const ENERGY: bool, const AVX2: bool, const WIDE: bool>(
         &self,
         run: Run,
+        nodes: &[[u32; 8]],
         target: (&[[f64; 3]], &mut [[f64; 3]], usize),
         energy: &mut InternalEnergy,
     ) {
@@ -476,9 +473,9 @@ impl Solid {
         if AVX2 {
             // SAFETY: `AVX2` is set only by `block_body_avx2` and `block_body_avx512`, which run only where the CPU has AVX2.
             let o = unsafe { Avx2::new_unchecked() };
-            return self.run_in::<_, ENERGY, WIDE>(o, run, target, energy);
+            return self.run_in::<_, ENERGY, WIDE>(o, run, nodes, target, energy);
         }
-        self.run_in::<_, ENERGY, false>(Portable::<BATCH_LANES>, run, target, energy)
+        self.run_in::<_, ENERGY, false>(Portable::<BATCH_LANES>, run, nodes, target, energy)
     }
 
     /// [`Self::run_forces`] with the batches in the lane operations `o`.
@@ -487,6 +484,7 @@ impl Solid {
         &self,
         o: O,
         run: Run,
+        nodes: &[[u32; 8]],
         (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
         energy: &mut InternalEnergy,
     ) {
@@ -509,12 +507,14 @@ impl Solid {
                 let lines = lines.map(|n| n as usize);
                 row_batch_forces::<O, ENERGY>(o, &self.box_shape(shape), lines, (u, f, base), energy);
             }
-            Run::Any { shape, element } => {
-                let e = element as usize;
-                let nodes = self.connectivity[e..e + BATCH_LANES].try_into().expect("a batch of elements");
+            Run::Any { shape } => {
+                let nodes = nodes.try_into().expect("a batch of elements");
                 any_batch_forces::<O, ENERGY>(o, &self.box_shape(shape), nodes, (u, f, base), energy);
             }
-            Run::Single { element } => self.element_forces::<ENERGY>(element as usize, (u, f, base), energy),
+            Run::Single { shape } => {
+                let shape = &self.shapes[shape as usize];
+                element_forces::<ENERGY>(shape, &nodes[0], (u, f, base), energy);
+            }
         }
     }
 
@@ -524,36 +524,35 @@ impl Solid {
         self.shapes[shape as usize].box_shape().expect("a batch plan's runs are of box shapes")
     }
 
-    /// The forces of element `e` alone added to `f` (node n at `f[n − base]`, its displacement at `u[n − base]`).
-    #[inline(always)]
-    fn element_forces<const ENERGY: bool>(
-        &self,
-        e: usize,
-        (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
-        energy: &mut InternalEnergy,
-    ) {
-        let shape = &self.shapes[self.shape_of[e] as usize];
-        let nodes = &self.connectivity[e];
-        let ue = nodes.map(|n| u[n as usize - base]);
-        let r = if ENERGY {
-            let (r, w) = shape.forces_and_energy(&ue);
-            energy.strain += w.strain;
-            energy.hourglass += w.hourglass;
-            r
-        } else {
-            shape.forces(&ue)
-        };
-        for (i, &n) in nodes.iter().enumerate() {
-            let t = &mut f[n as usize - base];
-            t[0] += r[i][0];
-            t[1] += r[i][1];
-            t[2] += r[i][2];
-        }
-    }
-
     /// The exact stable step of the assembled, undamped model, 2/ω_max [s] ([`crate::integrator::stable_step`]).
     pub fn stable_step(&self) -> f64 {
         crate::integrator::stable_step(self)
+    }
+}
+
+/// The forces of one element of shape `shape` with nodes `nodes` added to `f` (node n at `f[n − base]`, its
+/// displacement at `u[n − base]`).
+#[inline(always)]
+fn element_forces<const ENERGY: bool>(
+    shape: &Hex8,
+    nodes: &[u32; 8],
+    (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
+    energy: &mut InternalEnergy,
+) {
+    let ue = nodes.map(|n| u[n as usize - base]);
+    let r = if ENERGY {
+        let (r, w) = shape.forces_and_energy(&ue);
+        energy.strain += w.strain;
+        energy.hourglass += w.hourglass;
+        r
+    } else {
+        shape.forces(&ue)
+    };
+    for (i, &n) in nodes.iter().enumerate() {
+        let t = &mut f[n as usize - base];
+        t[0] += r[i][0];
+        t[1] += r[i][1];
+        t[2] += r[i][2];
     }
 }
 

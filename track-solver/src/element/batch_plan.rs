@@ -7,9 +7,13 @@
 //!   node otherwise;
 //! - else the **single** element e.
 //!
-//! None of this depends on the displacements, so each block's walk is a list of [`Run`]s made when the solid is
-//! built: a wide row is then 24 bytes for eight elements instead of their 8 × (32 + 4) bytes of connectivity and shape
-//! index, which the step no longer reads — nor does it test the 64 node pairs that make a row, every step.
+//! None of this depends on the displacements, so each block's walk is a [`BatchPlan`] made when the solid is built: a
+//! list of [`Run`]s, where a wide row is 24 bytes for eight elements instead of their 8 × (32 + 4) bytes of
+//! connectivity and shape index, which the step no longer reads — nor does it test the 64 node pairs that make a row,
+//! every step. The other elements' nodes (general batches, single elements) are copied into the plan in walk order,
+//! so the step reads them as one stream as before; read from the connectivity at their scattered places, each would
+//! be a cache miss that no prefetcher sees coming (the paper-class track has 20 300 of them beside 158 600 elements
+//! in wide rows, and its element loop took 18% longer that way).
 //!
 //! A kernel without wide rows (no AVX-512) takes a wide row as its two halves, each a row batch whose lines start
 //! four nodes apart: the same batches, in the same order, as that kernel's own greedy walk finds (a wide row's first
@@ -28,10 +32,10 @@ pub(crate) enum Run {
     Wide { shape: u32, lines: [u32; 4] },
     /// [`BATCH_LANES`] consecutive box elements of shape `shape` along x: their edge lines' first nodes.
     Row { shape: u32, lines: [u32; 4] },
-    /// [`BATCH_LANES`] box elements of shape `shape` from `element` on, not a row.
-    Any { shape: u32, element: u32 },
-    /// Element `element` alone.
-    Single { element: u32 },
+    /// [`BATCH_LANES`] box elements of shape `shape`, not a row: their nodes the plan's next four [`BatchPlan::general`].
+    Any { shape: u32 },
+    /// One element of shape `shape`: its nodes the plan's next [`BatchPlan::general`].
+    Single { shape: u32 },
 }
 
 impl Run {
@@ -43,40 +47,68 @@ impl Run {
             Self::Single { .. } => 1,
         }
     }
+
+    /// Entries of [`BatchPlan::general`] the run takes.
+    pub(crate) fn general(self) -> usize {
+        match self {
+            Self::Wide { .. } | Self::Row { .. } => 0,
+            Self::Any { .. } => BATCH_LANES,
+            Self::Single { .. } => 1,
+        }
+    }
 }
 
-/// The runs of the elements `elements` (element e: nodes `connectivity[e]`, shape `shapes[shape_of[e]]`).
-pub(crate) fn plan(
-    connectivity: &[[u32; 8]],
-    shape_of: &[u32],
-    shapes: &[Hex8],
-    elements: std::ops::Range<usize>,
-) -> Vec<Run> {
-    let fits = |e: usize, n: usize| {
-        e + n <= elements.end
-            && shape_of[e..e + n].iter().all(|&s| s == shape_of[e])
-            && shapes[shape_of[e] as usize].box_scale.is_some()
-    };
-    let line_nodes = |lines: [usize; 4]| lines.map(|n| n as u32);
-    let mut runs = Vec::new();
-    let mut e = elements.start;
-    while e < elements.end {
-        let run = if fits(e, WIDE_ROW)
-            && let Some(lines) = row_lines::<WIDE_ROW>(connectivity[e..e + WIDE_ROW].try_into().expect("a wide row"))
-        {
-            Run::Wide { shape: shape_of[e], lines: line_nodes(lines) }
-        } else if fits(e, BATCH_LANES) {
-            match row_lines::<BATCH_LANES>(connectivity[e..e + BATCH_LANES].try_into().expect("a batch")) {
-                Some(lines) => Run::Row { shape: shape_of[e], lines: line_nodes(lines) },
-                None => Run::Any { shape: shape_of[e], element: e as u32 },
-            }
-        } else {
-            Run::Single { element: e as u32 }
+/// A block's walk.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub(crate) struct BatchPlan {
+    /// The runs, in element order.
+    pub(crate) runs: Vec<Run>,
+    /// The nodes of the elements of the general batches and single elements, in walk order.
+    pub(crate) general: Vec<[u32; 8]>,
+}
+
+impl BatchPlan {
+    /// The plan of the elements `elements` (element e: nodes `connectivity[e]`, shape `shapes[shape_of[e]]`).
+    pub(crate) fn new(
+        connectivity: &[[u32; 8]],
+        shape_of: &[u32],
+        shapes: &[Hex8],
+        elements: std::ops::Range<usize>,
+    ) -> Self {
+        let fits = |e: usize, n: usize| {
+            e + n <= elements.end
+                && shape_of[e..e + n].iter().all(|&s| s == shape_of[e])
+                && shapes[shape_of[e] as usize].box_scale.is_some()
         };
-        e += run.elements();
-        runs.push(run);
+        let line_nodes = |lines: [usize; 4]| lines.map(|n| n as u32);
+        let mut plan = Self::default();
+        let mut e = elements.start;
+        while e < elements.end {
+            let shape = shape_of[e];
+            let run = if fits(e, WIDE_ROW)
+                && let Some(lines) =
+                    row_lines::<WIDE_ROW>(connectivity[e..e + WIDE_ROW].try_into().expect("a wide row"))
+            {
+                Run::Wide { shape, lines: line_nodes(lines) }
+            } else if fits(e, BATCH_LANES) {
+                match row_lines::<BATCH_LANES>(connectivity[e..e + BATCH_LANES].try_into().expect("a batch")) {
+                    Some(lines) => Run::Row { shape, lines: line_nodes(lines) },
+                    None => Run::Any { shape },
+                }
+            } else {
+                Run::Single { shape }
+            };
+            plan.general.extend_from_slice(&connectivity[e..e + run.general()]);
+            e += run.elements();
+            plan.runs.push(run);
+        }
+        plan
     }
-    runs
+
+    /// The bytes one pass over the plan reads.
+    pub(crate) fn bytes(&self) -> usize {
+        self.runs.len() * size_of::<Run>() + self.general.len() * size_of::<[u32; 8]>()
+    }
 }
 
 #[cfg(test)]
@@ -94,8 +126,8 @@ mod tests {
         Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap()
     }
 
-    fn plan_of(s: &Solid, shape_of: &[u32]) -> Vec<Run> {
-        plan(s.connectivity(), shape_of, s.shapes(), 0..s.elements())
+    fn plan_of(s: &Solid) -> BatchPlan {
+        BatchPlan::new(s.connectivity(), s.shape_of(), s.shapes(), 0..s.elements())
     }
 
     fn lines_of(s: &Solid, e: usize) -> [u32; 4] {
@@ -106,17 +138,18 @@ mod tests {
     #[test]
     fn a_row_of_21_boxes_is_two_wide_rows_a_row_batch_and_one_element() {
         let s = solid([21, 1, 1]);
-        let runs = plan_of(&s, s.shape_of());
+        let plan = plan_of(&s);
         let row = |e| lines_of(&s, e);
         assert_eq!(
-            runs,
+            plan.runs,
             [
                 Run::Wide { shape: 0, lines: row(0) },
                 Run::Wide { shape: 0, lines: row(8) },
                 Run::Row { shape: 0, lines: row(16) },
-                Run::Single { element: 20 },
+                Run::Single { shape: 0 },
             ]
         );
+        assert_eq!(plan.general, [s.connectivity()[20]], "the single element's nodes");
         assert_eq!(row(8), row(0).map(|n| n + 8), "a wide row's lines are its nodes' lines");
         // A kernel without wide rows takes each half as the row batch its own walk would find there.
         for e in [0, 4, 8, 12] {
@@ -133,39 +166,43 @@ mod tests {
         shapes.push(shapes[0].clone());
         let mut shape_of = s.shape_of().to_vec();
         shape_of[10] = 1;
-        let runs = plan(s.connectivity(), &shape_of, &shapes, 0..21);
+        let plan = BatchPlan::new(s.connectivity(), &shape_of, &shapes, 0..21);
         let row = |e| lines_of(&s, e);
+        let single = |shape| Run::Single { shape };
         assert_eq!(
-            runs,
+            plan.runs,
             [
                 Run::Wide { shape: 0, lines: row(0) },
-                Run::Single { element: 8 },
-                Run::Single { element: 9 },
-                Run::Single { element: 10 },
+                single(0),
+                single(0),
+                single(1),
                 Run::Wide { shape: 0, lines: row(11) },
-                Run::Single { element: 19 },
-                Run::Single { element: 20 },
+                single(0),
+                single(0),
             ]
         );
+        let c = s.connectivity();
+        assert_eq!(plan.general, [c[8], c[9], c[10], c[19], c[20]], "the single elements' nodes in walk order");
         // A range that ends inside a row takes what fits.
         s = solid([6, 1, 1]);
-        assert_eq!(
-            plan(s.connectivity(), s.shape_of(), s.shapes(), 1..6),
-            [Run::Row { shape: 0, lines: lines_of(&s, 1) }, Run::Single { element: 5 }]
-        );
+        let plan = BatchPlan::new(s.connectivity(), s.shape_of(), s.shapes(), 1..6);
+        assert_eq!(plan.runs, [Run::Row { shape: 0, lines: lines_of(&s, 1) }, single(0)]);
+        assert_eq!(plan.general, [s.connectivity()[5]]);
     }
 
     #[test]
-    fn boxes_along_y_are_general_batches_and_distorted_elements_single() {
+    fn boxes_along_y_are_general_batches_and_sheared_elements_single() {
         let s = solid([1, 5, 1]);
-        assert_eq!(plan_of(&s, s.shape_of()), [Run::Any { shape: 0, element: 0 }, Run::Single { element: 4 }]);
+        let plan = plan_of(&s);
+        assert_eq!(plan.runs, [Run::Any { shape: 0 }, Run::Single { shape: 0 }]);
+        assert_eq!(plan.general, s.connectivity(), "the general batch's and the single element's nodes");
+        assert_eq!(plan.bytes(), 2 * size_of::<Run>() + 5 * 32);
         // Eight elements of one sheared shape: a row, but no boxes.
         let mut mesh = Mesh::block([0.0; 3], [2.4, 0.3, 0.3], [8, 1, 1]).unwrap();
         mesh.nodes.iter_mut().filter(|p| p[2] > 0.29).for_each(|p| p[0] += 0.05);
         let bent =
             Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
         assert_eq!(bent.shapes().len(), 1);
-        let runs = plan_of(&bent, bent.shape_of());
-        assert_eq!(runs, (0..8).map(|element| Run::Single { element }).collect::<Vec<_>>());
+        assert_eq!(plan_of(&bent).runs, [Run::Single { shape: 0 }; 8]);
     }
 }

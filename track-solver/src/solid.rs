@@ -42,18 +42,23 @@ use crate::integrator::{HistoryEnergy, NodeUpdate, StepForces, StoredEnergy, Str
 use crate::material::Elastic;
 use crate::mesh::Mesh;
 
-/// A hex8 solid.
+/// A hex8 solid. Its element data (shapes, connectivity, blocks and their batch plans) is read-only once built, so
+/// the plans are always those of the connectivity.
 #[derive(Debug, Clone)]
 pub struct Solid {
     /// Node coordinates [m].
     pub coordinates: Vec<[f64; 3]>,
+    /// [`Self::shapes`].
     shapes: Vec<Hex8>,
+    /// [`Self::connectivity`].
     connectivity: Vec<[u32; 8]>,
+    /// [`Self::shape_of`].
     shape_of: Vec<u32>,
     /// Lumped nodal mass [kg].
     pub mass: Vec<f64>,
     /// Fixed degrees of freedom (node, direction).
     pub fixed: Vec<(usize, usize)>,
+    /// [`Self::blocks`].
     blocks: Vec<Block>,
     /// Compute the blocks in parallel on the current rayon pool (false: one thread). Each block is summed in the
     /// same order either way, so the forces are bitwise identical for any number of threads.

@@ -29,7 +29,7 @@
 
 use crate::element::batch_plan::{BatchPlan, Run};
 pub use crate::element::box_batch::BATCH_LANES;
-use crate::element::box_batch::{BatchOps, Lines, gather_any_in, scatter_any_in};
+use crate::element::box_batch::{BatchOps, Lines, gather_any_in, scatter_any_in, scatter_part_in};
 use crate::element::box_kernel::{BoxShape, Portable, box_forces};
 pub use crate::element::hex8::InternalEnergy;
 use crate::element::hex8::{Hex8, Stabilisation};
@@ -516,6 +516,9 @@ impl Solid {
                 let nodes = nodes.try_into().expect("a batch of elements");
                 any_batch_forces::<O, ENERGY>(o, &self.box_shape(shape), nodes, (u, f, base), energy);
             }
+            Run::Part { shape, .. } => {
+                part_batch_forces::<O, ENERGY>(o, &self.box_shape(shape), nodes, (u, f, base), energy);
+            }
             Run::Single { shape } => {
                 let shape = &self.shapes[shape as usize];
                 element_forces::<ENERGY>(shape, &nodes[0], (u, f, base), energy);
@@ -606,6 +609,32 @@ fn any_batch_forces<O: BatchOps, const ENERGY: bool>(
         add_batch_energies(energy, &o.store_lanes(strain), &o.store_lanes(hourglass));
     }
     scatter_any_in(o, f, base, nodes, &r);
+}
+
+/// [`any_batch_forces`] of one to three box elements of one shape (`nodes`): the batch's other lanes repeat the last
+/// element and are dropped; the forces are added lane by lane in element order and the energies one lane after the
+/// other, so each element adds bitwise what it adds as a single element ([`crate::element::batch_plan`]).
+#[inline(always)]
+fn part_batch_forces<O: BatchOps, const ENERGY: bool>(
+    o: O,
+    shape: &BoxShape<'_>,
+    nodes: &[[u32; 8]],
+    (u, f, base): (&[[f64; 3]], &mut [[f64; 3]], usize),
+    energy: &mut InternalEnergy,
+) {
+    let count = nodes.len();
+    let last = *nodes.last().expect("a part batch has an element");
+    let mut batch = [last; BATCH_LANES];
+    batch[..count].copy_from_slice(nodes);
+    let (r, [strain, hourglass]) = box_forces::<O, ENERGY>(o, shape, gather_any_in(o, u, base, &batch));
+    if ENERGY {
+        let (s, h) = (o.store_lanes(strain), o.store_lanes(hourglass));
+        for l in 0..count {
+            energy.strain += s[l];
+            energy.hourglass += h[l];
+        }
+    }
+    scatter_part_in(o, f, base, nodes, &r);
 }
 
 /// A four-element batch's strain and hourglass energies (one per lane) added to `energy`, the lanes summed pairwise

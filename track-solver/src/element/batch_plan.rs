@@ -5,7 +5,9 @@
 //!   [`super::box_batch::row_lines`]), if every one of them is left in the block;
 //! - else a **batch** of [`BATCH_LANES`] box elements of one shape, moved line by line where they form a row, node by
 //!   node otherwise;
-//! - else the **single** element e.
+//! - else, for a box, a **part batch** of the one to three elements of its shape left before the shape changes or
+//!   the block ends, in a batch whose other lanes repeat its last element and are dropped (see below);
+//! - else the **single** element e (an element of a general shape).
 //!
 //! None of this depends on the displacements, so each block's walk is a [`BatchPlan`] made when the solid is built: a
 //! list of [`Run`]s, where a wide row is 24 bytes for eight elements instead of their 8 × (32 + 4) bytes of
@@ -14,6 +16,10 @@
 //! so the step reads them as one stream as before; read from the connectivity at their scattered places, each would
 //! be a cache miss that no prefetcher sees coming (the paper-class track has 20 300 of them beside 158 600 elements
 //! in wide rows, and its element loop took 18% longer that way).
+//!
+//! A part batch gives each element bitwise what single elements give: the box kernel does the same operations in
+//! every lane as on one element, the forces are added lane by lane in element order (as single elements add them
+//! one after the other) and the energies lane by lane, not pairwise.
 //!
 //! A kernel without wide rows (no AVX-512) takes a wide row as its two halves, each a row batch whose lines start
 //! four nodes apart: the same batches, in the same order, as that kernel's own greedy walk finds (a wide row's first
@@ -34,6 +40,9 @@ pub(crate) enum Run {
     Row { shape: u32, lines: [u32; 4] },
     /// [`BATCH_LANES`] box elements of shape `shape`, not a row: their nodes the plan's next four [`BatchPlan::general`].
     Any { shape: u32 },
+    /// `count` (1 to [`BATCH_LANES`] − 1) box elements of shape `shape`, the last of their shape's run in the block:
+    /// their nodes the plan's next `count` [`BatchPlan::general`].
+    Part { shape: u32, count: u32 },
     /// One element of shape `shape`: its nodes the plan's next [`BatchPlan::general`].
     Single { shape: u32 },
 }
@@ -44,6 +53,7 @@ impl Run {
         match self {
             Self::Wide { .. } => WIDE_ROW,
             Self::Row { .. } | Self::Any { .. } => BATCH_LANES,
+            Self::Part { count, .. } => count as usize,
             Self::Single { .. } => 1,
         }
     }
@@ -53,6 +63,7 @@ impl Run {
         match self {
             Self::Wide { .. } | Self::Row { .. } => 0,
             Self::Any { .. } => BATCH_LANES,
+            Self::Part { count, .. } => count as usize,
             Self::Single { .. } => 1,
         }
     }
@@ -75,10 +86,9 @@ impl BatchPlan {
         shapes: &[Hex8],
         elements: std::ops::Range<usize>,
     ) -> Self {
+        let is_box = |e: usize| shapes[shape_of[e] as usize].box_scale.is_some();
         let fits = |e: usize, n: usize| {
-            e + n <= elements.end
-                && shape_of[e..e + n].iter().all(|&s| s == shape_of[e])
-                && shapes[shape_of[e] as usize].box_scale.is_some()
+            e + n <= elements.end && shape_of[e..e + n].iter().all(|&s| s == shape_of[e]) && is_box(e)
         };
         let line_nodes = |lines: [usize; 4]| lines.map(|n| n as u32);
         let mut plan = Self::default();
@@ -95,6 +105,11 @@ impl BatchPlan {
                     Some(lines) => Run::Row { shape, lines: line_nodes(lines) },
                     None => Run::Any { shape },
                 }
+            } else if is_box(e) {
+                // Fewer than four of its shape are left here (else a batch would fit), and none of them can start a
+                // batch: they are the run's last.
+                let count = (e..elements.end.min(e + BATCH_LANES)).take_while(|&k| shape_of[k] == shape).count();
+                Run::Part { shape, count: count as u32 }
             } else {
                 Run::Single { shape }
             };
@@ -136,7 +151,7 @@ mod tests {
     }
 
     #[test]
-    fn a_row_of_21_boxes_is_two_wide_rows_a_row_batch_and_one_element() {
+    fn a_row_of_21_boxes_is_two_wide_rows_a_row_batch_and_a_part_batch() {
         let s = solid([21, 1, 1]);
         let plan = plan_of(&s);
         let row = |e| lines_of(&s, e);
@@ -146,10 +161,10 @@ mod tests {
                 Run::Wide { shape: 0, lines: row(0) },
                 Run::Wide { shape: 0, lines: row(8) },
                 Run::Row { shape: 0, lines: row(16) },
-                Run::Single { shape: 0 },
+                Run::Part { shape: 0, count: 1 },
             ]
         );
-        assert_eq!(plan.general, [s.connectivity()[20]], "the single element's nodes");
+        assert_eq!(plan.general, [s.connectivity()[20]], "the part batch's nodes");
         assert_eq!(row(8), row(0).map(|n| n + 8), "a wide row's lines are its nodes' lines");
         // A kernel without wide rows takes each half as the row batch its own walk would find there.
         for e in [0, 4, 8, 12] {
@@ -168,25 +183,23 @@ mod tests {
         shape_of[10] = 1;
         let plan = BatchPlan::new(s.connectivity(), &shape_of, &shapes, 0..21);
         let row = |e| lines_of(&s, e);
-        let single = |shape| Run::Single { shape };
+        let part = |shape, count| Run::Part { shape, count };
         assert_eq!(
             plan.runs,
             [
                 Run::Wide { shape: 0, lines: row(0) },
-                single(0),
-                single(0),
-                single(1),
+                part(0, 2),
+                part(1, 1),
                 Run::Wide { shape: 0, lines: row(11) },
-                single(0),
-                single(0),
+                part(0, 2),
             ]
         );
         let c = s.connectivity();
-        assert_eq!(plan.general, [c[8], c[9], c[10], c[19], c[20]], "the single elements' nodes in walk order");
+        assert_eq!(plan.general, [c[8], c[9], c[10], c[19], c[20]], "the part batches' nodes in walk order");
         // A range that ends inside a row takes what fits.
         s = solid([6, 1, 1]);
         let plan = BatchPlan::new(s.connectivity(), s.shape_of(), s.shapes(), 1..6);
-        assert_eq!(plan.runs, [Run::Row { shape: 0, lines: lines_of(&s, 1) }, single(0)]);
+        assert_eq!(plan.runs, [Run::Row { shape: 0, lines: lines_of(&s, 1) }, part(0, 1)]);
         assert_eq!(plan.general, [s.connectivity()[5]]);
     }
 
@@ -194,8 +207,8 @@ mod tests {
     fn boxes_along_y_are_general_batches_and_sheared_elements_single() {
         let s = solid([1, 5, 1]);
         let plan = plan_of(&s);
-        assert_eq!(plan.runs, [Run::Any { shape: 0 }, Run::Single { shape: 0 }]);
-        assert_eq!(plan.general, s.connectivity(), "the general batch's and the single element's nodes");
+        assert_eq!(plan.runs, [Run::Any { shape: 0 }, Run::Part { shape: 0, count: 1 }]);
+        assert_eq!(plan.general, s.connectivity(), "the general batch's and the part batch's nodes");
         assert_eq!(plan.bytes(), 2 * size_of::<Run>() + 5 * 32);
         // Eight elements of one sheared shape: a row, but no boxes.
         let mut mesh = Mesh::block([0.0; 3], [2.4, 0.3, 0.3], [8, 1, 1]).unwrap();

@@ -81,13 +81,32 @@ pub(crate) fn scatter_any_in<O: BatchOps>(
     nodes: &[[u32; 8]; BATCH_LANES],
     r: &LaneValues<O>,
 ) {
+    scatter_any(f, base, nodes, &stored(o, r))
+}
+
+/// [`scatter_any_in`] of the first `nodes.len()` lanes (at most [`BATCH_LANES`]): a part batch's elements, the other
+/// lanes dropped.
+#[inline(always)]
+pub(crate) fn scatter_part_in<O: BatchOps>(
+    o: O,
+    f: &mut [[f64; 3]],
+    base: usize,
+    nodes: &[[u32; 8]],
+    r: &LaneValues<O>,
+) {
+    scatter_any(f, base, nodes, &stored(o, r))
+}
+
+/// The lane vectors of `r` as arrays.
+#[inline(always)]
+fn stored<O: BatchOps>(o: O, r: &LaneValues<O>) -> BoxValues<BATCH_LANES> {
     let mut lanes = [[[0.0; BATCH_LANES]; 8]; 3];
     seq!(I in 0..3 {
         seq!(S in 0..8 {
             lanes[I][S] = o.store_lanes(r[I][S]);
         });
     });
-    scatter_any(f, base, nodes, &lanes)
+    lanes
 }
 
 /// The four lines of a row batch: the first node of each (y, z) edge, in slot pairs (0, 1), (2, 3), (4, 5), (6, 7) —
@@ -161,14 +180,10 @@ pub(crate) fn gather_any(u: &[[f64; 3]], base: usize, nodes: &[[u32; 8]; BATCH_L
     w
 }
 
-/// The forces of any four elements added to `f` lane by lane (element order).
+/// The forces of the elements `nodes` (lane l: element `nodes[l]`; at most [`BATCH_LANES`]) added to `f` lane by
+/// lane (element order).
 #[inline(always)]
-pub(crate) fn scatter_any(
-    f: &mut [[f64; 3]],
-    base: usize,
-    nodes: &[[u32; 8]; BATCH_LANES],
-    r: &BoxValues<BATCH_LANES>,
-) {
+pub(crate) fn scatter_any(f: &mut [[f64; 3]], base: usize, nodes: &[[u32; 8]], r: &BoxValues<BATCH_LANES>) {
     for (l, element) in nodes.iter().enumerate() {
         seq!(N in 0..8 {
             let t = &mut f[element[N] as usize - base];

@@ -20,10 +20,35 @@ fn case(rows: usize) -> (Solid, Vec<[f64; 3]>) {
         }
     }
     let solid = Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
-    let u = (0..solid.nodes())
-        .map(|i| std::array::from_fn(|c| 1e-4 * (((i * 7919 + c * 104_729) % 1000) as f64 / 500.0 - 1.0)))
-        .collect();
+    let u = field(solid.nodes());
     (solid, u)
+}
+
+/// A pseudo-random displacement field over `nodes` nodes, within ±0.1 mm [m].
+fn field(nodes: usize) -> Vec<[f64; 3]> {
+    (0..nodes)
+        .map(|i| std::array::from_fn(|c| 1e-4 * (((i * 7919 + c * 104_729) % 1000) as f64 / 500.0 - 1.0)))
+        .collect()
+}
+
+/// The forces and energies of `solid` under `u` with each of `kernels` bitwise those with `reference` (`case` names
+/// the solid in a failure); returns the reference's energies.
+fn assert_bitwise(
+    solid: &mut Solid,
+    reference: Kernel,
+    kernels: &[Kernel],
+    u: &[[f64; 3]],
+    case: &str,
+) -> track_solver::solid::InternalEnergy {
+    let (a, ea) = forces(solid, reference, u);
+    let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
+    for &kernel in kernels {
+        let (b, eb) = forces(solid, kernel, u);
+        assert_eq!(bits(&a), bits(&b), "{kernel:?}, {case}");
+        let energy_bits = |e: track_solver::solid::InternalEnergy| (e.strain.to_bits(), e.hourglass.to_bits());
+        assert_eq!(energy_bits(ea), energy_bits(eb), "{kernel:?}, {case}");
+    }
+    ea
 }
 
 fn forces(solid: &mut Solid, kernel: Kernel, u: &[[f64; 3]]) -> (Vec<[f64; 3]>, track_solver::solid::InternalEnergy) {
@@ -40,17 +65,7 @@ fn forces(solid: &mut Solid, kernel: Kernel, u: &[[f64; 3]]) -> (Vec<[f64; 3]>, 
 fn batched_avx2_and_native_kernels_are_bitwise_identical() {
     for rows in [7, 21] {
         let (mut solid, u) = case(rows);
-        let (a, ea) = forces(&mut solid, Kernel::Batched, &u);
-        let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
-        for kernel in [Kernel::Avx2, Kernel::Native] {
-            let (b, eb) = forces(&mut solid, kernel, &u);
-            assert_eq!(bits(&a), bits(&b), "{kernel:?}, rows of {rows}");
-            assert_eq!(
-                (ea.strain.to_bits(), ea.hourglass.to_bits()),
-                (eb.strain.to_bits(), eb.hourglass.to_bits()),
-                "{kernel:?}, rows of {rows}"
-            );
-        }
+        assert_bitwise(&mut solid, Kernel::Batched, &[Kernel::Avx2, Kernel::Native], &u, &format!("rows of {rows}"));
     }
 }
 
@@ -79,20 +94,9 @@ fn a_part_batch_gives_bitwise_what_single_elements_give() {
         let mesh = Mesh::block([0.0; 3], [0.3, 0.3, 0.3 * count as f64], [1, 1, count]).unwrap();
         let mut solid =
             Solid::new(&mesh, &Elastic::new(3.65e10, 0.2, 2500.0).unwrap(), Stabilisation::AssumedStrain).unwrap();
-        let u: Vec<[f64; 3]> = (0..solid.nodes())
-            .map(|i| std::array::from_fn(|c| 1e-4 * (((i * 7919 + c * 104_729) % 1000) as f64 / 500.0 - 1.0)))
-            .collect();
-        let (a, ea) = forces(&mut solid, Kernel::Scalar, &u);
-        let bits = |f: &[[f64; 3]]| f.iter().flatten().map(|x| x.to_bits()).collect::<Vec<_>>();
-        assert!(ea.strain > 0.0 && ea.hourglass > 0.0, "the field strains the elements");
-        for kernel in [Kernel::Batched, Kernel::Avx2, Kernel::Native] {
-            let (b, eb) = forces(&mut solid, kernel, &u);
-            assert_eq!(bits(&a), bits(&b), "{kernel:?}, {count} elements");
-            assert_eq!(
-                (ea.strain.to_bits(), ea.hourglass.to_bits()),
-                (eb.strain.to_bits(), eb.hourglass.to_bits()),
-                "{kernel:?}, {count} elements"
-            );
-        }
+        let u = field(solid.nodes());
+        let kernels = [Kernel::Batched, Kernel::Avx2, Kernel::Native];
+        let e = assert_bitwise(&mut solid, Kernel::Scalar, &kernels, &u, &format!("{count} elements"));
+        assert!(e.strain > 0.0 && e.hourglass > 0.0, "the field strains the elements");
     }
 }

@@ -5,8 +5,9 @@
 //! under `valgrind --tool=cachegrind --cache-sim=yes` with the machine's L1d and L3 given — the cache misses of
 //! each function. Prints the track's counts and a hash of the final state's bits (displacements, velocities,
 //! accelerations, energies), equal for both ways — and for two builds whose steps must give the same bits (the batch
-//! plan's before and after were compared so, `docs/track-solver-performance.md`). Two calls of the given number of steps run; the second is timed (the difference of two runs
-//! with different step counts gives a step's cache misses without the set-up's).
+//! plan's before and after were compared so, `docs/track-solver-performance.md`). Two calls of the given number of
+//! steps run; the second is timed (the difference of two runs with different step counts gives a step's cache misses
+//! without the set-up's).
 //!
 //! `cargo run --release -p track-solver --example step_memory -- [--length 158.76] [--steps 20] [--threads 1]
 //! [--per-call-gravity]` (158.76 m: the track of the coupled systems, `xtask/src/systems.rs`).

@@ -29,7 +29,7 @@
 
 use crate::element::batch_plan::{BatchPlan, Run};
 pub use crate::element::box_batch::BATCH_LANES;
-use crate::element::box_batch::{BatchOps, Lines, gather_any_in, scatter_any_in, scatter_part_in};
+use crate::element::box_batch::{BatchOps, Lines, gather_any_in, scatter_any_in};
 use crate::element::box_kernel::{BoxShape, Portable, box_forces};
 pub use crate::element::hex8::InternalEnergy;
 use crate::element::hex8::{Hex8, Stabilisation};
@@ -634,7 +634,7 @@ fn part_batch_forces<O: BatchOps, const ENERGY: bool>(
             energy.hourglass += h[l];
         }
     }
-    scatter_part_in(o, f, base, nodes, &r);
+    scatter_any_in(o, f, base, nodes, &r);
 }
 
 /// A four-element batch's strain and hourglass energies (one per lane) added to `energy`, the lanes summed pairwise

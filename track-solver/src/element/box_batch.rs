@@ -72,22 +72,10 @@ pub(crate) fn gather_any_in<O: BatchOps>(
     out
 }
 
-/// [`scatter_any`] of lane vectors of `o`.
+/// [`scatter_any`] of lane vectors of `o`: the lanes of the elements `nodes` (at most [`BATCH_LANES`]; a part
+/// batch's other lanes are dropped).
 #[inline(always)]
 pub(crate) fn scatter_any_in<O: BatchOps>(
-    o: O,
-    f: &mut [[f64; 3]],
-    base: usize,
-    nodes: &[[u32; 8]; BATCH_LANES],
-    r: &LaneValues<O>,
-) {
-    scatter_any(f, base, nodes, &stored(o, r))
-}
-
-/// [`scatter_any_in`] of the first `nodes.len()` lanes (at most [`BATCH_LANES`]): a part batch's elements, the other
-/// lanes dropped.
-#[inline(always)]
-pub(crate) fn scatter_part_in<O: BatchOps>(
     o: O,
     f: &mut [[f64; 3]],
     base: usize,
